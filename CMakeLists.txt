@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.22)
+project(blocksim VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(BLOCKSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(BLOCKSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(BLOCKSIM_BUILD_EXAMPLES "Build the examples" ON)
+set(BLOCKSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+
+add_library(blocksim_warnings INTERFACE)
+target_compile_options(blocksim_warnings INTERFACE -Wall -Wextra -Wpedantic
+  # GCC 12 false positives inside std::string and Boost.Graph headers
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>)
+if(BLOCKSIM_SANITIZE)
+  target_compile_options(blocksim_warnings INTERFACE -fsanitize=${BLOCKSIM_SANITIZE} -fno-omit-frame-pointer
+                                                     -fno-sanitize-recover=all)
+  target_link_options(blocksim_warnings INTERFACE -fsanitize=${BLOCKSIM_SANITIZE})
+endif()
+install(TARGETS blocksim_warnings EXPORT blocksimTargets)
+
+# blocksim_add_library(NAME folder SOURCES ... DEPS ...): one library per folder of the plan.
+function(blocksim_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${name} ${ARG_SOURCES})
+  add_library(blocksim::${name} ALIAS ${name})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/blocksim>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS}
+                        $<BUILD_INTERFACE:blocksim_warnings>)
+  install(TARGETS ${name} EXPORT blocksimTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
+add_subdirectory(framework)
+add_subdirectory(blocks)
+
+# The umbrella target outside projects link: blocksim::blocksim.
+add_library(blocksim INTERFACE)
+target_link_libraries(blocksim INTERFACE blocksim_framework blocksim_blocks)
+install(TARGETS blocksim EXPORT blocksimTargets)
+
+foreach(dir framework blocks multibody diagrams)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/blocksim/${dir}
+          FILES_MATCHING PATTERN "*.h")
+endforeach()
+
+include(CMakePackageConfigHelpers)
+install(EXPORT blocksimTargets NAMESPACE blocksim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/blocksim)
+configure_package_config_file(cmake/blocksimConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/blocksimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/blocksim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/blocksimConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/blocksimConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/blocksimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/blocksim)
+
+if(BLOCKSIM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(BLOCKSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BLOCKSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

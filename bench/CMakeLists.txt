@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(framework_bench framework_bench.cc)
+target_link_libraries(framework_bench PRIVATE blocksim benchmark::benchmark blocksim_warnings)

@@ -1,0 +1,49 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "framework/context.h"
+#include "framework/leaf_system.h"
+#include "framework/log.h"
+
+namespace blocksim {
+
+/// LogSink   at t_k = k·period + offset records (t_k, u(t_k)) into the context's Log
+///   inputs: u [column_names.size()]
+/// Memory for the samples of each AdvanceTo is reserved ahead; read with GetLog(context).
+class LogSink final : public LeafSystem {
+ public:
+  LogSink(std::vector<std::string> column_names, double period_s, std::string name = "log",
+          double offset_s = 0.0)
+      : LeafSystem(std::move(name)), column_names_(std::move(column_names)) {
+    if (column_names_.empty()) ThrowInvalid("needs at least one column name");
+    DeclareInputPort("u", static_cast<int>(column_names_.size()));
+    DeclarePeriodicPublish(period_s, offset_s, &LogSink::Record);
+  }
+
+  const Log& GetLog(const Context& context) const {
+    return static_cast<const Log&>(*context.records(*this));
+  }
+
+ private:
+  std::unique_ptr<LeafRecords> DoAllocateRecords() const override {
+    auto log = std::make_unique<Log>();
+    log->column_names = column_names_;
+    return log;
+  }
+  void DoReserveRecords(LeafRecords& records, std::size_t samples) const override {
+    auto& log = static_cast<Log&>(records);
+    log.times.reserve(log.times.size() + samples);
+    log.values.reserve(log.values.size() + samples * column_names_.size());
+  }
+  void Record(const LeafContext& c, LeafRecords& records) const {
+    auto& log = static_cast<Log&>(records);
+    log.times.push_back(c.time());
+    const auto u = c.input(0);
+    log.values.insert(log.values.end(), u.data(), u.data() + u.size());
+  }
+
+  std::vector<std::string> column_names_;
+};
+
+}  // namespace blocksim

@@ -1,0 +1,69 @@
+#pragma once
+// Context: every run-time value of one simulation of a system — time, the concatenated
+// continuous and discrete states of all its leaves, the signal buffer (inputs and outputs of
+// every port, allocated once) and per-leaf records such as logs.
+#include <memory>
+#include <vector>
+
+#include "framework/types.h"
+
+namespace blocksim {
+
+class System;
+class InputPort;
+struct Program;
+struct LeafRecords;
+
+class Context {
+ public:
+  Context(const System& system, const Program& program);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  const System& system() const { return *system_; }
+  double time() const { return time_; }
+  void set_time(double t) { time_ = t; }
+
+  /// The whole concatenated state, in leaf order.
+  const Vector& continuous_state() const { return xc_; }
+  Vector& upd_continuous_state() { return xc_; }
+  const Vector& discrete_state() const { return xd_; }
+  Vector& upd_discrete_state() { return xd_; }
+
+  /// One leaf's part of the state; `leaf` must be a leaf of this context's system.
+  ConstVectorRef continuous_state(const System& leaf) const;
+  VectorRef upd_continuous_state(const System& leaf);
+  ConstVectorRef discrete_state(const System& leaf) const;
+  VectorRef upd_discrete_state(const System& leaf);
+  void SetContinuousState(const System& leaf, const Vector& x);
+  void SetDiscreteState(const System& leaf, const Vector& x);
+
+  /// Gives a value to an input port of the context's own system (one not driven by a wire).
+  void FixInputPort(int index, const Vector& value);
+  void FixInputPort(const InputPort& port, const Vector& value);
+  /// Throws naming the first input port of the system that has no fixed value.
+  void CheckInputsFixed() const;
+
+  /// A leaf's records (nullptr when it keeps none).
+  const LeafRecords* records(const System& leaf) const;
+  LeafRecords* upd_records(const System& leaf);
+
+ private:
+  friend class LeafContext;
+  friend struct Program;
+  friend class Simulator;
+  friend class System;
+
+  const System* system_;
+  const Program* program_;
+  double time_ = 0.0;
+  Vector xc_;
+  Vector xd_;
+  Vector xd_next_;  // scratch for discrete updates: all are computed, then committed
+  Vector signals_;
+  std::vector<bool> input_fixed_;
+  std::vector<std::unique_ptr<LeafRecords>> records_;  // per slot
+};
+
+}  // namespace blocksim

@@ -1,0 +1,42 @@
+#pragma once
+// LeafContext: a leaf's window onto the Context during a hook — its time, inputs and states.
+// Two pointers; creating one costs nothing.
+#include "framework/context.h"
+#include "framework/program.h"
+#include "framework/types.h"
+
+namespace blocksim {
+
+/// Per-context mutable data a leaf keeps across a run (e.g. a log); see LeafSystem records.
+struct LeafRecords {
+  virtual ~LeafRecords() = default;
+};
+
+class LeafContext {
+ public:
+  LeafContext(const Context& context, const LeafSlot& slot) : context_(&context), slot_(&slot) {}
+
+  double time() const { return context_->time_; }
+  ConstVectorRef input(int port) const {
+    const Segment& s = slot_->inputs[port];
+    return ConstVectorRef(context_->signals_.data() + s.begin, s.size);
+  }
+  ConstVectorRef continuous_state() const {
+    return ConstVectorRef(context_->xc_.data() + slot_->xc.begin, slot_->xc.size);
+  }
+  ConstVectorRef discrete_state() const {
+    return ConstVectorRef(context_->xd_.data() + slot_->xd.begin, slot_->xd.size);
+  }
+  /// The value of this leaf's own output `port` as last computed (outputs earlier in the
+  /// evaluation order only).
+  ConstVectorRef output(int port) const {
+    const Segment& s = slot_->outputs[port];
+    return ConstVectorRef(context_->signals_.data() + s.begin, s.size);
+  }
+
+ private:
+  const Context* context_;
+  const LeafSlot* slot_;
+};
+
+}  // namespace blocksim

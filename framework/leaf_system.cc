@@ -1,0 +1,84 @@
+#include "framework/leaf_system.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "framework/program.h"
+
+namespace blocksim {
+
+const OutputPort& LeafSystem::DeclareOutputPort(std::string name, int size, OutputCalc calc,
+                                                DirectFeedthrough feedthrough) {
+  std::vector<int> inputs;
+  if (feedthrough.all()) {
+    for (int i = 0; i < num_input_ports(); ++i) inputs.push_back(i);
+  } else {
+    for (const auto& input_name : feedthrough.inputs()) {
+      inputs.push_back(get_input_port(input_name).index());
+    }
+  }
+  const OutputPort& port = AddOutputPort(std::move(name), size);
+  output_calcs_.push_back(std::move(calc));
+  feedthrough_.push_back(std::move(inputs));
+  return port;
+}
+
+void LeafSystem::DeclareContinuousState(const Vector& initial) {
+  if (initial.size() == 0) ThrowInvalid("DeclareContinuousState needs at least one state");
+  if (default_xc_.size() != 0) ThrowInvalid("continuous state declared twice");
+  default_xc_ = initial;
+}
+
+void LeafSystem::DeclareDiscreteState(const Vector& initial) {
+  if (initial.size() == 0) ThrowInvalid("DeclareDiscreteState needs at least one state");
+  if (default_xd_.size() != 0) ThrowInvalid("discrete state declared twice");
+  default_xd_ = initial;
+}
+
+void LeafSystem::AddPeriodicEvent(double period_s, double offset_s, UpdateCalc update,
+                                  PublishCalc publish) {
+  if (!(period_s > 0) || !std::isfinite(period_s)) {
+    ThrowInvalid("periodic event period_s = " + std::to_string(period_s) + ", must be > 0");
+  }
+  if (!std::isfinite(offset_s)) ThrowInvalid("periodic event offset_s must be finite");
+  periodic_events_.push_back({period_s, offset_s, std::move(update), std::move(publish)});
+}
+
+void LeafSystem::DoCalcTimeDerivatives(const LeafContext&, VectorRef) const {
+  throw std::logic_error(path() + ": declares continuous state but does not override "
+                         "DoCalcTimeDerivatives");
+}
+
+std::unique_ptr<Program> LeafSystem::Compile() const {
+  // A leaf alone: its inputs are the program's inputs, its outputs follow them.
+  auto p = std::make_unique<Program>();
+  LeafSlot slot;
+  slot.leaf = this;
+  int signal = 0;
+  for (int i = 0; i < num_input_ports(); ++i) {
+    slot.inputs.push_back({signal, get_input_port(i).size()});
+    p->inputs.push_back(slot.inputs.back());
+    signal += get_input_port(i).size();
+  }
+  for (int i = 0; i < num_output_ports(); ++i) {
+    slot.outputs.push_back({signal, get_output_port(i).size()});
+    p->outputs.push_back(slot.outputs.back());
+    signal += get_output_port(i).size();
+    p->output_order.emplace_back(0, i);
+  }
+  slot.xc = {0, num_continuous_states()};
+  slot.xd = {0, num_discrete_states()};
+  p->num_signals = signal;
+  p->num_continuous = num_continuous_states();
+  p->num_discrete = num_discrete_states();
+  if (num_continuous_states() > 0) p->continuous_slots.push_back(0);
+  for (int e = 0; e < static_cast<int>(periodic_events_.size()); ++e) {
+    p->events.push_back({0, e, periodic_events_[e].period_s, periodic_events_[e].offset_s});
+  }
+  if (initialization_update_) p->initialization_slots.push_back(0);
+  p->slots.push_back(std::move(slot));
+  p->slot_of[this] = 0;
+  return p;
+}
+
+}  // namespace blocksim

@@ -1,0 +1,150 @@
+#pragma once
+// LeafSystem: what a block author subclasses. The constructor declares ports, states and
+// periodic events (a few lines, like a data sheet); the rest of the class is the maths.
+//
+//   class Doubler : public LeafSystem {
+//    public:
+//     Doubler() : LeafSystem("doubler") {
+//       DeclareInputPort("u", 1);
+//       DeclareOutputPort("y", 1, &Doubler::CalcY, DirectFeedthrough::All());
+//     }
+//    private:
+//     void CalcY(const LeafContext& c, VectorRef y) const { y = 2 * c.input(0); }
+//   };
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/leaf_context.h"
+#include "framework/system.h"
+
+namespace blocksim {
+
+/// Which inputs an output port reads directly (not through the state). Declared precisely per
+/// port, so that loops through state-only outputs are not mistaken for algebraic loops.
+class DirectFeedthrough {
+ public:
+  static DirectFeedthrough None() { return DirectFeedthrough(false, {}); }
+  static DirectFeedthrough All() { return DirectFeedthrough(true, {}); }
+  static DirectFeedthrough On(std::vector<std::string> input_names) {
+    return DirectFeedthrough(false, std::move(input_names));
+  }
+  bool all() const { return all_; }
+  const std::vector<std::string>& inputs() const { return inputs_; }
+
+ private:
+  DirectFeedthrough(bool all, std::vector<std::string> inputs)
+      : all_(all), inputs_(std::move(inputs)) {}
+  bool all_;
+  std::vector<std::string> inputs_;
+};
+
+class LeafSystem : public System {
+ public:
+  using OutputCalc = std::function<void(const LeafContext&, VectorRef)>;
+  using UpdateCalc = std::function<void(const LeafContext&, VectorRef)>;
+  using PublishCalc = std::function<void(const LeafContext&, LeafRecords&)>;
+
+  struct PeriodicEvent {
+    double period_s;
+    double offset_s;
+    UpdateCalc update;    // set for a discrete update
+    PublishCalc publish;  // set for a publish (records only, no state change)
+  };
+
+  bool is_diagram() const final { return false; }
+  int num_continuous_states() const { return static_cast<int>(default_xc_.size()); }
+  int num_discrete_states() const { return static_cast<int>(default_xd_.size()); }
+  const Vector& default_continuous_state() const { return default_xc_; }
+  const Vector& default_discrete_state() const { return default_xd_; }
+
+  // --- used by the framework's evaluation program -------------------------------------------
+  void CalcOutput(const LeafContext& context, int port, VectorRef y) const {
+    output_calcs_[port](context, y);
+  }
+  void CalcLeafTimeDerivatives(const LeafContext& context, VectorRef xdot) const {
+    DoCalcTimeDerivatives(context, xdot);
+  }
+  /// Input indices read directly by output `port`.
+  const std::vector<int>& feedthrough_inputs(int port) const { return feedthrough_[port]; }
+  const std::vector<PeriodicEvent>& periodic_events() const { return periodic_events_; }
+  const UpdateCalc& initialization_update() const { return initialization_update_; }
+  std::unique_ptr<LeafRecords> AllocateRecords() const { return DoAllocateRecords(); }
+  void ReserveRecords(LeafRecords& records, std::size_t samples) const {
+    DoReserveRecords(records, samples);
+  }
+
+ protected:
+  explicit LeafSystem(std::string name) : System(std::move(name)) {}
+
+  const InputPort& DeclareInputPort(std::string name, int size) {
+    return AddInputPort(std::move(name), size);
+  }
+  template <class Derived>
+  const OutputPort& DeclareOutputPort(std::string name, int size,
+                                      void (Derived::*calc)(const LeafContext&, VectorRef) const,
+                                      DirectFeedthrough feedthrough) {
+    const auto* self = static_cast<const Derived*>(this);
+    return DeclareOutputPort(
+        std::move(name), size,
+        [self, calc](const LeafContext& c, VectorRef y) { (self->*calc)(c, y); },
+        std::move(feedthrough));
+  }
+  const OutputPort& DeclareOutputPort(std::string name, int size, OutputCalc calc,
+                                      DirectFeedthrough feedthrough);
+
+  /// Continuous state x whose ẋ DoCalcTimeDerivatives gives; the shared integrator owns it.
+  void DeclareContinuousState(const Vector& initial);
+  /// Discrete state changed only by discrete updates.
+  void DeclareDiscreteState(const Vector& initial);
+
+  /// At t = k·period + offset (k integer) `update` computes the next discrete state of this
+  /// leaf from the pre-event context; the simulator commits every leaf's update together.
+  /// `next` holds the current discrete state on entry.
+  template <class Derived>
+  void DeclarePeriodicDiscreteUpdate(double period_s, double offset_s,
+                                     void (Derived::*update)(const LeafContext&, VectorRef) const) {
+    const auto* self = static_cast<const Derived*>(this);
+    AddPeriodicEvent(period_s, offset_s,
+                     [self, update](const LeafContext& c, VectorRef next) { (self->*update)(c, next); },
+                     nullptr);
+  }
+  /// Once, when the simulator initializes, at the start time (pre-event semantics as above).
+  template <class Derived>
+  void DeclareInitializationUpdate(void (Derived::*update)(const LeafContext&, VectorRef) const) {
+    const auto* self = static_cast<const Derived*>(this);
+    initialization_update_ = [self, update](const LeafContext& c, VectorRef next) {
+      (self->*update)(c, next);
+    };
+  }
+  /// At t = k·period + offset `publish` may write this leaf's records (logs), nothing else.
+  template <class Derived>
+  void DeclarePeriodicPublish(double period_s, double offset_s,
+                              void (Derived::*publish)(const LeafContext&, LeafRecords&) const) {
+    const auto* self = static_cast<const Derived*>(this);
+    AddPeriodicEvent(period_s, offset_s, nullptr,
+                     [self, publish](const LeafContext& c, LeafRecords& r) { (self->*publish)(c, r); });
+  }
+
+  /// ẋ; required when the leaf declares continuous state.
+  virtual void DoCalcTimeDerivatives(const LeafContext& context, VectorRef xdot) const;
+  /// Per-context records (for example a log); none by default.
+  virtual std::unique_ptr<LeafRecords> DoAllocateRecords() const { return nullptr; }
+  /// Called before a run that will publish about `samples` times, to reserve memory ahead.
+  virtual void DoReserveRecords(LeafRecords& /*records*/, std::size_t /*samples*/) const {}
+
+ private:
+  std::unique_ptr<Program> Compile() const final;
+  void AddPeriodicEvent(double period_s, double offset_s, UpdateCalc update, PublishCalc publish);
+
+  std::vector<OutputCalc> output_calcs_;
+  std::vector<std::vector<int>> feedthrough_;
+  Vector default_xc_;
+  Vector default_xd_;
+  std::vector<PeriodicEvent> periodic_events_;
+  UpdateCalc initialization_update_;
+};
+
+}  // namespace blocksim

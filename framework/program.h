@@ -1,0 +1,61 @@
+#pragma once
+// Program: a system flattened at Build() into leaves, buffer offsets and an evaluation order.
+// Everything the hot path needs is resolved here to integers: no strings, no lookups, no
+// allocation while evaluating.
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace blocksim {
+
+class Context;
+class LeafSystem;
+class System;
+
+/// [begin, begin + size) in one of the context's contiguous buffers.
+struct Segment {
+  int begin = 0;
+  int size = 0;
+};
+
+struct LeafSlot {
+  const LeafSystem* leaf = nullptr;
+  Segment xc;                      // in Context continuous state
+  Segment xd;                      // in Context discrete state
+  std::vector<Segment> inputs;     // in Context signals: where each input reads from
+  std::vector<Segment> outputs;    // in Context signals: where each output is written
+};
+
+struct ScheduledEvent {
+  int slot = 0;
+  int event = 0;  // index into the leaf's periodic_events()
+  double period_s = 0;
+  double offset_s = 0;
+};
+
+struct Program {
+  std::vector<LeafSlot> slots;
+  std::vector<std::pair<int, int>> output_order;  // (slot, output port), topologically sorted
+  std::vector<int> continuous_slots;              // slots with continuous state
+  std::vector<Segment> inputs;                    // the compiled system's own input ports
+  std::vector<Segment> outputs;                   // the compiled system's own output ports
+  int num_signals = 0;
+  int num_continuous = 0;
+  int num_discrete = 0;
+  std::vector<ScheduledEvent> events;
+  std::vector<int> initialization_slots;
+  std::unordered_map<const System*, int> slot_of;
+
+  /// Computes every leaf output, in dependency order, into the context's signal buffer.
+  void CalcOutputs(Context& context) const;
+  /// Outputs, then ẋ of every leaf into `xdot` (num_continuous doubles).
+  void CalcDerivatives(Context& context, double* xdot) const;
+  /// The slot of a leaf of this program; throws naming the system otherwise.
+  int SlotOf(const System& leaf) const;
+  /// The slot whose continuous (or discrete) state holds global index `i`.
+  int SlotOfContinuousIndex(int i) const;
+  int SlotOfDiscreteIndex(int i) const;
+};
+
+}  // namespace blocksim

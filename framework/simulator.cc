@@ -1,0 +1,226 @@
+#include "framework/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "framework/leaf_context.h"
+#include "framework/leaf_system.h"
+#include "framework/program.h"
+
+namespace blocksim {
+
+IntegrationScheme ParseIntegrationScheme(const std::string& name) {
+  if (name == "rk4") return IntegrationScheme::kRk4;
+  if (name == "rk45") return IntegrationScheme::kRk45;
+  throw std::invalid_argument("unknown integrator '" + name + "' (valid: rk4, rk45)");
+}
+
+std::string ToString(IntegrationScheme scheme) {
+  return scheme == IntegrationScheme::kRk4 ? "rk4" : "rk45";
+}
+
+namespace {
+std::unique_ptr<IntegratorBase> MakeIntegrator(const SimulatorConfig& config) {
+  if (config.scheme == IntegrationScheme::kRk4) {
+    return std::make_unique<Rk4Integrator>(config.rk4_step_s);
+  }
+  return std::make_unique<Rk45Integrator>(config.rk45);
+}
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+Simulator::Simulator(const System& system, SimulatorConfig config)
+    : Simulator(system, system.CreateDefaultContext(), config) {}
+
+Simulator::Simulator(const System& system, std::unique_ptr<Context> context, SimulatorConfig config)
+    : system_(system),
+      program_(system.program()),
+      context_(std::move(context)),
+      config_(config),
+      integrator_(MakeIntegrator(config)),
+      rhs_(program_, *context_) {
+  if (&context_->system() != &system) {
+    throw std::invalid_argument("Simulator: the context belongs to " + context_->system().path() +
+                                ", not to " + system.path());
+  }
+  due_.reserve(program_.events.size());
+  updated_slots_.reserve(program_.slots.size());
+}
+
+void Simulator::Rhs::operator()(double t, const Vector& x, Vector& xdot) {
+  context_.time_ = t;
+  context_.xc_ = x;
+  program_.CalcDerivatives(context_, xdot.data());
+}
+
+double Simulator::EventTime(std::size_t e, std::int64_t k) const {
+  const ScheduledEvent& ev = program_.events[e];
+  return static_cast<double>(k) * ev.period_s + ev.offset_s;
+}
+
+double Simulator::NextEventTime() const {
+  double next = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < next_k_.size(); ++e) next = std::min(next, EventTime(e, next_k_[e]));
+  return next;
+}
+
+void Simulator::Initialize() {
+  context_->CheckInputsFixed();
+  const double t0 = context_->time_;
+  if (!std::isfinite(t0)) throw std::invalid_argument("Simulator: the context's time is not finite");
+  x_ = context_->xc_;
+  if (!x_.allFinite()) ThrowNonFinite(t0, x_);
+  next_k_.resize(program_.events.size());
+  for (std::size_t e = 0; e < program_.events.size(); ++e) {
+    const ScheduledEvent& ev = program_.events[e];
+    auto k = static_cast<std::int64_t>(std::ceil((t0 - ev.offset_s) / ev.period_s));
+    while (EventTime(e, k) < t0) ++k;
+    while (EventTime(e, k - 1) >= t0) --k;
+    next_k_[e] = k;
+  }
+  if (!program_.initialization_slots.empty()) {
+    program_.CalcOutputs(*context_);
+    context_->xd_next_ = context_->xd_;
+    for (int s : program_.initialization_slots) {
+      const LeafSlot& slot = program_.slots[s];
+      slot.leaf->initialization_update()(
+          LeafContext(*context_, slot),
+          VectorRef(context_->xd_next_.data() + slot.xd.begin, slot.xd.size));
+    }
+    CommitDiscrete(program_.initialization_slots);
+  }
+  initialized_ = true;
+}
+
+void Simulator::CommitDiscrete(const std::vector<int>& slots) {
+  for (int s : slots) {
+    const Segment& xd = program_.slots[s].xd;
+    for (int i = 0; i < xd.size; ++i) {
+      if (!std::isfinite(context_->xd_next_[xd.begin + i])) {
+        throw SimulationError("simulation stopped at t = " + Num(context_->time_) +
+                                  ": discrete update of block '" + program_.slots[s].leaf->path() +
+                                  "' made its discrete state " + std::to_string(i) + " " +
+                                  Num(context_->xd_next_[xd.begin + i]),
+                              context_->time_);
+      }
+    }
+  }
+  context_->xd_.swap(context_->xd_next_);
+  ++num_discrete_updates_;
+}
+
+void Simulator::HandleEventsAt(double t) {
+  ++num_event_times_;
+  context_->time_ = t;
+  context_->xc_ = x_;
+  program_.CalcOutputs(*context_);
+  due_.clear();
+  for (std::size_t e = 0; e < next_k_.size(); ++e) {
+    if (EventTime(e, next_k_[e]) <= t) due_.push_back(static_cast<int>(e));
+  }
+  // Publishes and updates all read the pre-event context; updates are committed together.
+  updated_slots_.clear();
+  bool copied = false;
+  for (int e : due_) {
+    const ScheduledEvent& ev = program_.events[e];
+    const LeafSlot& slot = program_.slots[ev.slot];
+    const auto& event = slot.leaf->periodic_events()[ev.event];
+    if (event.publish) {
+      event.publish(LeafContext(*context_, slot), *context_->records_[ev.slot]);
+    } else {
+      if (!copied) context_->xd_next_ = context_->xd_;
+      copied = true;
+      event.update(LeafContext(*context_, slot),
+                   VectorRef(context_->xd_next_.data() + slot.xd.begin, slot.xd.size));
+      updated_slots_.push_back(ev.slot);
+    }
+    ++next_k_[e];
+  }
+  if (copied) CommitDiscrete(updated_slots_);
+  if (monitor_) monitor_(*context_);
+}
+
+void Simulator::AdvanceTo(double t_final) {
+  if (!std::isfinite(t_final)) throw std::invalid_argument("AdvanceTo: t_final is not finite");
+  if (t_final < context_->time_) {
+    throw std::invalid_argument("AdvanceTo(" + Num(t_final) + ") is in the past: the context is at t = " +
+                                Num(context_->time_));
+  }
+  if (!initialized_) Initialize();
+  x_ = context_->xc_;  // the user may have edited the state between calls
+  // Reserve log memory for the publishes this call will make.
+  for (std::size_t e = 0; e < program_.events.size(); ++e) {
+    const ScheduledEvent& ev = program_.events[e];
+    const auto& event = program_.slots[ev.slot].leaf->periodic_events()[ev.event];
+    if (event.publish && context_->records_[ev.slot]) {
+      const double n = std::floor((t_final - context_->time_) / ev.period_s) + 2;
+      program_.slots[ev.slot].leaf->ReserveRecords(*context_->records_[ev.slot],
+                                                   static_cast<std::size_t>(n));
+    }
+  }
+  double t = context_->time_;
+  try {
+    while (t < t_final) {
+      const double t_event = NextEventTime();
+      if (t_event <= t) {
+        HandleEventsAt(t);
+        continue;
+      }
+      const double t_stop = std::min(t_event, t_final);
+      if (program_.num_continuous > 0) integrator_->Integrate(rhs_, t, t_stop, x_);
+      t = t_stop;
+    }
+  } catch (const NonFiniteStateError& e) {
+    ThrowNonFinite(e.t, e.x);
+  } catch (const StepTooSmallError& e) {
+    ThrowStepTooSmall(e);
+  }
+  context_->time_ = t;
+  context_->xc_ = x_;
+}
+
+void Simulator::ThrowNonFinite(double t, const Vector& x) {
+  auto name_state = [&](const Vector& v, const char* what) -> std::string {
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      if (std::isfinite(v[i])) continue;
+      const int s = program_.SlotOfContinuousIndex(static_cast<int>(i));
+      const LeafSlot& slot = program_.slots[s];
+      return std::string(what) + " " + std::to_string(i - slot.xc.begin) + " of block '" +
+             slot.leaf->path() + "' is " + Num(v[i]);
+    }
+    return "";
+  };
+  std::string culprit = name_state(x, "continuous state");
+  if (culprit.empty()) {
+    Vector xdot(x.size());
+    rhs_(t, x, xdot);
+    culprit = name_state(xdot, "the derivative of continuous state");
+  }
+  if (culprit.empty()) culprit = "a derivative evaluation was not finite";
+  throw SimulationError("simulation stopped at t = " + Num(t) + ": " + culprit, t);
+}
+
+void Simulator::ThrowStepTooSmall(const StepTooSmallError& e) {
+  Vector xdot(x_.size());
+  rhs_(e.t, x_, xdot);
+  Eigen::Index worst = 0;
+  xdot.cwiseAbs().maxCoeff(&worst);
+  const int s = program_.SlotOfContinuousIndex(static_cast<int>(worst));
+  const LeafSlot& slot = program_.slots[s];
+  throw SimulationError("simulation stopped at t = " + Num(e.t) + ": step size " + Num(e.h) +
+                            " is below the minimum " + Num(config_.rk45.min_step_s) +
+                            "; the largest derivative is continuous state " +
+                            std::to_string(worst - slot.xc.begin) + " of block '" +
+                            slot.leaf->path() + "' (" + Num(xdot[worst]) + ")",
+                        e.t);
+}
+
+}  // namespace blocksim

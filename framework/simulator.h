@@ -1,0 +1,91 @@
+#pragma once
+// Simulator: advances a system's context through time. One integrator advances the
+// concatenated continuous state of every leaf; the simulator stops exactly on every periodic
+// event time t = k·period + offset (k an integer, never an accumulated sum), computes every
+// due publish and discrete update from the pre-event context, commits the updates together,
+// and restarts the integrator. Events at the current time are handled first thing in
+// AdvanceTo, so AdvanceTo(a); AdvanceTo(b) equals AdvanceTo(b).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/context.h"
+#include "framework/integrator.h"
+#include "framework/system.h"
+
+namespace blocksim {
+
+enum class IntegrationScheme { kRk4, kRk45 };
+/// "rk4" or "rk45"; anything else throws listing the valid names.
+IntegrationScheme ParseIntegrationScheme(const std::string& name);
+std::string ToString(IntegrationScheme scheme);
+
+struct SimulatorConfig {
+  IntegrationScheme scheme = IntegrationScheme::kRk4;
+  double rk4_step_s = 1e-4;  // 10 kHz: CONTROL.md section 7's reference scheme
+  Rk45Settings rk45;
+};
+
+/// Thrown when a run stops because a value became NaN/Inf or a monitor said stop.
+struct SimulationError : std::runtime_error {
+  SimulationError(const std::string& what, double time) : std::runtime_error(what), t(time) {}
+  double t;
+};
+
+class Simulator {
+ public:
+  explicit Simulator(const System& system, SimulatorConfig config = {});
+  Simulator(const System& system, std::unique_ptr<Context> context, SimulatorConfig config = {});
+
+  const Context& get_context() const { return *context_; }
+  Context& get_mutable_context() { return *context_; }
+
+  /// Checks inputs and states and applies initialization updates; AdvanceTo calls it once.
+  void Initialize();
+  void AdvanceTo(double t_final);
+
+  /// Called after the events of every event time are committed (e.g. to stop on divergence by
+  /// throwing). Not on the derivative hot path.
+  void set_monitor(std::function<void(const Context&)> monitor) { monitor_ = std::move(monitor); }
+
+  const IntegratorStats& integrator_stats() const { return integrator_->stats(); }
+  std::int64_t num_discrete_updates() const { return num_discrete_updates_; }
+  std::int64_t num_event_times() const { return num_event_times_; }
+
+ private:
+  class Rhs final : public OdeRhs {
+   public:
+    Rhs(const Program& program, Context& context) : program_(program), context_(context) {}
+    void operator()(double t, const Vector& x, Vector& xdot) override;
+
+   private:
+    const Program& program_;
+    Context& context_;
+  };
+
+  double EventTime(std::size_t e, std::int64_t k) const;
+  double NextEventTime() const;
+  void HandleEventsAt(double t);
+  void CommitDiscrete(const std::vector<int>& slots);
+  [[noreturn]] void ThrowNonFinite(double t, const Vector& x);
+  [[noreturn]] void ThrowStepTooSmall(const StepTooSmallError& e);
+
+  const System& system_;
+  const Program& program_;
+  std::unique_ptr<Context> context_;
+  SimulatorConfig config_;
+  std::unique_ptr<IntegratorBase> integrator_;
+  Rhs rhs_;
+  Vector x_;
+  std::vector<std::int64_t> next_k_;  // per scheduled event: the next k to fire
+  std::vector<int> due_;              // scratch: indices of events due now
+  std::vector<int> updated_slots_;    // scratch
+  bool initialized_ = false;
+  std::int64_t num_discrete_updates_ = 0;
+  std::int64_t num_event_times_ = 0;
+  std::function<void(const Context&)> monitor_;
+};
+
+}  // namespace blocksim

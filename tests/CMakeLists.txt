@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# blocksim_add_test(NAME SOURCES ... LIBS ...): one GoogleTest binary per folder of the plan.
+function(blocksim_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main blocksim_warnings)
+  target_compile_definitions(${name} PRIVATE BLOCKSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+blocksim_add_test(framework_tests
+  SOURCES framework/builder_test.cc framework/integrator_test.cc framework/simulator_test.cc
+          framework/allocation_test.cc
+  LIBS blocksim LABELS unit)
+blocksim_add_test(primitives_tests
+  SOURCES primitives/primitives_test.cc primitives/csv_test.cc
+  LIBS blocksim LABELS unit)
+
+# An outside project finds the installed package with find_package(blocksim).
+add_test(NAME install_and_find_package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+set_tests_properties(install_and_find_package PROPERTIES LABELS "install" TIMEOUT 600)

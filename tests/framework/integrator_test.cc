@@ -1,0 +1,125 @@
+// Integrators against closed-form solutions: RK4's 4th-order convergence, RK45's tolerance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "framework/integrator.h"
+
+namespace blocksim {
+namespace {
+
+struct Decay final : OdeRhs {
+  void operator()(double, const Vector& x, Vector& xdot) override { xdot = -x; }
+};
+struct Oscillator final : OdeRhs {  // ẍ = −ω² x
+  double w = 2.0;
+  void operator()(double, const Vector& x, Vector& xdot) override {
+    xdot[0] = x[1];
+    xdot[1] = -w * w * x[0];
+  }
+};
+
+double Rk4DecayError(double h) {
+  Decay f;
+  Rk4Integrator rk4(h);
+  Vector x = Vector::Ones(1);
+  rk4.Integrate(f, 0.0, 1.0, x);
+  return std::abs(x[0] - std::exp(-1.0));
+}
+
+double Rk4OscillatorError(double h) {
+  Oscillator f;
+  Rk4Integrator rk4(h);
+  Vector x(2);
+  x << 1.0, 0.0;
+  rk4.Integrate(f, 0.0, 3.0, x);
+  return std::abs(x[0] - std::cos(f.w * 3.0)) + std::abs(x[1] + f.w * std::sin(f.w * 3.0));
+}
+
+TEST(Rk4, GlobalErrorFallsSixteenfoldWhenStepHalvesOnDecay) {
+  const double ratio = Rk4DecayError(0.1) / Rk4DecayError(0.05);
+  EXPECT_NEAR(ratio, 16.0, 1.0);
+}
+
+TEST(Rk4, GlobalErrorFallsSixteenfoldWhenStepHalvesOnOscillator) {
+  const double ratio = Rk4OscillatorError(0.02) / Rk4OscillatorError(0.01);
+  EXPECT_NEAR(ratio, 16.0, 1.0);
+}
+
+TEST(Rk4, LandsExactlyOnIntervalEndWhenStepDoesNotDivideIt) {
+  Decay f;
+  Rk4Integrator rk4(0.3);
+  Vector x = Vector::Ones(1);
+  rk4.Integrate(f, 0.0, 1.0, x);  // 4 equal steps of 0.25
+  EXPECT_EQ(rk4.stats().steps, 4);
+  EXPECT_EQ(rk4.stats().derivative_evaluations, 16);
+  EXPECT_LT(std::abs(x[0] - std::exp(-1.0)), 1e-4);
+}
+
+TEST(Rk4, RejectsNonPositiveStep) {
+  EXPECT_THROW(Rk4Integrator(0.0), std::invalid_argument);
+  EXPECT_THROW(Rk4Integrator(-1e-3), std::invalid_argument);
+}
+
+TEST(Rk45, MeetsItsToleranceOnDecayAndOscillator) {
+  for (double rtol : {1e-6, 1e-9}) {
+    Rk45Settings s;
+    s.rtol = rtol;
+    s.atol = rtol * 1e-2;
+    {
+      Decay f;
+      Rk45Integrator rk45(s);
+      Vector x = Vector::Ones(1);
+      rk45.Integrate(f, 0.0, 1.0, x);
+      EXPECT_LT(std::abs(x[0] - std::exp(-1.0)), 10 * rtol) << "rtol " << rtol;
+    }
+    {
+      Oscillator f;
+      Rk45Integrator rk45(s);
+      Vector x(2);
+      x << 1.0, 0.0;
+      rk45.Integrate(f, 0.0, 3.0, x);
+      EXPECT_LT(std::abs(x[0] - std::cos(6.0)), 10 * rtol * 3) << "rtol " << rtol;
+    }
+  }
+}
+
+TEST(Rk45, TakesFewerStepsAtLooserTolerance) {
+  auto steps = [](double rtol) {
+    Rk45Settings s;
+    s.rtol = rtol;
+    s.atol = rtol * 1e-2;
+    Oscillator f;
+    Rk45Integrator rk45(s);
+    Vector x(2);
+    x << 1.0, 0.0;
+    rk45.Integrate(f, 0.0, 10.0, x);
+    return rk45.stats().steps;
+  };
+  EXPECT_LT(steps(1e-5), steps(1e-9) / 2);
+}
+
+TEST(Rk45, StepProposalSurvivesRestarts) {
+  // 1000 intervals of 1 ms on a slow problem: the proposal grows past 1 ms once, after which
+  // each interval is one step (plus the restart evaluation), not a climb from a tiny step.
+  Decay f;
+  Rk45Settings s;
+  s.initial_step_s = 1e-6;
+  Rk45Integrator rk45(s);
+  Vector x = Vector::Ones(1);
+  for (int k = 0; k < 1000; ++k) rk45.Integrate(f, k * 1e-3, (k + 1) * 1e-3, x);
+  EXPECT_LT(rk45.stats().steps, 1100);
+  EXPECT_NEAR(x[0], std::exp(-1.0), 1e-8);
+}
+
+TEST(Rk45, RejectsBadSettings) {
+  Rk45Settings s;
+  s.rtol = 0;
+  EXPECT_THROW(Rk45Integrator{s}, std::invalid_argument);
+  s = {};
+  s.atol = -1;
+  EXPECT_THROW(Rk45Integrator{s}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace blocksim
