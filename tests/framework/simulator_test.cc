@@ -21,10 +21,12 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-// A clock sampled at 1 kHz beside a continuous state, so the integrator really steps.
+// A 1 kHz ZOH sampling the time, beside a continuous state so the integrator really steps.
 std::unique_ptr<Diagram> ClockWithPlant() {
   DiagramBuilder b("clocked");
-  b.AddSystem<testing::SampleClock>(1e-3);
+  auto& time = b.AddSystem<testing::TimeSource>();
+  auto& zoh = b.AddSystem<ZeroOrderHold>(1e-3, 1, "zoh");
+  b.Connect(time.get_output_port("y"), zoh.get_input_port("u"));
   auto& x = b.AddSystem<Integrator>(Vector::Ones(1), "x");
   auto& k = b.AddSystem<Gain>(-1.0, 1, "k");
   b.Connect(x.get_output_port("y"), k.get_input_port("u"));
@@ -35,15 +37,15 @@ std::unique_ptr<Diagram> ClockWithPlant() {
 void ExpectExactSampleTimes(SimulatorConfig config) {
   auto d = ClockWithPlant();
   Simulator sim(*d, config);
-  const auto& clock = d->GetSubsystemByName("clock");
+  const auto& zoh = d->GetSubsystemByName("zoh");
   double worst = 0;
+  long k = 0;  // the monitor runs after the updates of every event time, in order
   sim.set_monitor([&](const Context& c) {
-    const auto xd = c.discrete_state(clock);
-    worst = std::max(worst, std::abs(xd[0] - xd[1] * 1e-3));
+    worst = std::max(worst, std::abs(c.discrete_state(zoh)[0] - static_cast<double>(k) * 1e-3));
+    ++k;
   });
   sim.AdvanceTo(100.0);
-  const auto xd = sim.get_context().discrete_state(clock);
-  EXPECT_EQ(xd[1], 99999);  // samples k = 0 .. 99999; the one at t = 100 belongs to the next call
+  EXPECT_EQ(k, 100000);  // samples k = 0 .. 99999; the one at t = 100 belongs to the next call
   EXPECT_LT(worst, 1e-12);
   EXPECT_LT(std::abs(sim.get_context().continuous_state()[0] - std::exp(-100.0)), 1e-12);
 }

@@ -6,19 +6,15 @@
 
 namespace blocksim::testing {
 
-/// Records the time and a count at every sample: xd = [t_k, k].
-class SampleClock final : public LeafSystem {
+/// y = t: the simulation time as a signal.
+class TimeSource final : public LeafSystem {
  public:
-  explicit SampleClock(double period_s, double offset_s = 0.0) : LeafSystem("clock") {
-    DeclareDiscreteState(Vector::Constant(2, -1.0));
-    DeclarePeriodicDiscreteUpdate(period_s, offset_s, &SampleClock::Tick);
+  TimeSource() : LeafSystem("time") {
+    DeclareOutputPort("y", 1, &TimeSource::CalcY, DirectFeedthrough::None());
   }
 
  private:
-  void Tick(const LeafContext& c, VectorRef next) const {
-    next[0] = c.time();
-    next[1] = c.discrete_state()[1] + 1;
-  }
+  void CalcY(const LeafContext& c, VectorRef y) const { y[0] = c.time(); }
 };
 
 /// ẋ = −x + u until t_bad, then ẋ = sqrt(−1): a block that goes bad on purpose.
