@@ -46,11 +46,14 @@ function(blocksim_add_library name)
 endfunction()
 
 add_subdirectory(framework)
+add_subdirectory(multibody)
 add_subdirectory(blocks)
+add_subdirectory(diagrams)
 
 # The umbrella target outside projects link: blocksim::blocksim.
 add_library(blocksim INTERFACE)
-target_link_libraries(blocksim INTERFACE blocksim_framework blocksim_blocks)
+target_link_libraries(blocksim INTERFACE blocksim_diagrams blocksim_blocks blocksim_multibody
+                      blocksim_framework)
 install(TARGETS blocksim EXPORT blocksimTargets)
 
 foreach(dir framework blocks multibody diagrams)

@@ -84,6 +84,7 @@ class Flattener {
     const int s = static_cast<int>(p_.slots.size());
     LeafSlot slot;
     slot.leaf = &leaf;
+    slot.index = s;
     slot.xc = {p_.num_continuous, leaf.num_continuous_states()};
     slot.xd = {p_.num_discrete, leaf.num_discrete_states()};
     p_.num_continuous += leaf.num_continuous_states();

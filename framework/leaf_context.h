@@ -1,6 +1,9 @@
 #pragma once
 // LeafContext: a leaf's window onto the Context during a hook — its time, inputs and states.
 // Two pointers; creating one costs nothing.
+#include <memory>
+#include <vector>
+
 #include "framework/context.h"
 #include "framework/program.h"
 #include "framework/types.h"
@@ -29,6 +32,9 @@ class LeafContext {
   }
   /// The value of this leaf's own output `port` as last computed (outputs earlier in the
   /// evaluation order only).
+  /// This leaf's per-context records (nullptr if it keeps none): logs, or scratch space such as
+  /// a multibody engine's state. Mutable, because they belong to the context, not the block.
+  LeafRecords* records() const { return context_->records_[slot_->index].get(); }
   ConstVectorRef output(int port) const {
     const Segment& s = slot_->outputs[port];
     return ConstVectorRef(context_->signals_.data() + s.begin, s.size);

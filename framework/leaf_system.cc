@@ -54,6 +54,7 @@ std::unique_ptr<Program> LeafSystem::Compile() const {
   auto p = std::make_unique<Program>();
   LeafSlot slot;
   slot.leaf = this;
+  slot.index = 0;
   int signal = 0;
   for (int i = 0; i < num_input_ports(); ++i) {
     slot.inputs.push_back({signal, get_input_port(i).size()});

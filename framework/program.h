@@ -21,6 +21,7 @@ struct Segment {
 
 struct LeafSlot {
   const LeafSystem* leaf = nullptr;
+  int index = 0;                   // this slot's position in Program::slots
   Segment xc;                      // in Context continuous state
   Segment xd;                      // in Context discrete state
   std::vector<Segment> inputs;     // in Context signals: where each input reads from

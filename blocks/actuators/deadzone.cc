@@ -1,0 +1,50 @@
+#include "blocks/actuators/deadzone.h"
+
+#include "blocks/actuators/per_joint.h"
+
+namespace blocksim {
+
+DeadzoneParams DeadzoneParams::Paper() {
+  DeadzoneParams p;
+  p.slope_right = Vector::Ones(2);
+  p.slope_left = Vector::Ones(2);
+  p.break_right = (Vector(2) << 0.28, 0.25).finished();
+  p.break_left = -p.break_right;
+  return p;
+}
+
+void DeadzoneParams::Validate(const std::string& who) const {
+  const int n = num_joints();
+  if (n == 0) throw std::invalid_argument(who + ": slope_right is empty");
+  CheckPerJoint(who, "slope_right", slope_right, n, Positive, "> 0");
+  CheckPerJoint(who, "slope_left", slope_left, n, Positive, "> 0");
+  CheckPerJoint(who, "break_right", break_right, n, [](double) { return true; }, "finite");
+  CheckPerJoint(who, "break_left", break_left, n, [](double) { return true; }, "finite");
+  for (int j = 0; j < n; ++j) {
+    if (break_left[j] > break_right[j]) {
+      throw std::invalid_argument(who + ": break_left[" + std::to_string(j) + "] = " +
+                                  std::to_string(break_left[j]) + " > break_right[" +
+                                  std::to_string(j) + "] = " + std::to_string(break_right[j]));
+    }
+  }
+}
+
+double DeadzoneParams::Apply(int j, double u) const {
+  if (u >= break_right[j]) return slope_right[j] * (u - break_right[j]);
+  if (u <= break_left[j]) return slope_left[j] * (u - break_left[j]);
+  return 0.0;
+}
+
+Deadzone::Deadzone(const DeadzoneParams& params, std::string name)
+    : LeafSystem(std::move(name)), p_(params) {
+  p_.Validate(path());
+  DeclareInputPort("u", p_.num_joints());
+  DeclareOutputPort("tau", p_.num_joints(), &Deadzone::CalcTau, DirectFeedthrough::All());
+}
+
+void Deadzone::CalcTau(const LeafContext& c, VectorRef tau) const {
+  const auto u = c.input(0);
+  for (int j = 0; j < p_.num_joints(); ++j) tau[j] = p_.Apply(j, u[j]);  // eq. (6)
+}
+
+}  // namespace blocksim

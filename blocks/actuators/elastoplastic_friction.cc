@@ -1,0 +1,63 @@
+#include "blocks/actuators/elastoplastic_friction.h"
+
+#include <cmath>
+
+#include "blocks/actuators/per_joint.h"
+
+namespace blocksim {
+
+FrictionParams FrictionParams::Paper() {
+  FrictionParams p;
+  p.static_nm = (Vector(2) << 0.063, 0.0648).finished();
+  p.coulomb_nm = (Vector(2) << 0.061, 0.060).finished();
+  p.stribeck_rad_s = (Vector(2) << 0.00075, 0.00063).finished();
+  p.sigma0 = (Vector(2) << 5400, 8700).finished();
+  p.sigma1 = (Vector(2) << 5.4, 6.2).finished();
+  p.sigma2 = (Vector(2) << 10.2, 10.8).finished();
+  p.theta = (Vector(2) << 0.87, 0.90).finished();
+  return p;
+}
+
+void FrictionParams::Validate(const std::string& who) const {
+  const int n = num_joints();
+  if (n == 0) throw std::invalid_argument(who + ": coulomb_nm is empty");
+  CheckPerJoint(who, "coulomb_nm", coulomb_nm, n, Positive, "> 0");
+  CheckPerJoint(who, "static_nm", static_nm, n, Positive, "> 0");
+  CheckPerJoint(who, "stribeck_rad_s", stribeck_rad_s, n, Positive, "> 0");
+  CheckPerJoint(who, "sigma0", sigma0, n, Positive, "> 0");
+  CheckPerJoint(who, "sigma1", sigma1, n, NonNegative, ">= 0");
+  CheckPerJoint(who, "sigma2", sigma2, n, NonNegative, ">= 0");
+  CheckPerJoint(who, "theta", theta, n, Positive, "> 0");
+}
+
+double FrictionParams::Stribeck(int j, double v) const {
+  const double r = v / stribeck_rad_s[j];
+  return coulomb_nm[j] + (static_nm[j] - coulomb_nm[j]) * std::exp(-r * r);
+}
+
+double FrictionParams::H(int j, double v) const { return std::abs(v) / Stribeck(j, v); }
+
+ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::string name)
+    : LeafSystem(std::move(name)), p_(params) {
+  p_.Validate(path());
+  DeclareInputPort("qdot", p_.num_joints());
+  DeclareOutputPort("torque", p_.num_joints(), &ElastoplasticFriction::CalcTorque,
+                    DirectFeedthrough::All());
+  DeclareContinuousState(Vector::Zero(p_.num_joints()));
+}
+
+void ElastoplasticFriction::CalcTorque(const LeafContext& c, VectorRef torque) const {
+  const auto z = c.continuous_state();
+  const auto v = c.input(0);
+  for (int j = 0; j < p_.num_joints(); ++j) {
+    torque[j] = p_.sigma0[j] * z[j] + p_.sigma1[j] * ZDot(j, z[j], v[j]) + p_.sigma2[j] * v[j];  // eq. (12)
+  }
+}
+
+void ElastoplasticFriction::DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const {
+  const auto z = c.continuous_state();
+  const auto v = c.input(0);
+  for (int j = 0; j < p_.num_joints(); ++j) zdot[j] = ZDot(j, z[j], v[j]);
+}
+
+}  // namespace blocksim

@@ -1,0 +1,47 @@
+#pragma once
+// ElastoplasticFriction: LuGre-type bristle friction per joint (CONTROL.md 2.4, eq. 10–12).
+#include <string>
+
+#include "framework/leaf_system.h"
+
+namespace blocksim {
+
+struct FrictionParams {
+  Vector coulomb_nm;          // F_c [Nm]
+  Vector static_nm;           // F_s [Nm]
+  Vector stribeck_rad_s;      // v_s [rad/s]
+  Vector sigma0;              // bristle stiffness σ0 [Nm/rad]
+  Vector sigma1;              // bristle damping σ1 [Nm s/rad]
+  Vector sigma2;              // viscous σ2 [Nm s/rad]
+  Vector theta;               // θ [-], scales the steady Coulomb level to F_c/θ
+
+  /// Table 1 (F_c, F_s in Nm).
+  static FrictionParams Paper();
+  int num_joints() const { return static_cast<int>(coulomb_nm.size()); }
+  void Validate(const std::string& who) const;
+  /// g_j(v) = F_c + (F_s − F_c) e^(−(v/v_s)²)
+  double Stribeck(int j, double v) const;
+  /// h_j(v) = |v| / g_j(v)
+  double H(int j, double v) const;
+};
+
+/// ElastoplasticFriction   ż = q̇ − θ σ0 h(q̇) z ;  T_f = σ0 z + σ1 ż + σ2 q̇
+///   inputs:  qdot [n] [rad/s]
+///   outputs: torque [n] friction torque T_f [Nm]   (direct feedthrough)
+///   state:   z [n] bristle deflection [rad], zero by default
+class ElastoplasticFriction final : public LeafSystem {
+ public:
+  explicit ElastoplasticFriction(const FrictionParams& params, std::string name = "friction");
+  const FrictionParams& params() const { return p_; }
+
+ private:
+  double ZDot(int j, double z, double v) const {
+    return v - p_.theta[j] * p_.sigma0[j] * p_.H(j, v) * z;  // eq. (10)
+  }
+  void CalcTorque(const LeafContext& c, VectorRef torque) const;
+  void DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const override;
+
+  FrictionParams p_;
+};
+
+}  // namespace blocksim

@@ -1,0 +1,29 @@
+#pragma once
+// The description of a planar serial arm with pin joints and point masses at the link tips
+// (the paper's eq. 67 model), and the Scorbot's values from Table 1 (CONTROL.md 2.1, 2.6).
+// Angles are measured from the horizontal x axis; gravity points along −y.
+#include <string>
+#include <vector>
+
+namespace blocksim {
+
+struct ArmLink {
+  double length_m = 0;
+  double mass_kg = 0;  // point mass at the link's tip
+};
+
+struct ArmModel {
+  std::vector<ArmLink> links;
+  double payload_kg = 0;  // extra point mass at the tip of the last link (plant only)
+  double gravity_m_s2 = 9.81;
+
+  /// Table 1: m1 = 12.1 kg, m2 = 3.59 kg, L1 = 0.30 m, L2 = 0.41 m, g = 9.81 m/s².
+  static ArmModel ScorbotPaper();
+  /// Throws std::invalid_argument naming the field and its value (`who` prefixes the message).
+  void Validate(const std::string& who) const;
+  int num_joints() const { return static_cast<int>(links.size()); }
+  /// Mass at the tip of link j, payload included on the last link.
+  double tip_mass_kg(int j) const;
+};
+
+}  // namespace blocksim

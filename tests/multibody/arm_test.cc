@@ -1,0 +1,161 @@
+// The arm: Simbody against the closed form of eq. 67, mass-matrix properties, energy,
+// kinematics against its own inverse and finite differences, and parameter checks.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "framework/context.h"
+#include "framework/simulator.h"
+#include "multibody/analytic_two_link_arm.h"
+#include "multibody/kinematics.h"
+#include "multibody/simbody_arm.h"
+
+namespace blocksim {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+Vector Derivatives(const System& arm, const Vector& x, const Vector& tau) {
+  auto ctx = arm.CreateDefaultContext();
+  ctx->upd_continuous_state() = x;
+  ctx->FixInputPort(0, tau);
+  Vector xdot;
+  arm.CalcTimeDerivatives(*ctx, &xdot);
+  return xdot;
+}
+
+void ExpectArmsAgree(const ArmModel& model) {
+  SimbodyArm simbody(model);
+  AnalyticTwoLinkArm analytic(model);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-3, 3), torque(-80, 80);
+  double worst = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    Vector x(4), tau(2);
+    x << angle(rng), angle(rng), speed(rng), speed(rng);
+    tau << torque(rng), torque(rng);
+    const Vector a = Derivatives(simbody, x, tau), b = Derivatives(analytic, x, tau);
+    worst = std::max(worst, (a - b).norm() / std::max(1.0, b.norm()));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(Arms, SimbodyMatchesClosedFormOnRandomStates) { ExpectArmsAgree(ArmModel::ScorbotPaper()); }
+
+TEST(Arms, SimbodyMatchesClosedFormWithPayload) {
+  ArmModel model = ArmModel::ScorbotPaper();
+  model.payload_kg = 1.8;
+  ExpectArmsAgree(model);
+}
+
+TEST(TwoLinkModel, MassMatrixIsSymmetricPositiveDefinite) {
+  const TwoLinkModel model(ArmModel::ScorbotPaper());
+  for (double q2 = -M_PI; q2 <= M_PI; q2 += 0.1) {
+    const Eigen::Matrix2d m = model.MassMatrix(Eigen::Vector2d(0.3, q2));
+    EXPECT_EQ(m(0, 1), m(1, 0));
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(m);
+    EXPECT_GT(eig.eigenvalues().minCoeff(), 0) << "q2 = " << q2;
+  }
+}
+
+TEST(TwoLinkModel, GravityIsMinusGradientOfPotential) {
+  // G = ∂V/∂q with V = g (m1 y1 + m2 y2): finite differences of the energy at rest.
+  const TwoLinkModel model(ArmModel::ScorbotPaper());
+  const Eigen::Vector2d q(0.4, -0.7), zero(0, 0);
+  const double h = 1e-6;
+  for (int j = 0; j < 2; ++j) {
+    Eigen::Vector2d dq = Eigen::Vector2d::Zero();
+    dq[j] = h;
+    const double dv = (model.Energy(q + dq, zero) - model.Energy(q - dq, zero)) / (2 * h);
+    EXPECT_NEAR(model.Gravity(q)[j], dv, 1e-6);
+  }
+}
+
+template <class Arm>
+double EnergyDrift() {
+  Arm arm(ArmModel::ScorbotPaper());
+  const TwoLinkModel model(ArmModel::ScorbotPaper());
+  SimulatorConfig config;
+  config.scheme = IntegrationScheme::kRk45;
+  config.rk45.rtol = 1e-10;
+  config.rk45.atol = 1e-12;
+  Simulator sim(arm, config);
+  auto& ctx = sim.get_mutable_context();
+  ctx.upd_continuous_state() << 0.3, 0.5, 1.0, -1.0;
+  ctx.FixInputPort(0, Vector::Zero(2));
+  const Vector x0 = ctx.continuous_state();
+  const double e0 = model.Energy(x0.head<2>(), x0.tail<2>());
+  sim.AdvanceTo(10.0);
+  const Vector x1 = ctx.continuous_state();
+  return std::abs(model.Energy(x1.head<2>(), x1.tail<2>()) - e0) / std::abs(e0);
+}
+
+TEST(Arms, FreeSimbodyArmConservesEnergy) { EXPECT_LT(EnergyDrift<SimbodyArm>(), 1e-8); }
+TEST(Arms, FreeAnalyticArmConservesEnergy) { EXPECT_LT(EnergyDrift<AnalyticTwoLinkArm>(), 1e-8); }
+
+TEST(ArmModel, RejectsBadMassesAndLengthsNamingTheField) {
+  ArmModel model = ArmModel::ScorbotPaper();
+  model.links[1].mass_kg = -1;
+  EXPECT_THAT([&] { SimbodyArm arm(model, "arm"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  AllOf(HasSubstr("links[1].mass_kg = -1"), HasSubstr("> 0"))));
+  model = ArmModel::ScorbotPaper();
+  model.links[0].length_m = 0;
+  EXPECT_THAT([&] { AnalyticTwoLinkArm arm(model); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("links[0].length_m = 0")));
+  model = ArmModel::ScorbotPaper();
+  model.payload_kg = -0.5;
+  EXPECT_THAT([&] { AnalyticTwoLinkArm arm(model); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("payload_kg = -0.5")));
+}
+
+// The circle of CONTROL.md 3.2: centre (−0.1, −0.1) m, radius 2.5 mm.
+Eigen::Vector2d CirclePoint(double t) {
+  return {-0.1 + 2.5e-3 * std::cos(0.45 * t), -0.1 + 2.5e-3 * std::sin(0.45 * t)};
+}
+
+TEST(Kinematics, ForwardOfInverseIsIdentityAlongTheCircle) {
+  const TwoLinkKinematics k(0.30, 0.41);
+  double worst = 0;
+  for (double t = 0; t < 28; t += 0.01) {
+    const Eigen::Vector2d x = CirclePoint(t);
+    worst = std::max(worst, (k.Forward(k.Inverse(x)) - x).norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(Kinematics, InverseTakesThePositiveElbowBranch) {
+  const TwoLinkKinematics k(0.30, 0.41);
+  const Eigen::Vector2d q = k.Inverse(CirclePoint(0));
+  EXPECT_GT(q[1], 0);
+  EXPECT_NEAR(q[0], 1.59455, 1e-5);  // CONTROL.md 3.3: qd(0) = (1.59455, 2.89559)
+  EXPECT_NEAR(q[1], 2.89559, 1e-5);
+  EXPECT_GE(q[0], -M_PI);
+  EXPECT_LT(q[0], M_PI);
+}
+
+TEST(Kinematics, JacobianMatchesFiniteDifferences) {
+  const TwoLinkKinematics k(0.30, 0.41);
+  const Eigen::Vector2d q(1.59, 2.89);
+  const double h = 1e-7;
+  for (int j = 0; j < 2; ++j) {
+    Eigen::Vector2d dq = Eigen::Vector2d::Zero();
+    dq[j] = h;
+    const Eigen::Vector2d column = (k.Forward(q + dq) - k.Forward(q - dq)) / (2 * h);
+    EXPECT_LT((column - k.Jacobian(q).col(j)).norm(), 1e-8);
+  }
+}
+
+TEST(Kinematics, TargetOutOfReachIsNamed) {
+  const TwoLinkKinematics k(0.30, 0.41);
+  EXPECT_THAT([&] { k.Inverse(Eigen::Vector2d(1.0, 0.0)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  AllOf(HasSubstr("(1, 0)"), HasSubstr("out of reach"), HasSubstr("0.71"))));
+  EXPECT_THROW(TwoLinkKinematics(-1, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace blocksim
