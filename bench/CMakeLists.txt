@@ -1,3 +1,12 @@
 find_package(benchmark REQUIRED)
 add_executable(framework_bench framework_bench.cc)
 target_link_libraries(framework_bench PRIVATE blocksim benchmark::benchmark blocksim_warnings)
+
+# Includes simbody_arm_model.h for the bare Simbody loop: C++17 and no NDEBUG, as in
+# multibody/CMakeLists.txt.
+find_package(Simbody REQUIRED)
+add_executable(arm_bench arm_bench.cc)
+target_link_libraries(arm_bench PRIVATE blocksim SimTKsimbody benchmark::benchmark blocksim_warnings)
+set_target_properties(arm_bench PROPERTIES CXX_STANDARD 17)
+target_compile_options(arm_bench PRIVATE -UNDEBUG)
+target_include_directories(arm_bench SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})

@@ -61,6 +61,14 @@ TEST(TwoLinkModel, MassMatrixIsSymmetricPositiveDefinite) {
   }
 }
 
+TEST(TwoLinkModel, FusedAccelerationEqualsTheSeparateTerms) {
+  const TwoLinkModel model(ArmModel::ScorbotPaper());
+  const Eigen::Vector2d q(0.7, -2.1), qdot(1.5, -0.4), tau(20, -3);
+  const Eigen::Vector2d expected = model.MassMatrix(q).inverse() *
+                                   (tau - model.CoriolisTimesVelocity(q, qdot) - model.Gravity(q));
+  EXPECT_LT((model.Acceleration(q, qdot, tau) - expected).norm(), 1e-12 * expected.norm());
+}
+
 TEST(TwoLinkModel, GravityIsMinusGradientOfPotential) {
   // G = ∂V/∂q with V = g (m1 y1 + m2 y2): finite differences of the energy at rest.
   const TwoLinkModel model(ArmModel::ScorbotPaper());
