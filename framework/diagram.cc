@@ -160,8 +160,30 @@ class Flattener {
     }
     std::vector<Vertex> reversed;
     boost::topological_sort(g, std::back_inserter(reversed));
+    // Outputs the derivatives need: those read by continuous leaves, then, through direct
+    // feedthrough, whatever those outputs read.
+    std::vector<std::vector<int>> sources(num_vertices_);
+    for (auto [e, end] = boost::edges(g); e != end; ++e) {
+      sources[boost::target(*e, g)].push_back(static_cast<int>(boost::source(*e, g)));
+    }
+    std::vector<bool> needed(num_vertices_, false);
+    std::vector<int> stack;
+    for (int s : p_.continuous_slots) {
+      for (const Segment& in : p_.slots[s].inputs) {
+        const int v = VertexWriting(in);
+        if (v >= 0 && !needed[v]) needed[v] = true, stack.push_back(v);
+      }
+    }
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int u : sources[v]) {
+        if (!needed[u]) needed[u] = true, stack.push_back(u);
+      }
+    }
     for (auto it = reversed.rbegin(); it != reversed.rend(); ++it) {
       p_.output_order.push_back(vertex_port[*it]);
+      if (needed[*it]) p_.derivative_order.push_back(vertex_port[*it]);
     }
   }
 

@@ -30,15 +30,9 @@ class LeafContext {
   ConstVectorRef discrete_state() const {
     return ConstVectorRef(context_->xd_.data() + slot_->xd.begin, slot_->xd.size);
   }
-  /// The value of this leaf's own output `port` as last computed (outputs earlier in the
-  /// evaluation order only).
   /// This leaf's per-context records (nullptr if it keeps none): logs, or scratch space such as
   /// a multibody engine's state. Mutable, because they belong to the context, not the block.
   LeafRecords* records() const { return context_->records_[slot_->index].get(); }
-  ConstVectorRef output(int port) const {
-    const Segment& s = slot_->outputs[port];
-    return ConstVectorRef(context_->signals_.data() + s.begin, s.size);
-  }
 
  private:
   const Context* context_;

@@ -66,6 +66,7 @@ std::unique_ptr<Program> LeafSystem::Compile() const {
     p->outputs.push_back(slot.outputs.back());
     signal += get_output_port(i).size();
     p->output_order.emplace_back(0, i);
+    p->derivative_order.emplace_back(0, i);
   }
   slot.xc = {0, num_continuous_states()};
   slot.xd = {0, num_discrete_states()};

@@ -21,7 +21,12 @@ void Program::CalcOutputs(Context& context) const {
 
 // Hot path: outputs, then ẋ of every leaf with continuous state.
 void Program::CalcDerivatives(Context& context, double* xdot) const {
-  CalcOutputs(context);
+  double* signals = context.signals_.data();
+  for (const auto& [s, port] : derivative_order) {
+    const LeafSlot& slot = slots[s];
+    const Segment& out = slot.outputs[port];
+    slot.leaf->CalcOutput(LeafContext(context, slot), port, VectorRef(signals + out.begin, out.size));
+  }
   for (int s : continuous_slots) {
     const LeafSlot& slot = slots[s];
     slot.leaf->CalcLeafTimeDerivatives(LeafContext(context, slot),

@@ -38,6 +38,10 @@ struct ScheduledEvent {
 struct Program {
   std::vector<LeafSlot> slots;
   std::vector<std::pair<int, int>> output_order;  // (slot, output port), topologically sorted
+  // The part of output_order that the derivatives need: outputs read, directly or through
+  // direct feedthrough, by leaves with continuous state. A sampled controller behind a ZOH is
+  // not evaluated between samples.
+  std::vector<std::pair<int, int>> derivative_order;
   std::vector<int> continuous_slots;              // slots with continuous state
   std::vector<Segment> inputs;                    // the compiled system's own input ports
   std::vector<Segment> outputs;                   // the compiled system's own output ports
@@ -50,7 +54,8 @@ struct Program {
 
   /// Computes every leaf output, in dependency order, into the context's signal buffer.
   void CalcOutputs(Context& context) const;
-  /// Outputs, then ẋ of every leaf into `xdot` (num_continuous doubles).
+  /// The outputs the derivatives need, then ẋ of every leaf into `xdot` (num_continuous
+  /// doubles). Other outputs are left as they were.
   void CalcDerivatives(Context& context, double* xdot) const;
   /// The slot of a leaf of this program; throws naming the system otherwise.
   int SlotOf(const System& leaf) const;

@@ -174,6 +174,23 @@ TEST(Simulator, OneDiagramTwoContextsInTwoThreadsMatchSerialRuns) {
   EXPECT_EQ(serial_b, threaded_b);
 }
 
+TEST(Simulator, BlocksBehindAZohAreEvaluatedOnlyAtSamples) {
+  // x → counted → ZOH(0.1 s) → x: the counted block feeds no derivative directly, so it runs
+  // once per event time, not at every integrator stage.
+  DiagramBuilder b("sampled");
+  auto& x = b.AddSystem<Integrator>(Vector::Ones(1), "x");
+  auto& counted = b.AddSystem<testing::CountingPassThrough>();
+  auto& zoh = b.AddSystem<ZeroOrderHold>(0.1, 1, "zoh");
+  b.Connect(x.get_output_port("y"), counted.get_input_port("u"));
+  b.Connect(counted.get_output_port("y"), zoh.get_input_port("u"));
+  b.Connect(zoh.get_output_port("y"), x.get_input_port("u"));
+  auto d = b.Build();
+  Simulator sim(*d);
+  sim.AdvanceTo(1.0);
+  EXPECT_EQ(counted.evaluations, 10);
+  EXPECT_EQ(sim.integrator_stats().derivative_evaluations, 40000);
+}
+
 TEST(Simulator, NonFiniteStateStopsTheRunNamingBlockAndState) {
   DiagramBuilder b("sick");
   b.AddSystem<testing::GoesBad>(0.5);

@@ -17,6 +17,22 @@ class TimeSource final : public LeafSystem {
   void CalcY(const LeafContext& c, VectorRef y) const { y[0] = c.time(); }
 };
 
+/// y = u, counting its evaluations (test-only: a real block keeps no run-time values).
+class CountingPassThrough final : public LeafSystem {
+ public:
+  CountingPassThrough() : LeafSystem("counted") {
+    DeclareInputPort("u", 1);
+    DeclareOutputPort("y", 1, &CountingPassThrough::CalcY, DirectFeedthrough::All());
+  }
+  mutable long evaluations = 0;
+
+ private:
+  void CalcY(const LeafContext& c, VectorRef y) const {
+    ++evaluations;
+    y = c.input(0);
+  }
+};
+
 /// ẋ = −x + u until t_bad, then ẋ = sqrt(−1): a block that goes bad on purpose.
 class GoesBad final : public LeafSystem {
  public:
