@@ -1,0 +1,53 @@
+#include "blocks/control/projection_adaptation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace blocksim {
+
+ProjectionAdaptation::ProjectionAdaptation(const ProjectionAdaptationParams& params, std::string name)
+    : LeafSystem(std::move(name)), p_(params) {
+  const auto n = p_.initial.size();
+  if (n == 0) ThrowInvalid("initial is empty");
+  if (p_.gain.size() != n || p_.lower.size() != n || p_.upper.size() != n) {
+    ThrowInvalid("gain, lower, upper and initial must have the same size (" + std::to_string(n) + ")");
+  }
+  if (!(p_.period_s > 0) || !std::isfinite(p_.period_s)) {
+    ThrowInvalid("period_s = " + std::to_string(p_.period_s) + ", must be > 0");
+  }
+  if (p_.signal_size != 0 && p_.signal_size != 1 && p_.signal_size != n) {
+    ThrowInvalid("signal_size = " + std::to_string(p_.signal_size) + ", must be 0, 1 or " +
+                 std::to_string(n));
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::string at = "[" + std::to_string(i) + "]";
+    if (!std::isfinite(p_.gain[i])) ThrowInvalid("gain" + at + " is not finite");
+    if (!(p_.lower[i] <= p_.upper[i])) {
+      ThrowInvalid("lower" + at + " = " + std::to_string(p_.lower[i]) + " > upper" + at + " = " +
+                   std::to_string(p_.upper[i]));
+    }
+    if (!(p_.initial[i] >= p_.lower[i] && p_.initial[i] <= p_.upper[i])) {
+      ThrowInvalid("initial" + at + " = " + std::to_string(p_.initial[i]) + " is outside [" +
+                   std::to_string(p_.lower[i]) + ", " + std::to_string(p_.upper[i]) + "]");
+    }
+  }
+  DeclareInputPort("regressor", static_cast<int>(n));
+  if (p_.signal_size > 0) DeclareInputPort("signal", p_.signal_size);
+  DeclareOutputPort("estimate", static_cast<int>(n), &ProjectionAdaptation::CalcEstimate,
+                    DirectFeedthrough::None());
+  DeclareDiscreteState(p_.initial);
+  DeclarePeriodicDiscreteUpdate(p_.period_s, 0.0, &ProjectionAdaptation::Step);
+}
+
+void ProjectionAdaptation::Step(const LeafContext& c, VectorRef next) const {
+  const auto theta = c.discrete_state();
+  const auto regressor = c.input(0);
+  for (Eigen::Index i = 0; i < theta.size(); ++i) {
+    double rate = p_.gain[i] * regressor[i];
+    if (p_.signal_size == 1) rate *= c.input(1)[0];
+    if (p_.signal_size > 1) rate *= c.input(1)[i];
+    next[i] = std::clamp(theta[i] + p_.period_s * rate, p_.lower[i], p_.upper[i]);  // eq. (59)
+  }
+}
+
+}  // namespace blocksim

@@ -1,0 +1,31 @@
+#pragma once
+// SineTrajectory: the joint-space sine reference of CONTROL.md 3.1, with the pre-roll hold of
+// section 6.
+#include <string>
+
+#include "framework/leaf_system.h"
+
+namespace blocksim {
+
+struct JointReference {
+  Eigen::Vector2d qd;
+  Eigen::Vector2d qd_dot;
+};
+
+/// SineTrajectory   qd = A sin(ω (t − t0)), q̇d = A ω cos(ω (t − t0)) for t ≥ t0;
+///                  before t0 held at qd(t0) = 0 with q̇d = 0 (the pre-roll)
+///   outputs: qd [2] [rad], qd_dot [2] [rad/s]   (no direct feedthrough)
+class SineTrajectory final : public LeafSystem {
+ public:
+  SineTrajectory(const Eigen::Vector2d& amplitude_rad, double frequency_rad_s, double start_s = 0.0,
+                 std::string name = "reference");
+  JointReference Eval(double t) const;
+
+ private:
+  void CalcQd(const LeafContext& c, VectorRef y) const { y = Eval(c.time()).qd; }
+  void CalcQdDot(const LeafContext& c, VectorRef y) const { y = Eval(c.time()).qd_dot; }
+  Eigen::Vector2d amplitude_;
+  double omega_, start_;
+};
+
+}  // namespace blocksim

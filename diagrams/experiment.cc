@@ -1,0 +1,199 @@
+#include "diagrams/experiment.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "blocks/primitives/adder.h"
+#include "blocks/primitives/constant_source.h"
+#include "blocks/primitives/multiplexer.h"
+#include "blocks/primitives/pulse.h"
+#include "blocks/primitives/zero_order_hold.h"
+#include "blocks/trajectories/circle_trajectory.h"
+#include "framework/diagram_builder.h"
+#include "multibody/two_link_model.h"
+
+namespace blocksim {
+
+const std::vector<Scenario>& AllScenarios() {
+  static const std::vector<Scenario> all{
+      {"sine", false, 20.0, 0.0, false, true},
+      {"circle", true, 28.0, 0.0, false, true},
+      {"circle_dist", true, 28.0, 1.8, true, true},
+      {"sine_nograv", false, 20.0, 0.0, false, false},
+  };
+  return all;
+}
+
+const Scenario& ScenarioByName(const std::string& name) {
+  std::string valid;
+  for (const Scenario& s : AllScenarios()) {
+    if (s.name == name) return s;
+    valid += (valid.empty() ? "" : ", ") + s.name;
+  }
+  throw std::invalid_argument("unknown scenario '" + name + "' (valid: " + valid + ")");
+}
+
+namespace {
+
+std::vector<std::string> Columns(const std::vector<std::string>& stems) {
+  std::vector<std::string> names;
+  for (const auto& stem : stems) {
+    names.push_back(stem + "1");
+    names.push_back(stem + "2");
+  }
+  return names;
+}
+
+}  // namespace
+
+ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
+                                  const ExperimentOptions& options) {
+  ExperimentDiagram e{scenario, variant, nullptr, {}, options.plant, {}, nullptr, nullptr, nullptr, nullptr};
+  e.plant_params.arm.payload_kg += scenario.payload_kg;
+  ControllerParams controller = options.controller;
+  if (!scenario.gravity) {
+    e.plant_params.arm.gravity_m_s2 = 0;
+    controller.nominal.arm.gravity_m_s2 = 0;
+  }
+  const ArmModel& arm = options.plant.arm;
+  DiagramBuilder b(scenario.name + "_" + VariantName(variant));
+
+  // The reference, holding qd(0) before t = 0.
+  const LeafSystem* reference;
+  if (scenario.circle) {
+    const auto& circle = b.AddSystem<CircleTrajectory>(
+        Eigen::Vector2d(-0.1, -0.1), 2.5e-3, 0.45,
+        TwoLinkKinematics(arm.links[0].length_m, arm.links[1].length_m));
+    e.reference = [&circle](double t) { return circle.Eval(t); };
+    reference = &circle;
+  } else {
+    const auto& sine = b.AddSystem<SineTrajectory>(Eigen::Vector2d(0.005, 0.005), 1.2566);
+    e.reference = [&sine](double t) { return sine.Eval(t); };
+    reference = &sine;
+  }
+  // W2 warm start: −[M_n⁻¹ G_n(qd(0))]_j with the nominal model (CONTROL.md 6).
+  const Eigen::Vector2d qd0 = e.reference(0.0).qd;
+  const TwoLinkModel nominal(controller.nominal.arm);
+  controller.w2_initial = -(nominal.MassMatrix(qd0).inverse() * nominal.Gravity(qd0));
+
+  auto& ctrl = b.AddSystem(MakeController(variant, controller));
+  e.controller = &ctrl;
+  e.plant = MakeScorbotPlant(e.plant_params, options.backend);
+  auto& plant = b.AddSystem(std::move(e.plant.diagram));
+  auto& zoh = b.AddSystem<ZeroOrderHold>(controller.period_s, 2, "zoh");
+  auto& volts = b.AddSystem<Adder>(std::vector<double>{1, 1}, 2, "V_applied");
+  const OutputPort* disturbance;
+  if (scenario.pulses) {
+    disturbance = &b.AddSystem<Pulse>(Eigen::Vector2d(2.0, 0.2), 5.0, 0.5, 5.0, 4, "pulses")
+                       .get_output_port("y");
+  } else {
+    disturbance = &b.AddSystem<ConstantSource>(Vector::Zero(2), "no_pulses").get_output_port("y");
+  }
+  b.Connect(reference->get_output_port("qd"), ctrl.get_input_port("qd"));
+  b.Connect(reference->get_output_port("qd_dot"), ctrl.get_input_port("qd_dot"));
+  b.Connect(plant.get_output_port("q"), ctrl.get_input_port("q"));
+  b.Connect(plant.get_output_port("qdot"), ctrl.get_input_port("qdot"));
+  b.Connect(plant.get_output_port("i"), ctrl.get_input_port("i"));
+  b.Connect(ctrl.get_output_port("V"), zoh.get_input_port("u"));
+  b.Connect(zoh.get_output_port("y"), volts.get_input_port("u0"));
+  b.Connect(*disturbance, volts.get_input_port("u1"));
+  b.Connect(volts.get_output_port("y"), plant.get_input_port("V"));
+
+  // Loggers at every controller sample.
+  auto& tracking = b.AddSystem<Multiplexer>(std::vector<int>(7, 2), "tracking_signals");
+  b.Connect(plant.get_output_port("q"), tracking.get_input_port("u0"));
+  b.Connect(reference->get_output_port("qd"), tracking.get_input_port("u1"));
+  b.Connect(plant.get_output_port("qdot"), tracking.get_input_port("u2"));
+  b.Connect(ctrl.get_output_port("V"), tracking.get_input_port("u3"));
+  b.Connect(plant.get_output_port("i"), tracking.get_input_port("u4"));
+  b.Connect(ctrl.get_output_port("chi"), tracking.get_input_port("u5"));
+  b.Connect(ctrl.get_output_port("friction_hat"), tracking.get_input_port("u6"));
+  e.tracking_log = &b.AddSystem<LogSink>(
+      Columns({"q", "qd", "dq", "V", "i", "chi", "Tf_hat"}), controller.period_s, "tracking_log");
+  b.Connect(tracking.get_output_port("y"), e.tracking_log->get_input_port("u"));
+
+  const std::vector<std::string>& names = EstimateOutputNames();
+  auto& estimates = b.AddSystem<Multiplexer>(std::vector<int>(names.size() - 1, 2), "estimate_signals");
+  for (std::size_t k = 0; k + 1 < names.size(); ++k) {
+    b.Connect(ctrl.get_output_port(names[k]), estimates.get_input_port("u" + std::to_string(k)));
+  }
+  e.estimates_log = &b.AddSystem<LogSink>(
+      Columns(std::vector<std::string>(names.begin(), names.end() - 1)), controller.period_s,
+      "estimates_log");
+  b.Connect(estimates.get_output_port("y"), e.estimates_log->get_input_port("u"));
+  std::vector<std::string> w2_names;
+  for (int j = 1; j <= 2; ++j)
+    for (int r = 0; r < 49; ++r) w2_names.push_back("W2_" + std::to_string(j) + "_" + std::to_string(r));
+  e.w2_log = &b.AddSystem<LogSink>(w2_names, controller.period_s, "w2_log");
+  b.Connect(ctrl.get_output_port("W2"), e.w2_log->get_input_port("u"));
+
+  e.diagram = b.Build();
+  return e;
+}
+
+RunResult RunExperiment(const Scenario& scenario, Variant variant, const ExperimentOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ExperimentDiagram e = BuildExperiment(scenario, variant, options);
+  auto context = e.diagram->CreateDefaultContext();
+  const double t0 = -options.preroll_s;
+  context->set_time(t0);
+  // At rest at qd(0), held by the current that balances gravity through the deadzone.
+  const Eigen::Vector2d qd0 = e.reference(0.0).qd;
+  e.plant.SetState(*context, qd0, Eigen::Vector2d::Zero(), e.plant_params.HoldingCurrent(qd0));
+
+  Simulator sim(*e.diagram, std::move(context), options.simulator);
+  const LeafSystem& arm = *e.plant.arm;
+  sim.set_monitor([&](const Context& c) {
+    const auto x = c.continuous_state(arm);
+    const JointReference ref = e.reference(c.time());
+    for (int j = 0; j < 2; ++j) {
+      const double error = x[j] - ref.qd[j];
+      std::ostringstream why;
+      why.precision(6);
+      if (c.time() >= 0 && std::abs(error) > options.divergence_error_rad) {
+        why << "diverged at t = " << c.time() << " s: |q" << j + 1 << " - qd" << j + 1
+            << "| = " << std::abs(error) << " rad > " << options.divergence_error_rad;
+      } else if (std::abs(x[2 + j]) > options.divergence_speed_rad_s) {
+        why << "diverged at t = " << c.time() << " s: |dq" << j + 1 << "| = " << std::abs(x[2 + j])
+            << " rad/s > " << options.divergence_speed_rad_s;
+      }
+      if (!why.str().empty()) throw SimulationError(why.str(), c.time());
+    }
+  });
+
+  RunResult r;
+  r.scenario = scenario.name;
+  r.variant = VariantName(variant);
+  r.stop_time_s = scenario.duration_s;
+  try {
+    sim.AdvanceTo(scenario.duration_s);
+  } catch (const SimulationError& error) {
+    r.diverged = true;
+    r.stop_time_s = error.t;
+    r.stop_reason = error.what();
+  }
+  const Context& c = sim.get_context();
+  r.tracking = e.tracking_log->GetLog(c);
+  r.estimates = e.estimates_log->GetLog(c);
+  r.w2 = e.w2_log->GetLog(c);
+  // RMS over the samples t_k ∈ [0, T) that were reached.
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < r.tracking.num_samples(); ++k) {
+    const double t = r.tracking.times[k];
+    if (t < 0 || t >= scenario.duration_s) continue;
+    for (int j = 0; j < 2; ++j) {
+      const double err = r.tracking.value(k, j) - r.tracking.value(k, 2 + j);
+      sum[j] += err * err;
+    }
+    ++n;
+  }
+  if (n > 0) r.rms_rad = (sum / static_cast<double>(n)).cwiseSqrt();
+  r.derivative_evaluations = sim.integrator_stats().derivative_evaluations;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace blocksim

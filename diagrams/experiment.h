@@ -1,0 +1,81 @@
+#pragma once
+// The closed-loop experiment of CONTROL.md 6:
+//
+//   reference ──qd, q̇d──► controller ──V──► ZOH 1 kHz ──►(+)──► plant ──q, q̇, i──┐
+//                              ▲                   pulses ┘                        │
+//                              └───────────────────────────────────────────────────┘
+//
+// with loggers at every sample, the scenario presets (sine, circle, circle_dist, sine_nograv),
+// the initialisation of section 6 (pre-roll, holding current, W2 warm start), the divergence
+// stop and the RMS metric.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "blocks/primitives/log_sink.h"
+#include "blocks/trajectories/sine_trajectory.h"
+#include "diagrams/controllers.h"
+#include "diagrams/scorbot_plant.h"
+#include "framework/simulator.h"
+
+namespace blocksim {
+
+struct Scenario {
+  std::string name;
+  bool circle = false;     // the circle of 3.2, else the sine of 3.1
+  double duration_s = 20;  // T: RMS over [0, T)
+  double payload_kg = 0;   // plant only (2.5)
+  bool pulses = false;     // voltage pulses of 2.5
+  bool gravity = true;     // false: g = 0 in plant and controller
+};
+
+/// sine, circle, circle_dist (the paper's three) and sine_nograv (diagnostic, CONTROL.md 9).
+const std::vector<Scenario>& AllScenarios();
+/// The scenario named `name`; an unknown name throws listing the valid ones.
+const Scenario& ScenarioByName(const std::string& name);
+
+struct ExperimentOptions {
+  ControllerParams controller = ControllerParams::Paper();
+  ScorbotParams plant = ScorbotParams::Paper();  // the scenario adds its payload and gravity
+  ArmBackend backend = ArmBackend::kSimbody;
+  SimulatorConfig simulator;                     // RK4 at 10 kHz by default
+  double preroll_s = 2.0;
+  double divergence_error_rad = 0.5;             // |q − qd| at t ≥ 0
+  double divergence_speed_rad_s = 2.0;           // |q̇|
+};
+
+/// The experiment's diagram and the handles a run needs.
+struct ExperimentDiagram {
+  Scenario scenario;
+  Variant variant;
+  std::unique_ptr<Diagram> diagram;
+  ScorbotPlant plant;                                 // leaves inside `diagram`
+  ScorbotParams plant_params;                         // with the scenario's payload and gravity
+  std::function<JointReference(double)> reference;    // qd(t), q̇d(t)
+  const Diagram* controller = nullptr;
+  const LogSink* tracking_log = nullptr;   // q1 q2 qd1 qd2 dq1 dq2 V1 V2 i1 i2 chi1 chi2 Tf1 Tf2
+  const LogSink* estimates_log = nullptr;  // rho2, rho3, sigma0..2, theta, B_*, m_* (2 each)
+  const LogSink* w2_log = nullptr;         // the 98 fuzzy weights
+};
+
+ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
+                                  const ExperimentOptions& options);
+
+struct RunResult {
+  std::string scenario;
+  std::string variant;
+  Eigen::Vector2d rms_rad = Eigen::Vector2d::Zero();  // over the samples in [0, min(T, stop))
+  bool diverged = false;
+  double stop_time_s = 0;   // the end time, or when the run was stopped
+  std::string stop_reason;  // empty unless diverged
+  double wall_s = 0;
+  std::int64_t derivative_evaluations = 0;
+  Log tracking, estimates, w2;  // copies of the logs, pre-roll included
+};
+
+/// Builds the experiment, initialises it (CONTROL.md 6), runs it to T and measures it. A run
+/// that diverges stops with diverged = true and the reason; it never throws for divergence.
+RunResult RunExperiment(const Scenario& scenario, Variant variant, const ExperimentOptions& options);
+
+}  // namespace blocksim

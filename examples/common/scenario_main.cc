@@ -1,0 +1,46 @@
+#include "examples/common/scenario_main.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "diagrams/experiment.h"
+
+namespace blocksim {
+
+int ScenarioMain(int argc, char** argv, const std::string& scenario_name, const std::string& what) {
+  CLI::App app("blocksim: " + what);
+  std::string variant_name = "AF_DSMC_DF", out_dir = "out/" + scenario_name, plant = "simbody",
+              integrator = "rk4";
+  bool literal = false;
+  app.add_option("--variant", variant_name, "AF_DSC | AF_DSMC | AF_DSMC_D | AF_DSMC_DF | AF_DSC_DF")
+      ->capture_default_str();
+  app.add_option("--out", out_dir, "output folder")->capture_default_str();
+  app.add_option("--plant", plant, "simbody | analytic")->capture_default_str();
+  app.add_option("--integrator", integrator, "rk4 | rk45")->capture_default_str();
+  app.add_flag("--table2-literal", literal, "use Table 2 read literally (CONTROL.md I1-I2: diverges)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const Variant variant = ParseVariant(variant_name);
+    ExperimentOptions options;
+    options.backend = ParseArmBackend(plant);
+    options.simulator.scheme = ParseIntegrationScheme(integrator);
+    if (literal) options.controller = ControllerParams::Table2Literal();
+    std::filesystem::create_directories(out_dir);
+    const RunResult r = RunExperiment(ScenarioByName(scenario_name), variant, options);
+    std::printf("%s %s: RMS q1 = %.4e rad, q2 = %.4e rad (%.2f s wall, %lld derivative evaluations)\n",
+                r.scenario.c_str(), r.variant.c_str(), r.rms_rad[0], r.rms_rad[1], r.wall_s,
+                static_cast<long long>(r.derivative_evaluations));
+    if (r.diverged) std::printf("stopped: %s\n", r.stop_reason.c_str());
+    const std::string csv = out_dir + "/" + r.scenario + "_" + r.variant + ".csv";
+    WriteCsv(csv, {&r.tracking, &r.estimates});
+    std::printf("wrote %s\n", csv.c_str());
+    return r.diverged ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace blocksim
