@@ -26,3 +26,6 @@ set_tests_properties(install_and_find_package PROPERTIES LABELS "install" TIMEOU
 blocksim_add_test(multibody_tests SOURCES multibody/arm_test.cc LIBS blocksim LABELS unit)
 blocksim_add_test(actuators_tests SOURCES actuators/actuators_test.cc LIBS blocksim LABELS unit)
 blocksim_add_test(diagrams_tests SOURCES diagrams/plant_test.cc LIBS blocksim LABELS unit)
+blocksim_add_test(control_tests SOURCES control/control_blocks_test.cc LIBS blocksim LABELS unit)
+target_sources(control_tests PRIVATE control/dsc_laws_test.cc)
+target_sources(diagrams_tests PRIVATE diagrams/controllers_test.cc)

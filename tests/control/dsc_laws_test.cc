@@ -1,0 +1,150 @@
+// The DSC laws (CONTROL.md 4.4–4.8) on hand-computed cases, and the trajectories of section 3.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "blocks/control/dsc_control_law.h"
+#include "blocks/control/dsc_step1.h"
+#include "blocks/control/dsc_step2.h"
+#include "blocks/control/sliding_surface.h"
+#include "blocks/trajectories/circle_trajectory.h"
+#include "blocks/trajectories/sine_trajectory.h"
+#include "framework/context.h"
+
+namespace blocksim {
+namespace {
+
+using ::testing::HasSubstr;
+
+Vector V2(double a, double b) { return (Vector(2) << a, b).finished(); }
+
+// At q2 = π/2 the mass matrix has no cos q2 terms: M = [[(m1+m2)L1² + m2L2², m2L2²], [m2L2², m2L2²]].
+Eigen::Matrix2d HandMassMatrix() {
+  const double m1 = 12.1, m2 = 3.59, l1 = 0.30, l2 = 0.41;
+  Eigen::Matrix2d m;
+  m << (m1 + m2) * l1 * l1 + m2 * l2 * l2, m2 * l2 * l2, m2 * l2 * l2, m2 * l2 * l2;
+  return m;
+}
+const Vector kQ = V2(0.3, M_PI / 2);
+
+TEST(DscStep1, ErrorsAndVirtualControl) {
+  DscStep1 step1(Eigen::Vector2d(120, 80));
+  auto ctx = step1.CreateDefaultContext();
+  ctx->FixInputPort(0, V2(0.01, -0.02));  // qd
+  ctx->FixInputPort(1, V2(0.5, 0.25));    // qd_dot
+  ctx->FixInputPort(2, V2(0.011, -0.018));  // q
+  ctx->FixInputPort(3, V2(0.4, 0.3));     // qdot
+  EXPECT_NEAR(step1.EvalOutput(*ctx, "S1")[1], 0.002, 1e-15);
+  EXPECT_NEAR(step1.EvalOutput(*ctx, "S1_dot")[0], -0.1, 1e-15);
+  EXPECT_NEAR(step1.EvalOutput(*ctx, "alpha1")[0], -120 * 0.001 + 0.5, 1e-14);
+  EXPECT_NEAR(step1.EvalOutput(*ctx, "alpha1")[1], -80 * 0.002 + 0.25, 1e-14);
+}
+
+TEST(DscStep2, VirtualControlWithFrictionCompensation) {
+  DscStep2 step2(Eigen::Vector2d(20, 10), Eigen::Vector2d(0.01, 0.01), TwoLinkModel(ArmModel::ScorbotPaper()));
+  auto ctx = step2.CreateDefaultContext();
+  const Vector qdot = V2(0.1, -0.2), xi2 = V2(0.09, -0.1), s1 = V2(1e-3, -2e-3);
+  const Vector xi2_dot = V2(3, 4), f2 = V2(-30, 30), rho2 = V2(0.2, 0.5), tf = V2(0.07, -0.06);
+  for (auto [port, v] : std::vector<std::pair<int, Vector>>{
+           {0, kQ}, {1, qdot}, {2, s1}, {3, xi2}, {4, xi2_dot}, {5, f2}, {6, rho2}, {7, tf}}) {
+    ctx->FixInputPort(port, v);
+  }
+  const Eigen::Vector2d s2 = qdot - xi2;  // (0.01, −0.1)
+  const Eigen::Vector2d g_tf = HandMassMatrix().inverse() * Eigen::Vector2d(tf);
+  for (int j = 0; j < 2; ++j) {
+    const double c2 = j == 0 ? 20 : 10;
+    const double rob2 = rho2[j] * std::tanh(s2[j] * rho2[j] / 0.01);
+    EXPECT_NEAR(step2.EvalOutput(*ctx, "rob2")[j], rob2, 1e-14);
+    EXPECT_NEAR(step2.EvalOutput(*ctx, "alpha2")[j],
+                -c2 * s2[j] - s1[j] - f2[j] + xi2_dot[j] + g_tf[j] - rob2, 1e-11);
+    EXPECT_NEAR(step2.EvalOutput(*ctx, "rho2_regressor")[j], std::abs(s2[j]), 1e-15);
+  }
+}
+
+TEST(SlidingSurface, CurrentGivesAccelerationAndChiWeighsTheErrors) {
+  const auto motor = DcMotorParams::Paper();
+  SlidingSurface surface(Eigen::Vector2d(0.2, 0.3), Eigen::Vector2d(0.4, 0.5), motor,
+                         TwoLinkModel(ArmModel::ScorbotPaper()));
+  auto ctx = surface.CreateDefaultContext();
+  const Vector i = V2(50, 12), xi3 = V2(-30, 40), s1 = V2(1e-3, 2e-3), s2 = V2(0.01, -0.02);
+  ctx->FixInputPort(0, kQ);
+  ctx->FixInputPort(1, i);
+  ctx->FixInputPort(2, xi3);
+  ctx->FixInputPort(3, s1);
+  ctx->FixInputPort(4, s2);
+  const Eigen::Matrix2d g_n = HandMassMatrix().inverse();
+  const Eigen::Vector2d s3 = g_n * (65.5 * 0.0182 * Eigen::Vector2d(i)) - Eigen::Vector2d(xi3);
+  const Eigen::Vector2d chi(0.2 * s1[0] + 0.4 * s2[0] + s3[0], 0.3 * s1[1] + 0.5 * s2[1] + s3[1]);
+  const Eigen::Vector2d s(s2[0] + 0.4 * chi[0], s2[1] + 0.5 * chi[1]);
+  EXPECT_LT((Vector(surface.EvalOutput(*ctx, "S3")) - Vector(s3)).norm(), 1e-10);
+  EXPECT_LT((Vector(surface.EvalOutput(*ctx, "chi")) - Vector(chi)).norm(), 1e-10);
+  EXPECT_LT((Vector(surface.EvalOutput(*ctx, "phi")) - Vector(g_n.transpose() * s)).norm(), 1e-9);
+}
+
+DscControlLaw MakeLaw() {
+  return DscControlLaw({Eigen::Vector2d(20, 10), Eigen::Vector2d(0.2, 0.2), Eigen::Vector2d(0.2, 0.2),
+                        Eigen::Vector2d(300, 300), Eigen::Vector2d(20, 20)},
+                       DcMotorParams::Paper(), TwoLinkModel(ArmModel::ScorbotPaper()));
+}
+
+std::unique_ptr<Context> LawContext(const DscControlLaw& law) {
+  auto ctx = law.CreateDefaultContext();
+  for (int port = 0; port < law.num_input_ports(); ++port) ctx->FixInputPort(port, Vector::Zero(2));
+  ctx->FixInputPort(0, kQ);
+  return ctx;
+}
+
+TEST(DscControlLaw, CancellingTheElectricalTermGivesTheSteadyStateVoltage) {
+  // With every error zero, u_v = b3⁻¹(−f3n) = R i + k_b n q̇: the voltage that holds the current.
+  const auto law = MakeLaw();
+  auto ctx = LawContext(law);
+  ctx->FixInputPort(1, V2(0.1, -0.3));  // qdot
+  ctx->FixInputPort(2, V2(50, -12));    // i
+  const Vector v = law.EvalOutput(*ctx, "V");
+  EXPECT_NEAR(v[0], 0.8294 * 50 + 0.0182 * 65.5 * 0.1, 1e-9);
+  EXPECT_NEAR(v[1], 0.8294 * -12 + 0.0182 * 65.5 * -0.3, 1e-9);
+}
+
+TEST(DscControlLaw, SlidingTermsPushAgainstChi) {
+  // Only χ ≠ 0: u_v = (L/(n k_t)) M_n (−K1 χ − K2 sgn χ), and χ = 0 gives no switching.
+  const auto law = MakeLaw();
+  auto ctx = LawContext(law);
+  ctx->FixInputPort(11, V2(0.5, -0.25));  // chi
+  const Eigen::Vector2d v3(-300 * 0.5 - 20, -300 * -0.25 + 20);
+  const Eigen::Vector2d expected = (0.6292e-3 / (65.5 * 0.0182)) * (HandMassMatrix() * v3);
+  EXPECT_LT((Vector(law.EvalOutput(*ctx, "V")) - Vector(expected)).norm(), 1e-12);
+  ctx->FixInputPort(11, V2(0, 0));
+  EXPECT_EQ(Vector(law.EvalOutput(*ctx, "V")), V2(0, 0));
+}
+
+TEST(SineTrajectory, HoldsDuringPrerollThenFollowsTheSine) {
+  SineTrajectory sine(Eigen::Vector2d(0.005, 0.005), 1.2566);
+  EXPECT_EQ(sine.Eval(-1.0).qd, Eigen::Vector2d::Zero());
+  EXPECT_EQ(sine.Eval(-1.0).qd_dot, Eigen::Vector2d::Zero());
+  EXPECT_NEAR(sine.Eval(0.0).qd_dot[0], 0.005 * 1.2566, 1e-15);  // the velocity step at t = 0
+  EXPECT_NEAR(sine.Eval(3.0).qd[1], 0.005 * std::sin(1.2566 * 3.0), 1e-15);
+}
+
+TEST(CircleTrajectory, JointReferenceTracesTheCircleWithConsistentVelocity) {
+  const TwoLinkKinematics kinematics(0.30, 0.41);
+  CircleTrajectory circle(Eigen::Vector2d(-0.1, -0.1), 2.5e-3, 0.45, kinematics);
+  const double h = 1e-6;
+  for (double t = 0.1; t < 28; t += 0.7) {
+    const JointReference r = circle.Eval(t);
+    const Eigen::Vector2d x = kinematics.Forward(r.qd);
+    EXPECT_NEAR((x - Eigen::Vector2d(-0.1, -0.1)).norm(), 2.5e-3, 1e-12);
+    const Eigen::Vector2d fd = (circle.Eval(t + h).qd - circle.Eval(t - h).qd) / (2 * h);
+    EXPECT_LT((fd - r.qd_dot).norm(), 1e-8);
+  }
+  EXPECT_EQ(circle.Eval(-0.5).qd, circle.Eval(0.0).qd);
+  EXPECT_EQ(circle.Eval(-0.5).qd_dot, Eigen::Vector2d::Zero());
+}
+
+TEST(CircleTrajectory, RejectsACircleOutOfReach) {
+  EXPECT_THAT([] { CircleTrajectory c(Eigen::Vector2d(0.6, 0), 0.2, 0.45, TwoLinkKinematics(0.3, 0.41)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("leaves the reachable annulus")));
+}
+
+}  // namespace
+}  // namespace blocksim

@@ -1,0 +1,91 @@
+// The variant diagrams and the closed loop: every variant builds and tracks the sine; Table 2
+// taken literally stops with a clear divergence error; bad names and parameters are named.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "diagrams/controllers.h"
+#include "diagrams/experiment.h"
+
+namespace blocksim {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+TEST(Controllers, EveryVariantBuildsWithTheSamePorts) {
+  for (Variant v : AllVariants()) {
+    auto d = MakeController(v, ControllerParams::Paper());
+    EXPECT_EQ(d->name(), VariantName(v));
+    for (const char* in : {"qd", "qd_dot", "q", "qdot", "i"}) EXPECT_EQ(d->get_input_port(in).size(), 2);
+    EXPECT_EQ(d->get_output_port("V").size(), 2);
+    EXPECT_EQ(d->get_output_port("W2").size(), 98);
+    for (const auto& name : EstimateOutputNames()) EXPECT_NO_THROW(d->get_output_port(name));
+  }
+}
+
+TEST(Controllers, VariantsDifferInTheBlocksWiredIn) {
+  auto has = [](const Diagram& d, const char* name) {
+    for (const auto& s : d.subsystems())
+      if (s->name() == name) return true;
+    return false;
+  };
+  auto dsc = MakeAfDsc(ControllerParams::Paper()), dsmc_df = MakeAfDsmcDf(ControllerParams::Paper());
+  EXPECT_FALSE(has(*dsc, "deadzone_inverse"));
+  EXPECT_FALSE(has(*dsc, "friction_observer"));
+  EXPECT_TRUE(has(*dsmc_df, "deadzone_inverse"));
+  EXPECT_TRUE(has(*dsmc_df, "friction_observer"));
+  EXPECT_TRUE(has(*MakeAfDsmcD(ControllerParams::Paper()), "deadzone_inverse"));
+  EXPECT_FALSE(has(*MakeAfDsmcD(ControllerParams::Paper()), "friction_observer"));
+}
+
+TEST(ClosedLoop, EveryVariantTracksTheSineBoundedBelowAMilliradian) {
+  ExperimentOptions options;
+  options.backend = ArmBackend::kAnalytic;
+  for (Variant v : AllVariants()) {
+    const RunResult r = RunExperiment(ScenarioByName("sine"), v, options);
+    EXPECT_FALSE(r.diverged) << r.variant << ": " << r.stop_reason;
+    EXPECT_LT(r.rms_rad.maxCoeff(), 1e-3) << r.variant;
+    EXPECT_GT(r.rms_rad.minCoeff(), 0.0) << r.variant;  // it measured something
+    EXPECT_EQ(r.tracking.num_samples(), 22000u);          // [−2, 20) at 1 kHz
+  }
+}
+
+TEST(ClosedLoop, Table2LiteralStopsWithAClearDivergenceError) {
+  ExperimentOptions options;
+  options.backend = ArmBackend::kAnalytic;
+  options.controller = ControllerParams::Table2Literal();
+  const RunResult r = RunExperiment(ScenarioByName("sine"), Variant::kAfDsmcDf, options);
+  EXPECT_TRUE(r.diverged);
+  EXPECT_LT(r.stop_time_s, 2.0);
+  EXPECT_THAT(r.stop_reason, AllOf(HasSubstr("t = "), HasSubstr("plant/arm")));
+  for (std::size_t k = 0; k < r.tracking.num_samples(); ++k) {
+    ASSERT_TRUE(r.tracking.sample(k).allFinite()) << "sample " << k << " of the log is not finite";
+  }
+}
+
+TEST(ClosedLoop, UnknownVariantAndScenarioListTheValidNames) {
+  EXPECT_THAT([] { ParseVariant("AF_PID"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  AllOf(HasSubstr("AF_PID"), HasSubstr("AF_DSC, AF_DSMC, AF_DSMC_D, AF_DSMC_DF, AF_DSC_DF"))));
+  EXPECT_THAT([] { ScenarioByName("square"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  AllOf(HasSubstr("square"), HasSubstr("sine, circle, circle_dist, sine_nograv"))));
+}
+
+TEST(ClosedLoop, BadControllerParametersAreNamed) {
+  ControllerParams p = ControllerParams::Paper();
+  p.tau3[1] = 0;
+  EXPECT_THAT([&] { MakeAfDsmc(p); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("tau3[1] = 0")));
+  p = ControllerParams::Paper();
+  p.period_s = -1e-3;
+  EXPECT_THAT([&] { MakeAfDsc(p); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("period_s = -0.001")));
+  p = ControllerParams::Paper();
+  p.rho2_initial[0] = 3;
+  EXPECT_THAT([&] { MakeAfDsc(p); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("rho2_initial[0] = 3")));
+}
+
+}  // namespace
+}  // namespace blocksim
