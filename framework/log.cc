@@ -1,5 +1,6 @@
 #include "framework/log.h"
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -30,16 +31,28 @@ void WriteCsv(const std::string& path, const std::vector<const Log*>& logs) {
   {
     std::ofstream out(tmp);
     if (!out) throw std::runtime_error("WriteCsv: cannot open '" + tmp + "' for writing");
-    out.precision(17);
     out << "t";
     for (const Log* log : logs)
       for (const auto& name : log->column_names) out << ',' << name;
     out << '\n';
+    // Shortest round-trip form of each double: exact when read back, and fast to format.
+    std::string row;
+    char number[32];
+    auto append = [&](double v) {
+      const auto end = std::to_chars(number, number + sizeof number, v).ptr;
+      row.append(number, end);
+    };
     for (std::size_t k = 0; k < first.num_samples(); ++k) {
-      out << first.times[k];
-      for (const Log* log : logs)
-        for (int c = 0; c < log->width(); ++c) out << ',' << log->value(k, c);
-      out << '\n';
+      row.clear();
+      append(first.times[k]);
+      for (const Log* log : logs) {
+        for (int c = 0; c < log->width(); ++c) {
+          row += ',';
+          append(log->value(k, c));
+        }
+      }
+      row += '\n';
+      out << row;
     }
     if (!out) throw std::runtime_error("WriteCsv: writing '" + tmp + "' failed");
   }

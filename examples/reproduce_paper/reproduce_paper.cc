@@ -1,0 +1,389 @@
+// Reproduces the paper's experiments on the simulated Scorbot: every controller variant on
+// every scenario, in parallel threads; prints Tables 3 and 4 beside the paper's, and writes
+// summary.csv, report.md, per-run logs, figures (gnuplot) and the variant diagrams (Graphviz).
+//   build/examples/reproduce_paper --out out --plant analytic
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "diagrams/experiment.h"
+#include "examples/reproduce_paper/paper_tables.h"
+#include "multibody/kinematics.h"
+
+namespace fs = std::filesystem;
+using namespace blocksim;
+
+namespace {
+
+struct Settings {
+  std::string out = "out";
+  std::string only;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string integrator = "rk4";
+  std::string plant = "simbody";
+  int log_every = 10;  // write every 10th sample (100 Hz) to logs/; 1 writes all
+};
+
+struct Job {
+  const Scenario* scenario;
+  Variant variant;
+};
+
+// The runs --only selects: "SCENARIO" or "SCENARIO,VARIANT"; empty selects all 20.
+std::vector<Job> SelectJobs(const std::string& only) {
+  std::vector<Job> jobs;
+  std::string scenario_name = only, variant_name;
+  if (const auto comma = only.find(','); comma != std::string::npos) {
+    scenario_name = only.substr(0, comma);
+    variant_name = only.substr(comma + 1);
+  }
+  const Scenario* picked = scenario_name.empty() ? nullptr : &ScenarioByName(scenario_name);
+  const bool one_variant = !variant_name.empty();
+  const Variant chosen = one_variant ? ParseVariant(variant_name) : Variant::kAfDsc;
+  for (const Scenario& s : AllScenarios()) {
+    if (picked && picked != &s) continue;
+    for (Variant v : AllVariants()) {
+      if (!one_variant || v == chosen) jobs.push_back({&s, v});
+    }
+  }
+  // Longest runs first, so the threads finish together.
+  std::stable_sort(jobs.begin(), jobs.end(),
+                   [](const Job& a, const Job& b) { return a.scenario->duration_s > b.scenario->duration_s; });
+  return jobs;
+}
+
+std::string Sci(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", v);
+  return text;
+}
+std::string Percent(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", v);
+  return text;
+}
+
+// Writes `text` to `path` through a temporary file, so a failure leaves no half-written file.
+void WriteText(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".part";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write '" + tmp.string() + "'");
+  }
+  fs::rename(tmp, path);
+}
+
+// The per-run log a reader opens: time, q, qd, error, V, current, Cartesian position (measured
+// and reference), estimates, every `every`-th sample of the 1 kHz log.
+Log ReportLog(const RunResult& r, const TwoLinkKinematics& kinematics, int every) {
+  Log log;
+  log.column_names = {"q1", "q2", "qd1", "qd2", "e1", "e2", "V1", "V2", "i1", "i2",
+                      "x", "y", "xd", "yd", "chi1", "chi2", "Tf_hat1", "Tf_hat2"};
+  for (const auto& name : r.estimates.column_names) log.column_names.push_back(name);
+  log.column_names.push_back("W2_1_mean");
+  log.column_names.push_back("W2_2_mean");
+  const Log& t = r.tracking;
+  auto col = [&](const char* name) { return t.ColumnIndex(name); };
+  const int q1 = col("q1"), qd1 = col("qd1"), v1 = col("V1"), i1 = col("i1"), chi1 = col("chi1"),
+            tf1 = col("Tf_hat1");
+  for (std::size_t k = 0; k < t.num_samples(); k += every) {
+    log.times.push_back(t.times[k]);
+    const Eigen::Vector2d q(t.value(k, q1), t.value(k, q1 + 1)), qd(t.value(k, qd1), t.value(k, qd1 + 1));
+    const Eigen::Vector2d x = kinematics.Forward(q), xd = kinematics.Forward(qd);
+    for (double v : {q[0], q[1], qd[0], qd[1], q[0] - qd[0], q[1] - qd[1], t.value(k, v1),
+                     t.value(k, v1 + 1), t.value(k, i1), t.value(k, i1 + 1), x[0], x[1], xd[0], xd[1],
+                     t.value(k, chi1), t.value(k, chi1 + 1), t.value(k, tf1), t.value(k, tf1 + 1)}) {
+      log.values.push_back(v);
+    }
+    for (int c = 0; c < r.estimates.width(); ++c) log.values.push_back(r.estimates.value(k, c));
+    log.values.push_back(r.w2.sample(k).head(49).mean());
+    log.values.push_back(r.w2.sample(k).tail(49).mean());
+  }
+  return log;
+}
+
+const RunResult* Find(const std::vector<RunResult>& runs, const std::string& scenario,
+                      const std::string& variant) {
+  for (const RunResult& r : runs)
+    if (r.scenario == scenario && r.variant == variant) return &r;
+  return nullptr;
+}
+
+// One of the paper's tables: our RMS and the paper's, each also in % of the reference row.
+std::string PaperTable(const std::vector<RunResult>& runs, const std::string& title,
+                       const std::vector<std::pair<std::string, std::string>>& rows,
+                       const std::pair<std::string, std::string>& reference) {
+  const RunResult* ref = Find(runs, reference.first, reference.second);
+  const auto paper_ref = PaperRms(reference.first, reference.second);
+  std::ostringstream md;
+  md << "### " << title << "\n\n"
+     << "| Control system | Link1 (rad) | Link2 (rad) | Link1 (%) | Link2 (%) | paper Link1 (rad) "
+        "| paper Link2 (rad) | paper Link1 (%) | paper Link2 (%) |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  bool any = false;
+  for (const auto& [scenario, variant] : rows) {
+    const RunResult* r = Find(runs, scenario, variant);
+    if (!r) continue;
+    any = true;
+    const auto paper = PaperRms(scenario, variant);
+    const std::string label = variant + (scenario == "circle_dist" ? " (disturbance)" : "");
+    md << "| " << label << (r->diverged ? " (diverged)" : "");
+    for (int j = 0; j < 2; ++j) md << " | " << Sci(r->rms_rad[j]);
+    for (int j = 0; j < 2; ++j) md << " | " << (ref ? Percent(100 * r->rms_rad[j] / ref->rms_rad[j]) : "");
+    for (int j = 0; j < 2; ++j) md << " | " << (paper ? Sci((*paper)[j]) : "");
+    for (int j = 0; j < 2; ++j) md << " | " << (paper && paper_ref ? Percent(100 * (*paper)[j] / (*paper_ref)[j]) : "");
+    md << " |\n";
+  }
+  md << "\n% columns are relative to " << reference.second << " on " << reference.first << ".\n\n";
+  return any ? md.str() : "";
+}
+
+std::string ExtraTable(const std::vector<RunResult>& runs) {
+  std::ostringstream md;
+  md << "### Runs the paper does not report\n\n"
+     << "| scenario | variant | Link1 (rad) | Link2 (rad) | note |\n|---|---|---|---|---|\n";
+  bool any = false;
+  for (const RunResult& r : runs) {
+    if (PaperRms(r.scenario, r.variant)) continue;
+    any = true;
+    md << "| " << r.scenario << " | " << r.variant << " | " << Sci(r.rms_rad[0]) << " | "
+       << Sci(r.rms_rad[1]) << " | " << (r.diverged ? r.stop_reason : "") << " |\n";
+  }
+  return any ? md.str() + "\n" : "";
+}
+
+// A gnuplot figure: panels of (title, y label, curves); a curve is (run, x column, y column, label).
+struct Curve {
+  std::string run, x, y, label;
+};
+struct Panel {
+  std::string title, xlabel, ylabel;
+  std::vector<Curve> curves;
+  bool equal_axes = false;
+};
+
+bool WriteFigure(const fs::path& out, const std::string& name, const std::string& title,
+                 const std::vector<Panel>& panels, int columns) {
+  const fs::path script = out / "figures" / (name + ".gp");
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size " << 560 * columns << "," << 380 * rows << " font 'Sans,9'\n"
+     << "set output '" << (out / "figures" / (name + ".png")).string() << "'\n"
+     << "set datafile separator comma\nset datafile columnheaders\nset termoption noenhanced\n"
+     << "set grid\nset key top right\n"
+     << "set multiplot layout " << rows << "," << columns << " title '" << title << "'\n";
+  for (const Panel& p : panels) {
+    gp << "set title '" << p.title << "'\nset xlabel '" << p.xlabel << "'\nset ylabel '" << p.ylabel << "'\n"
+       << (p.equal_axes ? "set size ratio -1\n" : "set size noratio\n") << "plot ";
+    for (std::size_t c = 0; c < p.curves.size(); ++c) {
+      const Curve& curve = p.curves[c];
+      // t >= 0 only: the pre-roll is not part of the experiment.
+      gp << (c ? ", " : "") << "'" << (out / "logs" / (curve.run + ".csv")).string()
+         << "' using (column(\"t\") >= 0 ? column(\"" << curve.x << "\") : NaN):(column(\"" << curve.y
+         << "\")) with lines lw 1.2 title '" << curve.label << "'";
+    }
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+  WriteText(script, gp.str());
+  return std::system(("gnuplot '" + script.string() + "' 2>/dev/null").c_str()) == 0;
+}
+
+std::vector<std::string> DrawFigures(const fs::path& out, const std::vector<RunResult>& runs) {
+  auto have = [&](const std::string& s, const std::vector<std::string>& variants) {
+    for (const auto& v : variants)
+      if (!Find(runs, s, v)) return false;
+    return true;
+  };
+  auto errors = [](const std::string& scenario, const std::vector<std::string>& variants, int joint) {
+    Panel p{"tracking error, link " + std::to_string(joint), "t [s]", "q - qd [rad]", {}};
+    for (const auto& v : variants) p.curves.push_back({scenario + "_" + v, "t", "e" + std::to_string(joint), v});
+    return p;
+  };
+  auto inputs = [](const std::string& scenario, const std::vector<std::string>& variants, int joint) {
+    Panel p{"control input u_d, link " + std::to_string(joint), "t [s]", "V [V]", {}};
+    for (const auto& v : variants) p.curves.push_back({scenario + "_" + v, "t", "V" + std::to_string(joint), v});
+    return p;
+  };
+  auto plane = [](const std::string& scenario, const std::vector<std::string>& variants) {
+    Panel p{"end effector in the x-y plane", "x [m]", "y [m]", {}, true};
+    p.curves.push_back({scenario + "_" + variants.front(), "xd", "yd", "reference"});
+    for (const auto& v : variants) p.curves.push_back({scenario + "_" + v, "x", "y", v});
+    return p;
+  };
+  std::vector<std::string> drawn;
+  auto draw = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
+    if (WriteFigure(out, name, title, panels, cols)) drawn.push_back(name);
+  };
+  const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"};
+  if (have("sine", fig3)) {
+    draw("fig3_sine_dsc_vs_dsmc", "Fig. 3: sine command, AF\\_DSC and AF\\_DSMC",
+         {errors("sine", fig3, 1), errors("sine", fig3, 2), inputs("sine", fig3, 1), inputs("sine", fig3, 2)}, 2);
+  }
+  const std::vector<std::string> fig4{"AF_DSMC", "AF_DSMC_D", "AF_DSMC_DF"};
+  if (have("sine", fig4)) {
+    draw("fig4_sine_compensation", "Fig. 4: sine command, deadzone and friction compensation",
+         {errors("sine", fig4, 1), errors("sine", fig4, 2)}, 2);
+  }
+  if (have("sine", {"AF_DSMC_DF"})) {
+    const std::string run = "sine_AF_DSMC_DF";
+    draw("fig5_sine_estimates", "Fig. 5: estimates of AF\\_DSMC\\_DF, sine command",
+         {Panel{"fuzzy weights W2 (mean over the 49 rules)", "t [s]", "W2 [rad/s^2]",
+                {{run, "t", "W2_1_mean", "joint 1"}, {run, "t", "W2_2_mean", "joint 2"}}},
+          Panel{"uncertainty bound rho3 (bias estimate)", "t [s]", "[rad/s^2]",
+                {{run, "t", "rho31", "joint 1"}, {run, "t", "rho32", "joint 2"}}},
+          Panel{"estimated friction torque", "t [s]", "",
+                {{run, "t", "Tf_hat1", "Tf hat 1 [Nm]"}, {run, "t", "Tf_hat2", "Tf hat 2 [Nm]"}}},
+          Panel{"deadzone breakpoints", "t [s]", "[Nm]",
+                {{run, "t", "B_right1", "B_r 1"}, {run, "t", "B_right2", "B_r 2"},
+                 {run, "t", "B_left1", "B_l 1"}, {run, "t", "B_left2", "B_l 2"}}}},
+         2);
+  }
+  if (have("circle", fig4)) {
+    draw("fig6_circle", "Fig. 6: circle command",
+         {plane("circle", fig4), errors("circle", fig4, 1), errors("circle", fig4, 2)}, 3);
+  }
+  const std::vector<std::string> fig7{"AF_DSC_DF", "AF_DSMC_DF"};
+  if (have("circle_dist", fig7)) {
+    draw("fig7_circle_disturbance", "Fig. 7: circle command with 1.8 kg payload and voltage pulses",
+         {plane("circle_dist", fig7), errors("circle_dist", fig7, 1), errors("circle_dist", fig7, 2)}, 3);
+  }
+  const std::vector<std::string> all{"AF_DSC", "AF_DSMC", "AF_DSMC_D", "AF_DSMC_DF", "AF_DSC_DF"};
+  if (have("sine_nograv", all)) {
+    draw("extra_sine_nograv", "sine without gravity: where deadzone compensation shows",
+         {errors("sine_nograv", all, 1), errors("sine_nograv", all, 2)}, 2);
+  }
+  return drawn;
+}
+
+void DrawDiagrams(const fs::path& out, const ControllerParams& params) {
+  const bool have_dot = std::system("command -v dot >/dev/null 2>&1") == 0;
+  for (Variant v : AllVariants()) {
+    const fs::path dot = out / "diagrams" / (VariantName(v) + ".dot");
+    WriteText(dot, MakeController(v, params)->GetGraphvizString());
+    if (have_dot) {
+      const fs::path png = out / "diagrams" / (VariantName(v) + ".png");
+      if (std::system(("dot -Tpng '" + dot.string() + "' -o '" + png.string() + "'").c_str()) != 0) {
+        std::cerr << "warning: dot could not draw " << dot << "\n";
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings settings;
+  CLI::App app("Reproduces the paper's Tables 3 and 4 and Figures 3-7 on the simulated Scorbot");
+  app.add_option("--out", settings.out, "output folder")->capture_default_str();
+  app.add_option("--only", settings.only, "SCENARIO or SCENARIO,VARIANT (default: all 20 runs)");
+  app.add_option("--jobs", settings.jobs, "parallel runs (default: number of cores)")->capture_default_str();
+  app.add_option("--integrator", settings.integrator, "rk4 | rk45")->capture_default_str();
+  app.add_option("--plant", settings.plant, "simbody | analytic")->capture_default_str();
+  app.add_option("--log-every", settings.log_every, "write every Nth 1 kHz sample to logs/")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<Job> jobs;
+  ExperimentOptions options;
+  try {  // every argument is checked before anything is written
+    if (settings.jobs < 1) throw std::invalid_argument("--jobs " + std::to_string(settings.jobs) + ": must be >= 1");
+    if (settings.log_every < 1) throw std::invalid_argument("--log-every " + std::to_string(settings.log_every) + ": must be >= 1");
+    jobs = SelectJobs(settings.only);
+    options.backend = ParseArmBackend(settings.plant);
+    options.simulator.scheme = ParseIntegrationScheme(settings.integrator);
+    const fs::path out(settings.out);
+    for (const char* sub : {"logs", "figures", "diagrams"}) fs::create_directories(out / sub);
+  } catch (const fs::filesystem_error& e) {
+    std::cerr << "error: cannot create output folder '" << settings.out << "': " << e.code().message() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  const fs::path out(settings.out);
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<RunResult> results(jobs.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print;
+  auto worker = [&] {
+    for (std::size_t k = next++; k < jobs.size(); k = next++) {
+      results[k] = RunExperiment(*jobs[k].scenario, jobs[k].variant, options);
+      const RunResult& r = results[k];
+      std::lock_guard<std::mutex> lock(print);
+      std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s simulated %5.1f s in %6.2f s wall%s\n", ++done,
+                   jobs.size(), r.scenario.c_str(), r.variant.c_str(), r.stop_time_s + options.preroll_s,
+                   r.wall_s, r.diverged ? (" - " + r.stop_reason).c_str() : "");
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::min<int>(settings.jobs, static_cast<int>(jobs.size())); ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  const double simulate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  try {
+    const ArmModel& arm = options.plant.arm;
+    const TwoLinkKinematics kinematics(arm.links[0].length_m, arm.links[1].length_m);
+    std::ostringstream summary;
+    summary << "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s\n";
+    summary.precision(17);
+    for (const RunResult& r : results) {
+      const Log log = ReportLog(r, kinematics, settings.log_every);
+      WriteCsv((out / "logs" / (r.scenario + "_" + r.variant + ".csv")).string(), {&log});
+      const auto paper = PaperRms(r.scenario, r.variant);
+      summary << r.scenario << ',' << r.variant << ',' << r.rms_rad[0] << ',' << r.rms_rad[1] << ',';
+      if (paper) summary << (*paper)[0] << ',' << (*paper)[1];
+      else summary << ',';
+      summary << ',' << r.wall_s << '\n';
+    }
+    WriteText(out / "summary.csv", summary.str());
+    DrawDiagrams(out, options.controller);
+    const std::vector<std::string> figures = DrawFigures(out, results);
+
+    const std::string table3 = PaperTable(
+        results, "Table 3: RMS tracking error, sine command",
+        {{"sine", "AF_DSC"}, {"sine", "AF_DSMC"}, {"sine", "AF_DSMC_D"}, {"sine", "AF_DSMC_DF"}},
+        {"sine", "AF_DSC"});
+    const std::string table4 = PaperTable(
+        results, "Table 4: RMS tracking error, circle command",
+        {{"circle", "AF_DSMC"}, {"circle", "AF_DSMC_D"}, {"circle", "AF_DSMC_DF"},
+         {"circle_dist", "AF_DSC_DF"}, {"circle_dist", "AF_DSMC_DF"}},
+        {"circle", "AF_DSMC"});
+    const std::string extra = ExtraTable(results);
+    const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    std::ostringstream report;
+    report << "# AF_DSMC on the simulated Scorbot: the paper's experiments\n\n"
+           << "Settings: plant `" << settings.plant << "`, integrator `" << settings.integrator
+           << "` (RK4 step " << options.simulator.rk4_step_s << " s), controller `ControllerParams::Paper()` "
+           << "(CONTROL.md 4.10), sample period " << options.controller.period_s << " s, pre-roll "
+           << options.preroll_s << " s, " << results.size() << " runs on " << settings.jobs
+           << " threads: " << Percent(simulate_s) << " s simulating, " << Percent(total_s)
+           << " s in all. Ours: simulation; paper: experiment on the real arm.\n\n"
+           << table3 << table4 << extra;
+    for (const auto& f : figures) report << "![" << f << "](figures/" << f << ".png)\n\n";
+    report << "Logs: `logs/SCENARIO_VARIANT.csv` (every " << settings.log_every
+           << "th sample of the 1 kHz controller); controller diagrams: `diagrams/VARIANT.png`.\n";
+    WriteText(out / "report.md", report.str());
+
+    std::cout << table3 << table4 << extra;
+    std::printf("%zu runs: %.1f s simulating, %.1f s in all; wrote %s/report.md, summary.csv, %zu figures\n",
+                results.size(), simulate_s, total_s, settings.out.c_str(), figures.size());
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  for (const RunResult& r : results)
+    if (r.diverged) return 1;
+  return 0;
+}
