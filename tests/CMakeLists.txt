@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -29,3 +30,14 @@ blocksim_add_test(diagrams_tests SOURCES diagrams/plant_test.cc LIBS blocksim LA
 blocksim_add_test(control_tests SOURCES control/control_blocks_test.cc LIBS blocksim LABELS unit)
 target_sources(control_tests PRIVATE control/dsc_laws_test.cc)
 target_sources(diagrams_tests PRIVATE diagrams/controllers_test.cc)
+
+# The paper reproduction's physics: one process, so the 35 runs are made once.
+add_executable(paper_regression_tests regression/paper_regression_test.cc)
+target_link_libraries(paper_regression_tests PRIVATE blocksim GTest::gtest GTest::gtest_main
+                      Threads::Threads blocksim_warnings)
+add_test(NAME paper_regression COMMAND paper_regression_tests)
+set_tests_properties(paper_regression PROPERTIES LABELS "regression" TIMEOUT 1800)
+
+add_test(NAME reproduce_paper_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/reproduce_paper_cli.sh
+                                          $<TARGET_FILE:reproduce_paper>)
+set_tests_properties(reproduce_paper_cli PROPERTIES LABELS "examples" TIMEOUT 300)

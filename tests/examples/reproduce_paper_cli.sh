@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# reproduce_paper's bad input: a one-line error naming the value, exit code 2, nothing written.
+set -u
+bin=$1
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+expect_error() {  # expect_error PATTERN ARGS...
+  local pattern=$1; shift
+  local err rc
+  err=$("$bin" "$@" 2>&1 >/dev/null); rc=$?
+  [ "$rc" -eq 2 ] || fail "$* exited $rc, expected 2 ($err)"
+  [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || fail "$*: expected one line, got: $err"
+  printf '%s\n' "$err" | grep -q -- "$pattern" || fail "$*: '$err' does not name '$pattern'"
+}
+
+expect_error "unknown scenario 'square'" --only square --out "$scratch/a"
+expect_error "unknown variant 'AF_PID'" --only sine,AF_PID --out "$scratch/b"
+expect_error "jobs -1" --jobs -1 --out "$scratch/c"
+expect_error "unknown plant 'mujoco'" --plant mujoco --out "$scratch/d"
+expect_error "unknown integrator 'euler'" --integrator euler --out "$scratch/e"
+touch "$scratch/file"
+expect_error "cannot create output folder '$scratch/file/out'" --out "$scratch/file/out"
+for d in a b c d e; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
+
+# A good run of one scenario and variant writes the files the README promises.
+"$bin" --only sine,AF_DSC --plant analytic --out "$scratch/ok" >/dev/null 2>"$scratch/progress" || fail "good run failed"
+grep -q "sine" "$scratch/progress" || fail "no progress line on stderr"
+for f in summary.csv report.md logs/sine_AF_DSC.csv diagrams/AF_DSMC_DF.dot; do
+  [ -s "$scratch/ok/$f" ] || fail "missing $f"
+done
+[ "$(head -1 "$scratch/ok/summary.csv")" = "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s" ] \
+  || fail "summary.csv header"
+echo "1 passed, 0 failed"
