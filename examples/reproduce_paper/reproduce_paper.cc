@@ -165,6 +165,7 @@ std::string ExtraTable(const std::vector<RunResult>& runs) {
 // A gnuplot figure: panels of (title, y label, curves); a curve is (run, x column, y column, label).
 struct Curve {
   std::string run, x, y, label;
+  double scale = 1;  // plots y / scale
 };
 struct Panel {
   std::string title, xlabel, ylabel;
@@ -180,7 +181,7 @@ bool WriteFigure(const fs::path& out, const std::string& name, const std::string
   gp << "set terminal pngcairo size " << 560 * columns << "," << 380 * rows << " font 'Sans,9'\n"
      << "set output '" << (out / "figures" / (name + ".png")).string() << "'\n"
      << "set datafile separator comma\nset datafile columnheaders\nset termoption noenhanced\n"
-     << "set grid\nset key top right\n"
+     << "set grid\nset key top right\nset format y \"%.7g\"\n"
      << "set multiplot layout " << rows << "," << columns << " title '" << title << "'\n";
   for (const Panel& p : panels) {
     gp << "set title '" << p.title << "'\nset xlabel '" << p.xlabel << "'\nset ylabel '" << p.ylabel << "'\n"
@@ -190,7 +191,7 @@ bool WriteFigure(const fs::path& out, const std::string& name, const std::string
       // t >= 0 only: the pre-roll is not part of the experiment.
       gp << (c ? ", " : "") << "'" << (out / "logs" / (curve.run + ".csv")).string()
          << "' using (column(\"t\") >= 0 ? column(\"" << curve.x << "\") : NaN):(column(\"" << curve.y
-         << "\")) with lines lw 1.2 title '" << curve.label << "'";
+         << "\") / " << curve.scale << ") with lines lw 1.2 title '" << curve.label << "'";
     }
     gp << "\n";
   }
@@ -227,7 +228,7 @@ std::vector<std::string> DrawFigures(const fs::path& out, const std::vector<RunR
   };
   const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"};
   if (have("sine", fig3)) {
-    draw("fig3_sine_dsc_vs_dsmc", "Fig. 3: sine command, AF\\_DSC and AF\\_DSMC",
+    draw("fig3_sine_dsc_vs_dsmc", "Fig. 3: sine command, AF_DSC and AF_DSMC",
          {errors("sine", fig3, 1), errors("sine", fig3, 2), inputs("sine", fig3, 1), inputs("sine", fig3, 2)}, 2);
   }
   const std::vector<std::string> fig4{"AF_DSMC", "AF_DSMC_D", "AF_DSMC_DF"};
@@ -237,16 +238,23 @@ std::vector<std::string> DrawFigures(const fs::path& out, const std::vector<RunR
   }
   if (have("sine", {"AF_DSMC_DF"})) {
     const std::string run = "sine_AF_DSMC_DF";
-    draw("fig5_sine_estimates", "Fig. 5: estimates of AF\\_DSMC\\_DF, sine command",
+    const FrictionParams f = FrictionParams::Paper();
+    draw("fig5_sine_estimates", "Fig. 5: estimates of AF_DSMC_DF, sine command",
          {Panel{"fuzzy weights W2 (mean over the 49 rules)", "t [s]", "W2 [rad/s^2]",
                 {{run, "t", "W2_1_mean", "joint 1"}, {run, "t", "W2_2_mean", "joint 2"}}},
           Panel{"uncertainty bound rho3 (bias estimate)", "t [s]", "[rad/s^2]",
                 {{run, "t", "rho31", "joint 1"}, {run, "t", "rho32", "joint 2"}}},
-          Panel{"estimated friction torque", "t [s]", "",
-                {{run, "t", "Tf_hat1", "Tf hat 1 [Nm]"}, {run, "t", "Tf_hat2", "Tf hat 2 [Nm]"}}},
+          Panel{"friction parameters, joint 1 (estimate / Table 1 value)", "t [s]", "",
+                {{run, "t", "sigma01", "sigma0", f.sigma0[0]}, {run, "t", "sigma11", "sigma1", f.sigma1[0]},
+                 {run, "t", "sigma21", "sigma2", f.sigma2[0]}, {run, "t", "theta1", "theta", f.theta[0]}}},
+          Panel{"estimated friction torque", "t [s]", "[Nm]",
+                {{run, "t", "Tf_hat1", "joint 1"}, {run, "t", "Tf_hat2", "joint 2"}}},
           Panel{"deadzone breakpoints", "t [s]", "[Nm]",
                 {{run, "t", "B_right1", "B_r 1"}, {run, "t", "B_right2", "B_r 2"},
-                 {run, "t", "B_left1", "B_l 1"}, {run, "t", "B_left2", "B_l 2"}}}},
+                 {run, "t", "B_left1", "B_l 1"}, {run, "t", "B_left2", "B_l 2"}}},
+          Panel{"deadzone slopes", "t [s]", "",
+                {{run, "t", "m_right1", "m_r 1"}, {run, "t", "m_right2", "m_r 2"},
+                 {run, "t", "m_left1", "m_l 1"}, {run, "t", "m_left2", "m_l 2"}}}},
          2);
   }
   if (have("circle", fig4)) {
