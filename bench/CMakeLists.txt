@@ -10,3 +10,10 @@ target_link_libraries(arm_bench PRIVATE blocksim SimTKsimbody benchmark::benchma
 set_target_properties(arm_bench PROPERTIES CXX_STANDARD 17)
 target_compile_options(arm_bench PRIVATE -UNDEBUG)
 target_include_directories(arm_bench SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+
+# The hand-fused sine scenario: the speed yardstick and, in tests/, an independent
+# implementation of the equations.
+add_library(blocksim_fused_baseline STATIC fused_baseline.cc)
+target_link_libraries(blocksim_fused_baseline PUBLIC blocksim PRIVATE blocksim_warnings)
+add_executable(closed_loop_bench closed_loop_bench.cc)
+target_link_libraries(closed_loop_bench PRIVATE blocksim_fused_baseline benchmark::benchmark blocksim_warnings)

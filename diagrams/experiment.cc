@@ -123,11 +123,13 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
       Columns(std::vector<std::string>(names.begin(), names.end() - 1)), controller.period_s,
       "estimates_log");
   b.Connect(estimates.get_output_port("y"), e.estimates_log->get_input_port("u"));
-  std::vector<std::string> w2_names;
-  for (int j = 1; j <= 2; ++j)
-    for (int r = 0; r < 49; ++r) w2_names.push_back("W2_" + std::to_string(j) + "_" + std::to_string(r));
-  e.w2_log = &b.AddSystem<LogSink>(w2_names, controller.period_s, "w2_log");
-  b.Connect(ctrl.get_output_port("W2"), e.w2_log->get_input_port("u"));
+  if (options.log_fuzzy_weights) {
+    std::vector<std::string> w2_names;
+    for (int j = 1; j <= 2; ++j)
+      for (int r = 0; r < 49; ++r) w2_names.push_back("W2_" + std::to_string(j) + "_" + std::to_string(r));
+    e.w2_log = &b.AddSystem<LogSink>(w2_names, controller.period_s, "w2_log");
+    b.Connect(ctrl.get_output_port("W2"), e.w2_log->get_input_port("u"));
+  }
 
   e.diagram = b.Build();
   return e;
@@ -174,10 +176,10 @@ RunResult RunExperiment(const Scenario& scenario, Variant variant, const Experim
     r.stop_time_s = error.t;
     r.stop_reason = error.what();
   }
-  const Context& c = sim.get_context();
-  r.tracking = e.tracking_log->GetLog(c);
-  r.estimates = e.estimates_log->GetLog(c);
-  r.w2 = e.w2_log->GetLog(c);
+  Context& c = sim.get_mutable_context();
+  r.tracking = e.tracking_log->TakeLog(c);
+  r.estimates = e.estimates_log->TakeLog(c);
+  if (e.w2_log) r.w2 = e.w2_log->TakeLog(c);
   // RMS over the samples t_k ∈ [0, T) that were reached.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   std::size_t n = 0;

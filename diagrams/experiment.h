@@ -43,6 +43,7 @@ struct ExperimentOptions {
   double preroll_s = 2.0;
   double divergence_error_rad = 0.5;             // |q − qd| at t ≥ 0
   double divergence_speed_rad_s = 2.0;           // |q̇|
+  bool log_fuzzy_weights = true;                 // the 98 weights at 1 kHz (17 MB per sine run)
 };
 
 /// The experiment's diagram and the handles a run needs.
@@ -56,7 +57,7 @@ struct ExperimentDiagram {
   const Diagram* controller = nullptr;
   const LogSink* tracking_log = nullptr;   // q1 q2 qd1 qd2 dq1 dq2 V1 V2 i1 i2 chi1 chi2 Tf1 Tf2
   const LogSink* estimates_log = nullptr;  // rho2, rho3, sigma0..2, theta, B_*, m_* (2 each)
-  const LogSink* w2_log = nullptr;         // the 98 fuzzy weights
+  const LogSink* w2_log = nullptr;         // the 98 fuzzy weights (if logged)
 };
 
 ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
@@ -71,7 +72,7 @@ struct RunResult {
   std::string stop_reason;  // empty unless diverged
   double wall_s = 0;
   std::int64_t derivative_evaluations = 0;
-  Log tracking, estimates, w2;  // copies of the logs, pre-roll included
+  Log tracking, estimates, w2;  // the logs, pre-roll included (w2 empty unless logged)
 };
 
 /// Builds the experiment, initialises it (CONTROL.md 6), runs it to T and measures it. A run

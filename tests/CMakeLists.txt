@@ -41,3 +41,4 @@ set_tests_properties(paper_regression PROPERTIES LABELS "regression" TIMEOUT 180
 add_test(NAME reproduce_paper_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/reproduce_paper_cli.sh
                                           $<TARGET_FILE:reproduce_paper>)
 set_tests_properties(reproduce_paper_cli PROPERTIES LABELS "examples" TIMEOUT 300)
+blocksim_add_test(bench_tests SOURCES bench/fused_baseline_test.cc LIBS blocksim_fused_baseline LABELS unit)

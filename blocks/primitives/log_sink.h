@@ -24,6 +24,13 @@ class LogSink final : public LeafSystem {
   const Log& GetLog(const Context& context) const {
     return static_cast<const Log&>(*context.records(*this));
   }
+  /// Moves the log out of the context (leaving it empty), instead of copying a long one.
+  Log TakeLog(Context& context) const {
+    Log& log = static_cast<Log&>(*context.upd_records(*this));
+    Log taken = std::move(log);
+    log.column_names = column_names_;
+    return taken;
+  }
 
  private:
   std::unique_ptr<LeafRecords> DoAllocateRecords() const override {
