@@ -21,7 +21,9 @@ find_package(Boost 1.74 REQUIRED)
 add_library(blocksim_warnings INTERFACE)
 target_compile_options(blocksim_warnings INTERFACE -Wall -Wextra -Wpedantic
   # GCC 12 false positives inside std::string and Boost.Graph headers
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>
+  # libm calls without errno bookkeeping: same results, cheaper calls on the hot path
+  -fno-math-errno)
 if(BLOCKSIM_SANITIZE)
   target_compile_options(blocksim_warnings INTERFACE -fsanitize=${BLOCKSIM_SANITIZE} -fno-omit-frame-pointer
                                                      -fno-sanitize-recover=all)

@@ -3,6 +3,7 @@
 //   build/bench/arm_bench
 #include <benchmark/benchmark.h>
 
+#include "diagrams/scorbot_plant.h"
 #include "framework/context.h"
 #include "framework/program.h"
 #include "multibody/analytic_two_link_arm.h"
@@ -55,6 +56,23 @@ void BM_BareSimbodyLoop(benchmark::State& state) {
   }
 }
 
+// The whole Scorbot plant diagram (motor, deadzone, friction, adder, arm): one derivative.
+void BM_PlantDiagramAnalytic(benchmark::State& state) {
+  const ScorbotPlant plant = MakeScorbotPlant(ScorbotParams::Paper(), ArmBackend::kAnalytic);
+  auto ctx = plant.diagram->CreateDefaultContext();
+  plant.SetState(*ctx, Eigen::Vector2d(0.1, -0.2), Eigen::Vector2d(0.01, -0.02), Eigen::Vector2d(50, 12));
+  ctx->FixInputPort(0, (Vector(2) << 43.0, 10.0).finished());
+  const Program& program = plant.diagram->program();
+  Vector xdot(program.num_continuous);
+  double phase = 0;
+  for (auto _ : state) {
+    Perturb(ctx->upd_continuous_state().data(), phase);
+    program.CalcDerivatives(*ctx, xdot.data());
+    benchmark::DoNotOptimize(xdot.data());
+  }
+}
+
+BENCHMARK(BM_PlantDiagramAnalytic);
 BENCHMARK(BM_BareSimbodyLoop);
 BENCHMARK(BM_SimbodyArm);
 BENCHMARK(BM_AnalyticTwoLinkArm);

@@ -151,17 +151,18 @@ RunResult RunExperiment(const Scenario& scenario, Variant variant, const Experim
     const auto x = c.continuous_state(arm);
     const JointReference ref = e.reference(c.time());
     for (int j = 0; j < 2; ++j) {
-      const double error = x[j] - ref.qd[j];
+      const double error = std::abs(x[j] - ref.qd[j]), speed = std::abs(x[2 + j]);
+      const bool far = c.time() >= 0 && error > options.divergence_error_rad;
+      if (!far && !(speed > options.divergence_speed_rad_s)) continue;  // the every-sample path
       std::ostringstream why;
       why.precision(6);
-      if (c.time() >= 0 && std::abs(error) > options.divergence_error_rad) {
-        why << "diverged at t = " << c.time() << " s: |q" << j + 1 << " - qd" << j + 1
-            << "| = " << std::abs(error) << " rad > " << options.divergence_error_rad;
-      } else if (std::abs(x[2 + j]) > options.divergence_speed_rad_s) {
-        why << "diverged at t = " << c.time() << " s: |dq" << j + 1 << "| = " << std::abs(x[2 + j])
-            << " rad/s > " << options.divergence_speed_rad_s;
+      why << "diverged at t = " << c.time() << " s: ";
+      if (far) {
+        why << "|q" << j + 1 << " - qd" << j + 1 << "| = " << error << " rad > " << options.divergence_error_rad;
+      } else {
+        why << "|dq" << j + 1 << "| = " << speed << " rad/s > " << options.divergence_speed_rad_s;
       }
-      if (!why.str().empty()) throw SimulationError(why.str(), c.time());
+      throw SimulationError(why.str(), c.time());
     }
   });
 

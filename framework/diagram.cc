@@ -181,9 +181,16 @@ class Flattener {
         if (!needed[u]) needed[u] = true, stack.push_back(u);
       }
     }
+    // An output varies between events if it reads time or continuous state, or reads an output
+    // that varies.
+    std::vector<bool> varies(num_vertices_, false);
     for (auto it = reversed.rbegin(); it != reversed.rend(); ++it) {
+      const auto [s, k] = vertex_port[*it];
+      bool v = p_.slots[s].leaf->output_reads_time_or_state(k);
+      for (int u : sources[*it]) v = v || varies[u];
+      varies[*it] = v;
       p_.output_order.push_back(vertex_port[*it]);
-      if (needed[*it]) p_.derivative_order.push_back(vertex_port[*it]);
+      if (needed[*it]) (v ? p_.derivative_order : p_.refresh_order).push_back(vertex_port[*it]);
     }
   }
 

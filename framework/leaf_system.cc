@@ -8,7 +8,8 @@
 namespace blocksim {
 
 const OutputPort& LeafSystem::DeclareOutputPort(std::string name, int size, OutputCalc calc,
-                                                DirectFeedthrough feedthrough) {
+                                                DirectFeedthrough feedthrough,
+                                                ReadsTimeOrState reads) {
   std::vector<int> inputs;
   if (feedthrough.all()) {
     for (int i = 0; i < num_input_ports(); ++i) inputs.push_back(i);
@@ -20,6 +21,7 @@ const OutputPort& LeafSystem::DeclareOutputPort(std::string name, int size, Outp
   const OutputPort& port = AddOutputPort(std::move(name), size);
   output_calcs_.push_back(std::move(calc));
   feedthrough_.push_back(std::move(inputs));
+  reads_time_or_state_.push_back(reads == ReadsTimeOrState::kYes);
   return port;
 }
 
@@ -66,7 +68,7 @@ std::unique_ptr<Program> LeafSystem::Compile() const {
     p->outputs.push_back(slot.outputs.back());
     signal += get_output_port(i).size();
     p->output_order.emplace_back(0, i);
-    p->derivative_order.emplace_back(0, i);
+    (output_reads_time_or_state(i) ? p->derivative_order : p->refresh_order).emplace_back(0, i);
   }
   slot.xc = {0, num_continuous_states()};
   slot.xd = {0, num_discrete_states()};

@@ -41,6 +41,12 @@ class DirectFeedthrough {
   std::vector<std::string> inputs_;
 };
 
+/// Whether an output's calculation reads the time or the continuous state itself. One that does
+/// not (kNo: it reads only parameters, discrete state and its inputs) is constant between events
+/// when its inputs are, so the simulator computes it after each event instead of at every
+/// integrator stage: a ZOH's output, a constant, a gain behind them. kYes is always safe.
+enum class ReadsTimeOrState { kYes, kNo };
+
 class LeafSystem : public System {
  public:
   using OutputCalc = std::function<void(const LeafContext&, VectorRef)>;
@@ -69,6 +75,8 @@ class LeafSystem : public System {
   }
   /// Input indices read directly by output `port`.
   const std::vector<int>& feedthrough_inputs(int port) const { return feedthrough_[port]; }
+  /// Whether output `port` reads time or continuous state itself (see ReadsTimeOrState).
+  bool output_reads_time_or_state(int port) const { return reads_time_or_state_[port]; }
   const std::vector<PeriodicEvent>& periodic_events() const { return periodic_events_; }
   const UpdateCalc& initialization_update() const { return initialization_update_; }
   std::unique_ptr<LeafRecords> AllocateRecords() const { return DoAllocateRecords(); }
@@ -85,15 +93,18 @@ class LeafSystem : public System {
   template <class Derived>
   const OutputPort& DeclareOutputPort(std::string name, int size,
                                       void (Derived::*calc)(const LeafContext&, VectorRef) const,
-                                      DirectFeedthrough feedthrough) {
+                                      DirectFeedthrough feedthrough,
+                                      ReadsTimeOrState reads = ReadsTimeOrState::kYes) {
     const auto* self = static_cast<const Derived*>(this);
     return DeclareOutputPort(
         std::move(name), size,
         [self, calc](const LeafContext& c, VectorRef y) { (self->*calc)(c, y); },
-        std::move(feedthrough));
+        std::move(feedthrough), reads);
   }
   const OutputPort& DeclareOutputPort(std::string name, int size, OutputCalc calc,
-                                      DirectFeedthrough feedthrough);
+                                      DirectFeedthrough feedthrough,
+                                      ReadsTimeOrState reads = ReadsTimeOrState::kYes);
+
 
   /// Continuous state x whose ẋ DoCalcTimeDerivatives gives; the shared integrator owns it.
   void DeclareContinuousState(const Vector& initial);
@@ -141,6 +152,7 @@ class LeafSystem : public System {
 
   std::vector<OutputCalc> output_calcs_;
   std::vector<std::vector<int>> feedthrough_;
+  std::vector<bool> reads_time_or_state_;
   Vector default_xc_;
   Vector default_xd_;
   std::vector<PeriodicEvent> periodic_events_;

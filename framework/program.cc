@@ -9,24 +9,31 @@
 
 namespace blocksim {
 
-// Hot path: called for every derivative evaluation.
-void Program::CalcOutputs(Context& context) const {
-  double* signals = context.signals_.data();
-  for (const auto& [s, port] : output_order) {
-    const LeafSlot& slot = slots[s];
+namespace {
+// Hot path: every derivative evaluation computes its outputs through here.
+void CalcOutputsIn(const Program& p, const std::vector<std::pair<int, int>>& order, Context& context,
+                   double* signals) {
+  for (const auto& [s, port] : order) {
+    const LeafSlot& slot = p.slots[s];
     const Segment& out = slot.outputs[port];
     slot.leaf->CalcOutput(LeafContext(context, slot), port, VectorRef(signals + out.begin, out.size));
   }
 }
+}  // namespace
+
+double* Program::Signals(Context& context) { return context.signals_.data(); }
+
+void Program::CalcOutputs(Context& context) const {
+  CalcOutputsIn(*this, output_order, context, Signals(context));
+}
+
+void Program::RefreshSampledOutputs(Context& context) const {
+  CalcOutputsIn(*this, refresh_order, context, Signals(context));
+}
 
 // Hot path: outputs, then ẋ of every leaf with continuous state.
 void Program::CalcDerivatives(Context& context, double* xdot) const {
-  double* signals = context.signals_.data();
-  for (const auto& [s, port] : derivative_order) {
-    const LeafSlot& slot = slots[s];
-    const Segment& out = slot.outputs[port];
-    slot.leaf->CalcOutput(LeafContext(context, slot), port, VectorRef(signals + out.begin, out.size));
-  }
+  CalcOutputsIn(*this, derivative_order, context, Signals(context));
   for (int s : continuous_slots) {
     const LeafSlot& slot = slots[s];
     slot.leaf->CalcLeafTimeDerivatives(LeafContext(context, slot),

@@ -42,6 +42,9 @@ struct Program {
   // direct feedthrough, by leaves with continuous state. A sampled controller behind a ZOH is
   // not evaluated between samples.
   std::vector<std::pair<int, int>> derivative_order;
+  // The outputs the derivatives need that are constant between events (sampled outputs, and
+  // what only they feed): computed after each event's updates, not at every stage.
+  std::vector<std::pair<int, int>> refresh_order;
   std::vector<int> continuous_slots;              // slots with continuous state
   std::vector<Segment> inputs;                    // the compiled system's own input ports
   std::vector<Segment> outputs;                   // the compiled system's own output ports
@@ -54,14 +57,19 @@ struct Program {
 
   /// Computes every leaf output, in dependency order, into the context's signal buffer.
   void CalcOutputs(Context& context) const;
-  /// The outputs the derivatives need, then ẋ of every leaf into `xdot` (num_continuous
-  /// doubles). Other outputs are left as they were.
+  /// Computes the outputs of refresh_order: after any change of discrete state or fixed inputs.
+  void RefreshSampledOutputs(Context& context) const;
+  /// The varying outputs the derivatives need, then ẋ of every leaf into `xdot`
+  /// (num_continuous doubles). Sampled outputs are used as last refreshed; others are left.
   void CalcDerivatives(Context& context, double* xdot) const;
   /// The slot of a leaf of this program; throws naming the system otherwise.
   int SlotOf(const System& leaf) const;
   /// The slot whose continuous (or discrete) state holds global index `i`.
   int SlotOfContinuousIndex(int i) const;
   int SlotOfDiscreteIndex(int i) const;
+
+ private:
+  static double* Signals(Context& context);
 };
 
 }  // namespace blocksim

@@ -86,6 +86,7 @@ void Simulator::Initialize() {
     while (EventTime(e, k - 1) >= t0) --k;
     next_k_[e] = k;
   }
+  next_event_time_ = NextEventTime();
   if (!program_.initialization_slots.empty()) {
     program_.CalcOutputs(*context_);
     context_->xd_next_ = context_->xd_;
@@ -114,6 +115,7 @@ void Simulator::CommitDiscrete(const std::vector<int>& slots) {
     }
   }
   context_->xd_.swap(context_->xd_next_);
+  program_.RefreshSampledOutputs(*context_);
   ++num_discrete_updates_;
 }
 
@@ -144,6 +146,7 @@ void Simulator::HandleEventsAt(double t) {
     }
     ++next_k_[e];
   }
+  next_event_time_ = NextEventTime();
   if (copied) CommitDiscrete(updated_slots_);
   if (monitor_) monitor_(*context_);
 }
@@ -155,7 +158,8 @@ void Simulator::AdvanceTo(double t_final) {
                                 Num(context_->time_));
   }
   if (!initialized_) Initialize();
-  x_ = context_->xc_;  // the user may have edited the state between calls
+  x_ = context_->xc_;  // the user may have edited the state or inputs between calls
+  program_.RefreshSampledOutputs(*context_);
   // Reserve log memory for the publishes this call will make.
   for (std::size_t e = 0; e < program_.events.size(); ++e) {
     const ScheduledEvent& ev = program_.events[e];
@@ -169,7 +173,7 @@ void Simulator::AdvanceTo(double t_final) {
   double t = context_->time_;
   try {
     while (t < t_final) {
-      const double t_event = NextEventTime();
+      const double t_event = next_event_time_;
       if (t_event <= t) {
         HandleEventsAt(t);
         continue;

@@ -80,6 +80,7 @@ class Simulator {
   Rhs rhs_;
   Vector x_;
   std::vector<std::int64_t> next_k_;  // per scheduled event: the next k to fire
+  double next_event_time_ = 0;        // min over events of k·period + offset at next_k_
   std::vector<int> due_;              // scratch: indices of events due now
   std::vector<int> updated_slots_;    // scratch
   bool initialized_ = false;

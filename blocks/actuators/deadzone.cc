@@ -39,7 +39,8 @@ Deadzone::Deadzone(const DeadzoneParams& params, std::string name)
     : LeafSystem(std::move(name)), p_(params) {
   p_.Validate(path());
   DeclareInputPort("u", p_.num_joints());
-  DeclareOutputPort("tau", p_.num_joints(), &Deadzone::CalcTau, DirectFeedthrough::All());
+  DeclareOutputPort("tau", p_.num_joints(), &Deadzone::CalcTau, DirectFeedthrough::All(),
+                    ReadsTimeOrState::kNo);
 }
 
 void Deadzone::CalcTau(const LeafContext& c, VectorRef tau) const {

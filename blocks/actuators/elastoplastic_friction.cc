@@ -1,6 +1,7 @@
 #include "blocks/actuators/elastoplastic_friction.h"
 
 #include <cmath>
+#include <limits>
 
 #include "blocks/actuators/per_joint.h"
 
@@ -37,6 +38,29 @@ double FrictionParams::Stribeck(int j, double v) const {
 
 double FrictionParams::H(int j, double v) const { return std::abs(v) / Stribeck(j, v); }
 
+namespace {
+struct FrictionMemo final : LeafRecords {
+  Vector v;  // the q̇ of the last h computed (NaN: none yet)
+  Vector h;
+};
+}  // namespace
+
+std::unique_ptr<LeafRecords> ElastoplasticFriction::DoAllocateRecords() const {
+  auto memo = std::make_unique<FrictionMemo>();
+  memo->v = Vector::Constant(p_.num_joints(), std::numeric_limits<double>::quiet_NaN());
+  memo->h = Vector::Zero(p_.num_joints());
+  return memo;
+}
+
+double ElastoplasticFriction::HAt(const LeafContext& c, int j, double v) const {
+  auto& memo = *static_cast<FrictionMemo*>(c.records());
+  if (!(memo.v[j] == v)) {
+    memo.v[j] = v;
+    memo.h[j] = p_.H(j, v);
+  }
+  return memo.h[j];
+}
+
 ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::string name)
     : LeafSystem(std::move(name)), p_(params) {
   p_.Validate(path());
@@ -50,14 +74,14 @@ void ElastoplasticFriction::CalcTorque(const LeafContext& c, VectorRef torque) c
   const auto z = c.continuous_state();
   const auto v = c.input(0);
   for (int j = 0; j < p_.num_joints(); ++j) {
-    torque[j] = p_.sigma0[j] * z[j] + p_.sigma1[j] * ZDot(j, z[j], v[j]) + p_.sigma2[j] * v[j];  // eq. (12)
+    torque[j] = p_.sigma0[j] * z[j] + p_.sigma1[j] * ZDot(c, j, z[j], v[j]) + p_.sigma2[j] * v[j];  // eq. (12)
   }
 }
 
 void ElastoplasticFriction::DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const {
   const auto z = c.continuous_state();
   const auto v = c.input(0);
-  for (int j = 0; j < p_.num_joints(); ++j) zdot[j] = ZDot(j, z[j], v[j]);
+  for (int j = 0; j < p_.num_joints(); ++j) zdot[j] = ZDot(c, j, z[j], v[j]);
 }
 
 }  // namespace blocksim

@@ -35,9 +35,13 @@ class ElastoplasticFriction final : public LeafSystem {
   const FrictionParams& params() const { return p_; }
 
  private:
-  double ZDot(int j, double z, double v) const {
-    return v - p_.theta[j] * p_.sigma0[j] * p_.H(j, v) * z;  // eq. (10)
+  // h(q̇) holds the model's one exp; an evaluation needs it for the torque and again for ż at
+  // the same q̇, so each context remembers the last one (records: per context, thread-safe).
+  double HAt(const LeafContext& c, int j, double v) const;
+  double ZDot(const LeafContext& c, int j, double z, double v) const {
+    return v - p_.theta[j] * p_.sigma0[j] * HAt(c, j, v) * z;  // eq. (10)
   }
+  std::unique_ptr<LeafRecords> DoAllocateRecords() const override;
   void CalcTorque(const LeafContext& c, VectorRef torque) const;
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const override;
 

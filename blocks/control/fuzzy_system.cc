@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "blocks/actuators/per_joint.h"
 
@@ -49,10 +50,35 @@ void FuzzySystem::Basis(const double* x, double* basis) const {
   for (int r = 0; r < length; ++r) basis[r] /= sum;  // eq. (21): normalised firing strengths
 }
 
-void FuzzySystem::CalcF(const LeafContext& c, VectorRef f) const {
+namespace {
+struct BasisMemo final : LeafRecords {
+  Vector x;  // where `basis` was computed (NaN: not yet)
   std::array<double, 343> basis;  // 7³, the most rules kMaxInputs allows
-  Basis(c.input(0).data(), basis.data());
-  f[0] = c.input(1).dot(ConstVectorRef(basis.data(), num_rules_));  // eq. (22): f̂ = Wᵀ X
+};
+}  // namespace
+
+std::unique_ptr<LeafRecords> FuzzySystem::DoAllocateRecords() const {
+  auto memo = std::make_unique<BasisMemo>();
+  memo->x = Vector::Constant(spacing_.size(), std::numeric_limits<double>::quiet_NaN());
+  return memo;
+}
+
+const double* FuzzySystem::BasisAt(const LeafContext& c) const {
+  auto& memo = *static_cast<BasisMemo*>(c.records());
+  const auto x = c.input(0);
+  if (!(memo.x.array() == x.array()).all()) {
+    memo.x = x;
+    Basis(x.data(), memo.basis.data());
+  }
+  return memo.basis.data();
+}
+
+void FuzzySystem::CalcBasis(const LeafContext& c, VectorRef basis) const {
+  basis = ConstVectorRef(BasisAt(c), num_rules_);
+}
+
+void FuzzySystem::CalcF(const LeafContext& c, VectorRef f) const {
+  f[0] = c.input(1).dot(ConstVectorRef(BasisAt(c), num_rules_));  // eq. (22): f̂ = Wᵀ X
 }
 
 }  // namespace blocksim

@@ -17,13 +17,18 @@ class Adder final : public LeafSystem {
     for (std::size_t i = 0; i < signs_.size(); ++i) {
       DeclareInputPort("u" + std::to_string(i), size);
     }
-    DeclareOutputPort("y", size, &Adder::CalcY, DirectFeedthrough::All());
+    DeclareOutputPort("y", size, &Adder::CalcY, DirectFeedthrough::All(), ReadsTimeOrState::kNo);
   }
 
  private:
+  // Hot path (the plant's joint torque): plain loops beat Eigen's dynamic-size expressions here.
   void CalcY(const LeafContext& c, VectorRef y) const {
-    y = signs_[0] * c.input(0);
-    for (std::size_t i = 1; i < signs_.size(); ++i) y += signs_[i] * c.input(static_cast<int>(i));
+    const auto first = c.input(0);
+    for (Eigen::Index k = 0; k < y.size(); ++k) y[k] = signs_[0] * first[k];
+    for (std::size_t i = 1; i < signs_.size(); ++i) {
+      const auto u = c.input(static_cast<int>(i));
+      for (Eigen::Index k = 0; k < y.size(); ++k) y[k] += signs_[i] * u[k];
+    }
   }
   std::vector<double> signs_;
 };

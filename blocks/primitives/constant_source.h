@@ -12,7 +12,7 @@ class ConstantSource final : public LeafSystem {
     if (value.size() == 0) ThrowInvalid("value must have at least one element");
     if (!value.allFinite()) ThrowInvalid("value must be finite");
     DeclareOutputPort("y", static_cast<int>(value.size()), &ConstantSource::CalcY,
-                      DirectFeedthrough::None());
+                      DirectFeedthrough::None(), ReadsTimeOrState::kNo);
   }
 
  private:

@@ -16,7 +16,8 @@ class Gain final : public LeafSystem {
     if (k.size() == 0) ThrowInvalid("gain matrix is empty");
     if (!k.allFinite()) ThrowInvalid("gain must be finite");
     DeclareInputPort("u", static_cast<int>(k.cols()));
-    DeclareOutputPort("y", static_cast<int>(k.rows()), &Gain::CalcY, DirectFeedthrough::All());
+    DeclareOutputPort("y", static_cast<int>(k.rows()), &Gain::CalcY, DirectFeedthrough::All(),
+                      ReadsTimeOrState::kNo);
   }
   const Matrix& k() const { return k_; }
 

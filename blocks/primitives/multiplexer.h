@@ -18,7 +18,8 @@ class Multiplexer final : public LeafSystem {
       DeclareInputPort("u" + std::to_string(i), sizes[i]);
       total += sizes[i];
     }
-    DeclareOutputPort("y", total, &Multiplexer::CalcY, DirectFeedthrough::All());
+    DeclareOutputPort("y", total, &Multiplexer::CalcY, DirectFeedthrough::All(),
+                      ReadsTimeOrState::kNo);
   }
 
  private:
@@ -52,7 +53,7 @@ class Demultiplexer final : public LeafSystem {
                         [this, i](const LeafContext& c, VectorRef y) {
                           y = c.input(0).segment(starts_[i], y.size());
                         },
-                        DirectFeedthrough::All());
+                        DirectFeedthrough::All(), ReadsTimeOrState::kNo);
     }
   }
 

@@ -31,7 +31,7 @@ class Pulse final : public LeafSystem {
     }
     if (count < 0) ThrowInvalid("count = " + std::to_string(count) + ", must be >= 0");
     DeclareOutputPort("y", static_cast<int>(amplitude.size()), &Pulse::CalcY,
-                      DirectFeedthrough::None());
+                      DirectFeedthrough::None(), ReadsTimeOrState::kNo);
     DeclareDiscreteState(Vector::Zero(amplitude.size()));
     DeclarePeriodicDiscreteUpdate(period_s, start_s, &Pulse::Rise);
     DeclarePeriodicDiscreteUpdate(period_s, start_s + width_s, &Pulse::Fall);

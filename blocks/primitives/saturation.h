@@ -21,7 +21,7 @@ class Saturation final : public LeafSystem {
     }
     DeclareInputPort("u", static_cast<int>(lower.size()));
     DeclareOutputPort("y", static_cast<int>(lower.size()), &Saturation::CalcY,
-                      DirectFeedthrough::All());
+                      DirectFeedthrough::All(), ReadsTimeOrState::kNo);
   }
 
  private:

@@ -23,7 +23,8 @@ class ZeroOrderHold final : public LeafSystem {
     }
     const int n = static_cast<int>(initial.size());
     DeclareInputPort("u", n);
-    DeclareOutputPort("y", n, &ZeroOrderHold::CalcY, DirectFeedthrough::None());
+    DeclareOutputPort("y", n, &ZeroOrderHold::CalcY, DirectFeedthrough::None(),
+                      ReadsTimeOrState::kNo);
     DeclareDiscreteState(initial);
     DeclarePeriodicDiscreteUpdate(period_s, offset_s, &ZeroOrderHold::Latch);
   }

@@ -292,12 +292,15 @@ void DrawDiagrams(const fs::path& out, const ControllerParams& params) {
 
 int main(int argc, char** argv) {
   Settings settings;
+  double options_rtol = Rk45Settings{}.rtol, options_atol = Rk45Settings{}.atol;
   CLI::App app("Reproduces the paper's Tables 3 and 4 and Figures 3-7 on the simulated Scorbot");
   app.add_option("--out", settings.out, "output folder")->capture_default_str();
   app.add_option("--only", settings.only, "SCENARIO or SCENARIO,VARIANT (default: all 20 runs)");
   app.add_option("--jobs", settings.jobs, "parallel runs (default: number of cores)")->capture_default_str();
   app.add_option("--integrator", settings.integrator, "rk4 | rk45")->capture_default_str();
   app.add_option("--plant", settings.plant, "simbody | analytic")->capture_default_str();
+  app.add_option("--rtol", options_rtol, "RK45 relative tolerance")->capture_default_str();
+  app.add_option("--atol", options_atol, "RK45 absolute tolerance")->capture_default_str();
   app.add_option("--log-every", settings.log_every, "write every Nth 1 kHz sample to logs/")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -309,6 +312,9 @@ int main(int argc, char** argv) {
     jobs = SelectJobs(settings.only);
     options.backend = ParseArmBackend(settings.plant);
     options.simulator.scheme = ParseIntegrationScheme(settings.integrator);
+    options.simulator.rk45.rtol = options_rtol;
+    options.simulator.rk45.atol = options_atol;
+    Rk45Integrator check(options.simulator.rk45);  // rejects a non-positive tolerance now
     const fs::path out(settings.out);
     for (const char* sub : {"logs", "figures", "diagrams"}) fs::create_directories(out / sub);
   } catch (const fs::filesystem_error& e) {
@@ -329,9 +335,11 @@ int main(int argc, char** argv) {
       results[k] = RunExperiment(*jobs[k].scenario, jobs[k].variant, options);
       const RunResult& r = results[k];
       std::lock_guard<std::mutex> lock(print);
-      std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s simulated %5.1f s in %6.2f s wall%s\n", ++done,
-                   jobs.size(), r.scenario.c_str(), r.variant.c_str(), r.stop_time_s + options.preroll_s,
-                   r.wall_s, r.diverged ? (" - " + r.stop_reason).c_str() : "");
+      std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s simulated %5.1f s in %6.2f s wall, %lld derivative evaluations%s\n",
+                   ++done, jobs.size(), r.scenario.c_str(), r.variant.c_str(),
+                   r.stop_time_s + options.preroll_s, r.wall_s,
+                   static_cast<long long>(r.derivative_evaluations),
+                   r.diverged ? (" - " + r.stop_reason).c_str() : "");
     }
   };
   std::vector<std::thread> threads;

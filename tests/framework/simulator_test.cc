@@ -78,6 +78,26 @@ TEST(Simulator, ZeroOrderHoldHoldsOverEachInterval) {
   EXPECT_NEAR(sim.get_context().continuous_state(area)[0], 0.45, 1e-10);
 }
 
+TEST(Simulator, EditedDiscreteStateReachesTheDerivativesAtTheNextAdvance) {
+  // A ZOH's output is computed after events only; an edit between calls must still be seen.
+  DiagramBuilder b("edited");
+  auto& zoh = b.AddSystem<ZeroOrderHold>(10.0, Vector::Ones(1), "zoh");  // no sample until t = 10
+  auto& gain = b.AddSystem<Gain>(2.0, 1, "gain");
+  auto& area = b.AddSystem<Integrator>(1, "area");
+  auto& zero = b.AddSystem<ConstantSource>(Vector::Zero(1), "zero");
+  b.Connect(zero.get_output_port("y"), zoh.get_input_port("u"));
+  b.Connect(zoh.get_output_port("y"), gain.get_input_port("u"));
+  b.Connect(gain.get_output_port("y"), area.get_input_port("u"));
+  auto d = b.Build();
+  Simulator sim(*d);
+  sim.get_mutable_context().set_time(0.5);  // start between samples: the ZOH keeps its initial 1
+  sim.AdvanceTo(1.5);
+  EXPECT_NEAR(sim.get_context().continuous_state(area)[0], 2.0, 1e-12);
+  sim.get_mutable_context().SetDiscreteState(zoh, Vector::Constant(1, 3.0));
+  sim.AdvanceTo(2.5);
+  EXPECT_NEAR(sim.get_context().continuous_state(area)[0], 2.0 + 6.0, 1e-12);
+}
+
 TEST(Simulator, RepeatedAdvanceToEqualsOneCall) {
   auto d = ClockWithPlant();
   Simulator once(*d), pieces(*d);
