@@ -31,7 +31,7 @@ void BM_FusedBaseline(benchmark::State& state) {
 void RunDiagram(benchmark::State& state, ArmBackend backend) {
   ExperimentOptions options;
   options.backend = backend;
-  options.log_fuzzy_weights = false;  // the fused loop records q only
+  options.w2_log_period_s = 0;  // the fused loop records q only
   std::int64_t evaluations = 0;
   for (auto _ : state) {
     const RunResult r = RunExperiment(ScenarioByName("sine"), Variant::kAfDsmcDf, options);

@@ -123,11 +123,11 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
       Columns(std::vector<std::string>(names.begin(), names.end() - 1)), controller.period_s,
       "estimates_log");
   b.Connect(estimates.get_output_port("y"), e.estimates_log->get_input_port("u"));
-  if (options.log_fuzzy_weights) {
+  if (options.w2_log_period_s > 0) {
     std::vector<std::string> w2_names;
     for (int j = 1; j <= 2; ++j)
       for (int r = 0; r < 49; ++r) w2_names.push_back("W2_" + std::to_string(j) + "_" + std::to_string(r));
-    e.w2_log = &b.AddSystem<LogSink>(w2_names, controller.period_s, "w2_log");
+    e.w2_log = &b.AddSystem<LogSink>(w2_names, options.w2_log_period_s, "w2_log");
     b.Connect(ctrl.get_output_port("W2"), e.w2_log->get_input_port("u"));
   }
 

@@ -43,7 +43,8 @@ struct ExperimentOptions {
   double preroll_s = 2.0;
   double divergence_error_rad = 0.5;             // |q − qd| at t ≥ 0
   double divergence_speed_rad_s = 2.0;           // |q̇|
-  bool log_fuzzy_weights = true;                 // the 98 weights at 1 kHz (17 MB per sine run)
+  double w2_log_period_s = 1e-3;                 // the 98 fuzzy weights (17 MB per sine run at
+                                                 // 1 kHz); 0: not logged
 };
 
 /// The experiment's diagram and the handles a run needs.

@@ -106,8 +106,9 @@ Log ReportLog(const RunResult& r, const TwoLinkKinematics& kinematics, int every
       log.values.push_back(v);
     }
     for (int c = 0; c < r.estimates.width(); ++c) log.values.push_back(r.estimates.value(k, c));
-    log.values.push_back(r.w2.sample(k).head(49).mean());
-    log.values.push_back(r.w2.sample(k).tail(49).mean());
+    const std::size_t w = k / every;  // the weights are logged every `every` samples
+    log.values.push_back(w < r.w2.num_samples() ? r.w2.sample(w).head(49).mean() : NAN);
+    log.values.push_back(w < r.w2.num_samples() ? r.w2.sample(w).tail(49).mean() : NAN);
   }
   return log;
 }
@@ -173,8 +174,18 @@ struct Panel {
   bool equal_axes = false;
 };
 
-bool WriteFigure(const fs::path& out, const std::string& name, const std::string& title,
-                 const std::vector<Panel>& panels, int columns) {
+// gnuplot reads columns fastest by number: 1 is t, then the report log's names in order.
+int GnuplotColumn(const std::vector<std::string>& names, const std::string& name) {
+  if (name == "t") return 1;
+  for (std::size_t c = 0; c < names.size(); ++c)
+    if (names[c] == name) return static_cast<int>(c) + 2;
+  throw std::logic_error("figure asks for log column '" + name + "', which the logs do not have");
+}
+
+// Writes the figure's gnuplot script; returns the command that draws it.
+std::string WriteFigure(const fs::path& out, const std::vector<std::string>& columns_of_logs,
+                        const std::string& name, const std::string& title,
+                        const std::vector<Panel>& panels, int columns) {
   const fs::path script = out / "figures" / (name + ".gp");
   const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
   std::ostringstream gp;
@@ -189,18 +200,39 @@ bool WriteFigure(const fs::path& out, const std::string& name, const std::string
     for (std::size_t c = 0; c < p.curves.size(); ++c) {
       const Curve& curve = p.curves[c];
       // t >= 0 only: the pre-roll is not part of the experiment.
-      gp << (c ? ", " : "") << "'" << (out / "logs" / (curve.run + ".csv")).string()
-         << "' using (column(\"t\") >= 0 ? column(\"" << curve.x << "\") : NaN):(column(\"" << curve.y
-         << "\") / " << curve.scale << ") with lines lw 1.2 title '" << curve.label << "'";
+      gp << (c ? ", " : "") << "'" << (out / "logs" / (curve.run + ".csv")).string() << "' using ($1 >= 0 ? $"
+         << GnuplotColumn(columns_of_logs, curve.x) << " : NaN):($" << GnuplotColumn(columns_of_logs, curve.y)
+         << " / " << curve.scale << ") with lines lw 1.2 title '" << curve.label << "'";
     }
     gp << "\n";
   }
   gp << "unset multiplot\n";
   WriteText(script, gp.str());
-  return std::system(("gnuplot '" + script.string() + "' 2>/dev/null").c_str()) == 0;
+  return "gnuplot '" + script.string() + "'";
 }
 
-std::vector<std::string> DrawFigures(const fs::path& out, const std::vector<RunResult>& runs) {
+// Runs the drawing commands (gnuplot, dot) two at a time; returns which succeeded.
+std::vector<bool> RunCommands(const std::vector<std::string>& commands) {
+  std::vector<bool> ok(commands.size(), false);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k = next++; k < commands.size(); k = next++) {
+      ok[k] = std::system((commands[k] + " 2>/dev/null").c_str()) == 0;
+    }
+  };
+  std::thread a(work), b(work);
+  a.join();
+  b.join();
+  return ok;
+}
+
+struct Drawing {
+  std::string name;
+  std::string command;
+};
+
+std::vector<Drawing> PlanFigures(const fs::path& out, const std::vector<std::string>& log_columns,
+                                 const std::vector<RunResult>& runs) {
   auto have = [&](const std::string& s, const std::vector<std::string>& variants) {
     for (const auto& v : variants)
       if (!Find(runs, s, v)) return false;
@@ -222,9 +254,9 @@ std::vector<std::string> DrawFigures(const fs::path& out, const std::vector<RunR
     for (const auto& v : variants) p.curves.push_back({scenario + "_" + v, "x", "y", v});
     return p;
   };
-  std::vector<std::string> drawn;
+  std::vector<Drawing> drawn;
   auto draw = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
-    if (WriteFigure(out, name, title, panels, cols)) drawn.push_back(name);
+    drawn.push_back({name, WriteFigure(out, log_columns, name, title, panels, cols)});
   };
   const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"};
   if (have("sine", fig3)) {
@@ -274,18 +306,16 @@ std::vector<std::string> DrawFigures(const fs::path& out, const std::vector<RunR
   return drawn;
 }
 
-void DrawDiagrams(const fs::path& out, const ControllerParams& params) {
+std::vector<Drawing> PlanDiagrams(const fs::path& out, const ControllerParams& params) {
   const bool have_dot = std::system("command -v dot >/dev/null 2>&1") == 0;
+  std::vector<Drawing> drawings;
   for (Variant v : AllVariants()) {
     const fs::path dot = out / "diagrams" / (VariantName(v) + ".dot");
     WriteText(dot, MakeController(v, params)->GetGraphvizString());
-    if (have_dot) {
-      const fs::path png = out / "diagrams" / (VariantName(v) + ".png");
-      if (std::system(("dot -Tpng '" + dot.string() + "' -o '" + png.string() + "'").c_str()) != 0) {
-        std::cerr << "warning: dot could not draw " << dot << "\n";
-      }
-    }
+    const fs::path png = out / "diagrams" / (VariantName(v) + ".png");
+    if (have_dot) drawings.push_back({VariantName(v), "dot -Tpng '" + dot.string() + "' -o '" + png.string() + "'"});
   }
+  return drawings;
 }
 
 }  // namespace
@@ -312,6 +342,7 @@ int main(int argc, char** argv) {
     jobs = SelectJobs(settings.only);
     options.backend = ParseArmBackend(settings.plant);
     options.simulator.scheme = ParseIntegrationScheme(settings.integrator);
+    options.w2_log_period_s = settings.log_every * options.controller.period_s;
     options.simulator.rk45.rtol = options_rtol;
     options.simulator.rk45.atol = options_atol;
     Rk45Integrator check(options.simulator.rk45);  // rejects a non-positive tolerance now
@@ -350,11 +381,13 @@ int main(int argc, char** argv) {
   try {
     const ArmModel& arm = options.plant.arm;
     const TwoLinkKinematics kinematics(arm.links[0].length_m, arm.links[1].length_m);
+    std::vector<std::string> log_columns;
     std::ostringstream summary;
     summary << "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s\n";
     summary.precision(17);
     for (const RunResult& r : results) {
       const Log log = ReportLog(r, kinematics, settings.log_every);
+      log_columns = log.column_names;
       WriteCsv((out / "logs" / (r.scenario + "_" + r.variant + ".csv")).string(), {&log});
       const auto paper = PaperRms(r.scenario, r.variant);
       summary << r.scenario << ',' << r.variant << ',' << r.rms_rad[0] << ',' << r.rms_rad[1] << ',';
@@ -363,8 +396,18 @@ int main(int argc, char** argv) {
       summary << ',' << r.wall_s << '\n';
     }
     WriteText(out / "summary.csv", summary.str());
-    DrawDiagrams(out, options.controller);
-    const std::vector<std::string> figures = DrawFigures(out, results);
+    // Figures and diagram pictures are drawn by gnuplot and dot, two processes at a time.
+    const std::vector<Drawing> figure_plan = PlanFigures(out, log_columns, results);
+    std::vector<Drawing> plan = figure_plan;
+    for (const Drawing& d : PlanDiagrams(out, options.controller)) plan.push_back(d);
+    std::vector<std::string> commands;
+    for (const Drawing& d : plan) commands.push_back(d.command);
+    const std::vector<bool> drawn = RunCommands(commands);
+    std::vector<std::string> figures;
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+      if (k < figure_plan.size() && drawn[k]) figures.push_back(plan[k].name);
+      if (!drawn[k]) std::cerr << "warning: could not draw " << plan[k].name << " (" << plan[k].command << ")\n";
+    }
 
     const std::string table3 = PaperTable(
         results, "Table 3: RMS tracking error, sine command",

@@ -11,7 +11,7 @@ namespace {
 RunResult Diagram(Variant variant) {
   ExperimentOptions options;
   options.backend = ArmBackend::kAnalytic;
-  options.log_fuzzy_weights = false;
+  options.w2_log_period_s = 0;
   return RunExperiment(ScenarioByName("sine"), variant, options);
 }
 
