@@ -11,6 +11,7 @@
 #include "blocks/primitives/pulse.h"
 #include "blocks/primitives/zero_order_hold.h"
 #include "blocks/trajectories/circle_trajectory.h"
+#include "blocks/trajectories/csv_joint_trajectory.h"
 #include "framework/diagram_builder.h"
 #include "multibody/two_link_model.h"
 
@@ -62,7 +63,16 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
 
   // The reference, holding qd(0) before t = 0.
   const LeafSystem* reference;
-  if (scenario.circle) {
+  if (!options.reference_csv.empty()) {
+    const auto& csv = b.AddSystem<CsvJointTrajectory>(options.reference_csv);
+    if (!(csv.end_time() > 0)) {
+      throw std::invalid_argument("'" + options.reference_csv + "': the reference ends at t = " +
+                                  std::to_string(csv.end_time()) + " s; it must extend past t = 0");
+    }
+    e.scenario.duration_s = csv.end_time();
+    e.reference = [&csv](double t) { return csv.Eval(t); };
+    reference = &csv;
+  } else if (scenario.circle) {
     const auto& circle = b.AddSystem<CircleTrajectory>(
         Eigen::Vector2d(-0.1, -0.1), 2.5e-3, 0.45,
         TwoLinkKinematics(arm.links[0].length_m, arm.links[1].length_m));
@@ -101,6 +111,10 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   b.Connect(*disturbance, volts.get_input_port("u1"));
   b.Connect(volts.get_output_port("y"), plant.get_input_port("V"));
 
+  if (!options.record_logs) {
+    e.diagram = b.Build();
+    return e;
+  }
   // Loggers at every controller sample.
   auto& tracking = b.AddSystem<Multiplexer>(std::vector<int>(7, 2), "tracking_signals");
   b.Connect(plant.get_output_port("q"), tracking.get_input_port("u0"));
@@ -135,9 +149,10 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   return e;
 }
 
-RunResult RunExperiment(const Scenario& scenario, Variant variant, const ExperimentOptions& options) {
+RunResult RunExperiment(const Scenario& preset, Variant variant, const ExperimentOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  ExperimentDiagram e = BuildExperiment(scenario, variant, options);
+  ExperimentDiagram e = BuildExperiment(preset, variant, options);
+  const Scenario& scenario = e.scenario;  // with a reference file's duration
   auto context = e.diagram->CreateDefaultContext();
   const double t0 = -options.preroll_s;
   context->set_time(t0);
@@ -178,8 +193,8 @@ RunResult RunExperiment(const Scenario& scenario, Variant variant, const Experim
     r.stop_reason = error.what();
   }
   Context& c = sim.get_mutable_context();
-  r.tracking = e.tracking_log->TakeLog(c);
-  r.estimates = e.estimates_log->TakeLog(c);
+  if (e.tracking_log) r.tracking = e.tracking_log->TakeLog(c);
+  if (e.estimates_log) r.estimates = e.estimates_log->TakeLog(c);
   if (e.w2_log) r.w2 = e.w2_log->TakeLog(c);
   // RMS over the samples t_k ∈ [0, T) that were reached.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();

@@ -43,6 +43,10 @@ struct ExperimentOptions {
   double preroll_s = 2.0;
   double divergence_error_rad = 0.5;             // |q − qd| at t ≥ 0
   double divergence_speed_rad_s = 2.0;           // |q̇|
+  /// A user's joint reference (CSV: t, q1, q2, optionally dq1, dq2) in place of the scenario's
+  /// trajectory; the run then lasts until the file's last time. Empty: the built-in one.
+  std::string reference_csv;
+  bool record_logs = true;                       // false: no loggers (long runs; no RMS)
   double w2_log_period_s = 1e-3;                 // the 98 fuzzy weights (17 MB per sine run at
                                                  // 1 kHz); 0: not logged
 };

@@ -42,3 +42,10 @@ add_test(NAME reproduce_paper_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examp
                                           $<TARGET_FILE:reproduce_paper>)
 set_tests_properties(reproduce_paper_cli PROPERTIES LABELS "examples" TIMEOUT 300)
 blocksim_add_test(bench_tests SOURCES bench/fused_baseline_test.cc LIBS blocksim_fused_baseline LABELS unit)
+target_sources(diagrams_tests PRIVATE diagrams/reference_test.cc diagrams/determinism_test.cc)
+
+# Soak: labelled so it can be run apart (ctest -L soak), and run in CI.
+add_executable(soak_tests regression/soak_test.cc)
+target_link_libraries(soak_tests PRIVATE blocksim GTest::gtest GTest::gtest_main blocksim_warnings)
+add_test(NAME soak COMMAND soak_tests)
+set_tests_properties(soak PROPERTIES LABELS "soak" TIMEOUT 1800)

@@ -1,6 +1,7 @@
 #include "blocks/primitives/csv_table.h"
 
 #include <cerrno>
+#include <memory>
 #include <cmath>
 #include <cstdlib>
 #include <libfccp/csv.h>
@@ -66,57 +67,81 @@ void CsvTable::CheckIncreasing(int c) const {
   }
 }
 
-CsvTable ReadCsvTable(const std::string& path) {
-  CsvTable table;
-  table.path = path;
-  try {
-    io::LineReader in(path);
-    unsigned line_no = 0;
-    while (const char* line = in.next_line()) {
-      ++line_no;
-      std::vector<std::string> cells = SplitCells(line);
-      if (cells.size() == 1 && cells[0].empty()) continue;  // blank line
-      if (table.header.empty()) {
-        for (std::size_t c = 0; c < cells.size(); ++c) {
-          if (cells[c].empty()) {
-            throw std::invalid_argument(Where(path, line_no) + ", column " + std::to_string(c + 1) +
-                                        ": empty column name in the header");
-          }
-          for (std::size_t d = 0; d < c; ++d) {
-            if (cells[d] == cells[c]) {
-              throw std::invalid_argument(Where(path, line_no) + ": column name '" + cells[c] +
-                                          "' appears twice in the header");
-            }
-          }
-        }
-        table.header = cells;
-        table.columns.resize(cells.size());
-        continue;
-      }
-      if (cells.size() != table.header.size()) {
-        throw std::invalid_argument(Where(path, line_no) + ": " + std::to_string(cells.size()) +
-                                    " cells, but the header has " +
-                                    std::to_string(table.header.size()));
-      }
+namespace {
+
+void ParseLines(io::LineReader& in, CsvTable& table) {
+  const std::string& path = table.path;
+  unsigned line_no = 0;
+  while (const char* line = in.next_line()) {
+    ++line_no;
+    std::vector<std::string> cells = SplitCells(line);
+    if (cells.size() == 1 && cells[0].empty()) continue;  // blank line
+    if (table.header.empty()) {
       for (std::size_t c = 0; c < cells.size(); ++c) {
-        const std::string& cell = cells[c];
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod(cell.c_str(), &end);
-        if (cell.empty() || *end != '\0' || !std::isfinite(v)) {
+        if (cells[c].empty()) {
           throw std::invalid_argument(Where(path, line_no) + ", column " + std::to_string(c + 1) +
-                                      " ('" + table.header[c] + "'): '" + cell +
-                                      "' is not a finite number");
+                                      ": empty column name in the header");
         }
-        table.columns[c].push_back(v);
+        for (std::size_t d = 0; d < c; ++d) {
+          if (cells[d] == cells[c]) {
+            throw std::invalid_argument(Where(path, line_no) + ": column name '" + cells[c] +
+                                        "' appears twice in the header");
+          }
+        }
       }
-      table.row_lines.push_back(line_no);
+      table.header = cells;
+      table.columns.resize(cells.size());
+      continue;
     }
-  } catch (const io::error::base& e) {
-    throw std::invalid_argument("cannot read CSV file '" + path + "': " + e.what());
+    if (cells.size() != table.header.size()) {
+      throw std::invalid_argument(Where(path, line_no) + ": " + std::to_string(cells.size()) +
+                                  " cells, but the header has " + std::to_string(table.header.size()));
+    }
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const std::string& cell = cells[c];
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || *end != '\0' || !std::isfinite(v)) {
+        throw std::invalid_argument(Where(path, line_no) + ", column " + std::to_string(c + 1) + " ('" +
+                                    table.header[c] + "'): '" + cell + "' is not a finite number");
+      }
+      table.columns[c].push_back(v);
+    }
+    table.row_lines.push_back(line_no);
   }
   if (table.header.empty()) throw std::invalid_argument("'" + path + "': empty file (no header row)");
   if (table.num_rows() == 0) throw std::invalid_argument("'" + path + "': no data rows after the header");
+}
+
+}  // namespace
+
+CsvTable ReadCsvTable(const std::string& path) {
+  CsvTable table;
+  table.path = path;
+  std::unique_ptr<io::LineReader> in;
+  try {
+    in = std::make_unique<io::LineReader>(path);
+  } catch (const io::error::base& e) {
+    throw std::invalid_argument("cannot read CSV file '" + path + "': " + e.what());
+  }
+  try {
+    ParseLines(*in, table);
+  } catch (const io::error::base& e) {
+    throw std::invalid_argument("'" + path + "': " + e.what());
+  }
+  return table;
+}
+
+CsvTable ParseCsvTable(const std::string& name, std::string_view text) {
+  CsvTable table;
+  table.path = name;
+  try {
+    io::LineReader in(name, text.data(), text.data() + text.size());
+    ParseLines(in, table);
+  } catch (const io::error::base& e) {
+    throw std::invalid_argument("'" + name + "': " + e.what());
+  }
   return table;
 }
 

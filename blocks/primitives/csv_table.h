@@ -2,6 +2,7 @@
 // Reading numeric CSV files (a header row of names, then rows of numbers), with errors that
 // name the file, the line and the column.
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace blocksim {
@@ -23,5 +24,7 @@ struct CsvTable {
 /// Reads `path` with fast-cpp-csv-parser's line reader. Every cell must be a finite number and
 /// every row must have as many cells as the header; blank lines are skipped.
 CsvTable ReadCsvTable(const std::string& path);
+/// The same from text in memory; `name` stands for the file in messages (tests, fuzzing).
+CsvTable ParseCsvTable(const std::string& name, std::string_view text);
 
 }  // namespace blocksim

@@ -20,6 +20,9 @@ int ScenarioMain(int argc, char** argv, const std::string& scenario_name, const 
   app.add_option("--plant", plant, "simbody | analytic")->capture_default_str();
   app.add_option("--integrator", integrator, "rk4 | rk45")->capture_default_str();
   app.add_flag("--table2-literal", literal, "use Table 2 read literally (CONTROL.md I1-I2: diverges)");
+  std::string reference;
+  app.add_option("--reference", reference,
+                 "a joint reference CSV (t, q1, q2[, dq1, dq2]) in place of the built-in trajectory");
   CLI11_PARSE(app, argc, argv);
   try {
     const Variant variant = ParseVariant(variant_name);
@@ -27,6 +30,7 @@ int ScenarioMain(int argc, char** argv, const std::string& scenario_name, const 
     options.backend = ParseArmBackend(plant);
     options.simulator.scheme = ParseIntegrationScheme(integrator);
     if (literal) options.controller = ControllerParams::Table2Literal();
+    options.reference_csv = reference;
     std::filesystem::create_directories(out_dir);
     const RunResult r = RunExperiment(ScenarioByName(scenario_name), variant, options);
     std::printf("%s %s: RMS q1 = %.4e rad, q2 = %.4e rad (%.2f s wall, %lld derivative evaluations)\n",
