@@ -1,6 +1,49 @@
 #!/usr/bin/env bash
-# The whole suite: installs and builds what it needs, then runs every test with ctest.
+# The whole suite, as CI runs it: installs and builds what it needs, then
+#   release   — every test (unit, regression, soak, examples, install) on the Release build
+#   sanitize  — the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer
+#               (build-asan/); any report fails the run
+#   fuzz      — the CSV reader's libFuzzer target (clang, build-fuzz/) for 60 s from the
+#               committed seeds in tests/fuzz/corpus; any crash fails the run
+# Name stages to run only those: scripts/test.sh release, scripts/test.sh sanitize fuzz.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-source scripts/setup.sh
-ctest --test-dir "${BLOCKSIM_BUILD_DIR:-build}" --output-on-failure -j "$(nproc)"
+stages=("$@")
+[ ${#stages[@]} -gt 0 ] || stages=(release sanitize fuzz)
+for s in "${stages[@]}"; do
+  case "$s" in release|sanitize|fuzz) ;; *) echo "error: unknown stage '$s' (valid: release, sanitize, fuzz)" >&2; exit 2 ;; esac
+done
+jobs=$(nproc)
+
+run_release() {
+  BLOCKSIM_BUILD_DIR=build source scripts/setup.sh
+  ctest --test-dir build --output-on-failure -j "$jobs"
+}
+
+run_sanitize() {
+  BLOCKSIM_BUILD_DIR=build-asan \
+  BLOCKSIM_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=address,undefined" \
+    source scripts/setup.sh
+  # The install test builds an uninstrumented outside project: it stays in the release stage.
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE install
+}
+
+run_fuzz() {
+  BLOCKSIM_EXTRA_PACKAGES="clang libclang-rt-14-dev" BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
+  CXX=clang++ cmake -S tests/fuzz -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  cmake --build build-fuzz -j "$jobs"
+  local corpus
+  corpus=$(mktemp -d)
+  cp tests/fuzz/corpus/* "$corpus"/
+  # New inputs go to the scratch copy; seeds stay as committed. Crash artifacts land in build-fuzz/.
+  (cd build-fuzz && ./csv_fuzzer -max_total_time=60 -print_final_stats=1 "$corpus")
+  rm -rf "$corpus"
+  echo "fuzz: 1 passed, 0 failed"
+}
+
+for s in "${stages[@]}"; do
+  echo "=== stage: $s" >&2
+  "run_$s"
+done

@@ -1,10 +1,13 @@
 #include "blocks/primitives/csv_table.h"
 
+// Reference files are small: read them in this thread (no reader thread per file).
+#define CSV_IO_NO_THREAD
+#include <libfccp/csv.h>
+
 #include <cerrno>
 #include <memory>
 #include <cmath>
 #include <cstdlib>
-#include <libfccp/csv.h>
 #include <sstream>
 #include <stdexcept>
 

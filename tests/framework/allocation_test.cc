@@ -19,6 +19,9 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+// GCC flags free() on memory from `new`; here both halves are ours, so they match.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;
