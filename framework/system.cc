@@ -18,8 +18,7 @@ std::string ListNames(const std::vector<std::unique_ptr<Port>>& ports) {
 }
 }  // namespace
 
-std::string InputPort::FullName() const { return system_->path() + "." + name_; }
-std::string OutputPort::FullName() const { return system_->path() + "." + name_; }
+std::string Port::FullName() const { return system_->path() + "." + name_; }
 
 System::System(std::string name) : name_(std::move(name)) {
   if (name_.empty()) throw std::invalid_argument("a system needs a non-empty name");
