@@ -230,6 +230,30 @@ TEST(Simulator, NonFiniteStateStopsTheRunNamingBlockAndState) {
   }
 }
 
+TEST(Simulator, StepBelowTheMinimumNamesTimeAndTheFastestBlock) {
+  // ẋ = −1e4 x beside a slow ẏ = −y: at rtol 1e-12 the step must fall below 1e-3 s.
+  DiagramBuilder b("stiff");
+  auto& fast = b.AddSystem<Integrator>(Vector::Ones(1), "fast");
+  auto& k_fast = b.AddSystem<Gain>(-1e4, 1, "k_fast");
+  auto& slow = b.AddSystem<Integrator>(Vector::Ones(1), "slow");
+  auto& k_slow = b.AddSystem<Gain>(-1.0, 1, "k_slow");
+  b.Connect(fast.get_output_port("y"), k_fast.get_input_port("u"));
+  b.Connect(k_fast.get_output_port("y"), fast.get_input_port("u"));
+  b.Connect(slow.get_output_port("y"), k_slow.get_input_port("u"));
+  b.Connect(k_slow.get_output_port("y"), slow.get_input_port("u"));
+  auto d = b.Build();
+  SimulatorConfig config;
+  config.scheme = IntegrationScheme::kRk45;
+  config.rk45.rtol = 1e-12;
+  config.rk45.atol = 1e-14;
+  config.rk45.min_step_s = 1e-3;
+  config.rk45.initial_step_s = 1e-2;
+  Simulator sim(*d, config);
+  EXPECT_THAT([&] { sim.AdvanceTo(1.0); },
+              ::testing::ThrowsMessage<SimulationError>(AllOf(
+                  HasSubstr("t = 0"), HasSubstr("below the minimum 0.001"), HasSubstr("stiff/fast"))));
+}
+
 TEST(Simulator, MonitorCanStopTheRun) {
   auto d = ClockWithPlant();
   Simulator sim(*d);
