@@ -57,12 +57,4 @@ int Program::SlotOfContinuousIndex(int i) const {
   return -1;
 }
 
-int Program::SlotOfDiscreteIndex(int i) const {
-  for (std::size_t s = 0; s < slots.size(); ++s) {
-    const Segment& x = slots[s].xd;
-    if (i >= x.begin && i < x.begin + x.size) return static_cast<int>(s);
-  }
-  return -1;
-}
-
 }  // namespace blocksim

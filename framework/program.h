@@ -64,9 +64,8 @@ struct Program {
   void CalcDerivatives(Context& context, double* xdot) const;
   /// The slot of a leaf of this program; throws naming the system otherwise.
   int SlotOf(const System& leaf) const;
-  /// The slot whose continuous (or discrete) state holds global index `i`.
+  /// The slot whose continuous state holds global index `i`.
   int SlotOfContinuousIndex(int i) const;
-  int SlotOfDiscreteIndex(int i) const;
 
  private:
   static double* Signals(Context& context);
