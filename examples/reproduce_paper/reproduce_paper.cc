@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -183,9 +184,11 @@ int GnuplotColumn(const std::vector<std::string>& names, const std::string& name
 }
 
 // Writes the figure's gnuplot script; returns the command that draws it.
+// `first_row` maps a run to its first logged sample at t >= 0 (the pre-roll is not part of the
+// experiment); `every ::K` skips rows without gnuplot evaluating an expression per row.
 std::string WriteFigure(const fs::path& out, const std::vector<std::string>& columns_of_logs,
-                        const std::string& name, const std::string& title,
-                        const std::vector<Panel>& panels, int columns) {
+                        const std::map<std::string, std::size_t>& first_row, const std::string& name,
+                        const std::string& title, const std::vector<Panel>& panels, int columns) {
   const fs::path script = out / "figures" / (name + ".gp");
   const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
   std::ostringstream gp;
@@ -199,10 +202,12 @@ std::string WriteFigure(const fs::path& out, const std::vector<std::string>& col
        << (p.equal_axes ? "set size ratio -1\n" : "set size noratio\n") << "plot ";
     for (std::size_t c = 0; c < p.curves.size(); ++c) {
       const Curve& curve = p.curves[c];
-      // t >= 0 only: the pre-roll is not part of the experiment.
-      gp << (c ? ", " : "") << "'" << (out / "logs" / (curve.run + ".csv")).string() << "' using ($1 >= 0 ? $"
-         << GnuplotColumn(columns_of_logs, curve.x) << " : NaN):($" << GnuplotColumn(columns_of_logs, curve.y)
-         << " / " << curve.scale << ") with lines lw 1.2 title '" << curve.label << "'";
+      const int y = GnuplotColumn(columns_of_logs, curve.y);
+      gp << (c ? ", " : "") << "'" << (out / "logs" / (curve.run + ".csv")).string() << "' every ::"
+         << first_row.at(curve.run) << " using " << GnuplotColumn(columns_of_logs, curve.x) << ":";
+      if (curve.scale == 1) gp << y;
+      else gp << "($" << y << " / " << curve.scale << ")";
+      gp << " with lines lw 1.2 title '" << curve.label << "'";
     }
     gp << "\n";
   }
@@ -232,6 +237,7 @@ struct Drawing {
 };
 
 std::vector<Drawing> PlanFigures(const fs::path& out, const std::vector<std::string>& log_columns,
+                                 const std::map<std::string, std::size_t>& first_row,
                                  const std::vector<RunResult>& runs) {
   auto have = [&](const std::string& s, const std::vector<std::string>& variants) {
     for (const auto& v : variants)
@@ -256,7 +262,7 @@ std::vector<Drawing> PlanFigures(const fs::path& out, const std::vector<std::str
   };
   std::vector<Drawing> drawn;
   auto draw = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
-    drawn.push_back({name, WriteFigure(out, log_columns, name, title, panels, cols)});
+    drawn.push_back({name, WriteFigure(out, log_columns, first_row, name, title, panels, cols)});
   };
   const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"};
   if (have("sine", fig3)) {
@@ -313,7 +319,8 @@ std::vector<Drawing> PlanDiagrams(const fs::path& out, const ControllerParams& p
     const fs::path dot = out / "diagrams" / (VariantName(v) + ".dot");
     WriteText(dot, MakeController(v, params)->GetGraphvizString());
     const fs::path png = out / "diagrams" / (VariantName(v) + ".png");
-    if (have_dot) drawings.push_back({VariantName(v), "dot -Tpng '" + dot.string() + "' -o '" + png.string() + "'"});
+    // 72 dpi keeps the labels legible and halves dot's time (PNG encoding dominates it).
+    if (have_dot) drawings.push_back({VariantName(v), "dot -Gdpi=72 -Tpng '" + dot.string() + "' -o '" + png.string() + "'"});
   }
   return drawings;
 }
@@ -358,37 +365,64 @@ int main(int argc, char** argv) {
   const fs::path out(settings.out);
 
   const auto start = std::chrono::steady_clock::now();
+  const ArmModel& arm = options.plant.arm;
+  const TwoLinkKinematics kinematics(arm.links[0].length_m, arm.links[1].length_m);
   std::vector<RunResult> results(jobs.size());
-  std::atomic<std::size_t> next{0}, done{0};
+  std::vector<std::string> errors(jobs.size());
+  std::vector<std::string> log_columns;
+  std::map<std::string, std::size_t> first_row;  // run name -> first log row at t >= 0
+  // The controller diagrams do not depend on the runs: a thread without a run left draws them
+  // while the others finish theirs.
+  std::vector<Drawing> diagrams;
+  try {
+    diagrams = PlanDiagrams(out, options.controller);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  std::vector<bool> diagram_drawn(diagrams.size(), false);
+  std::atomic<std::size_t> next{0}, next_diagram{0}, done{0};
   std::mutex print;
   auto worker = [&] {
     for (std::size_t k = next++; k < jobs.size(); k = next++) {
-      results[k] = RunExperiment(*jobs[k].scenario, jobs[k].variant, options);
-      const RunResult& r = results[k];
-      std::lock_guard<std::mutex> lock(print);
-      std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s simulated %5.1f s in %6.2f s wall, %lld derivative evaluations%s\n",
-                   ++done, jobs.size(), r.scenario.c_str(), r.variant.c_str(),
-                   r.stop_time_s + options.preroll_s, r.wall_s,
-                   static_cast<long long>(r.derivative_evaluations),
-                   r.diverged ? (" - " + r.stop_reason).c_str() : "");
+      try {
+        results[k] = RunExperiment(*jobs[k].scenario, jobs[k].variant, options);
+        const RunResult& r = results[k];
+        const std::string run = r.scenario + "_" + r.variant;
+        const Log log = ReportLog(r, kinematics, settings.log_every);
+        WriteCsv((out / "logs" / (run + ".csv")).string(), {&log});
+        const auto experiment = std::lower_bound(log.times.begin(), log.times.end(), 0.0);
+        std::lock_guard<std::mutex> lock(print);
+        log_columns = log.column_names;
+        first_row[run] = static_cast<std::size_t>(experiment - log.times.begin());
+        std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s simulated %5.1f s in %6.2f s wall, %lld derivative evaluations%s\n",
+                     ++done, jobs.size(), r.scenario.c_str(), r.variant.c_str(),
+                     r.stop_time_s + options.preroll_s, r.wall_s,
+                     static_cast<long long>(r.derivative_evaluations),
+                     r.diverged ? (" - " + r.stop_reason).c_str() : "");
+      } catch (const std::exception& e) {
+        errors[k] = e.what();
+      }
+    }
+    for (std::size_t k = next_diagram++; k < diagrams.size(); k = next_diagram++) {
+      diagram_drawn[k] = std::system((diagrams[k].command + " 2>/dev/null").c_str()) == 0;
     }
   };
   std::vector<std::thread> threads;
   for (int t = 0; t < std::min<int>(settings.jobs, static_cast<int>(jobs.size())); ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   const double simulate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const std::string& e : errors) {
+    if (e.empty()) continue;
+    std::cerr << "error: " << e << "\n";
+    return 2;
+  }
 
   try {
-    const ArmModel& arm = options.plant.arm;
-    const TwoLinkKinematics kinematics(arm.links[0].length_m, arm.links[1].length_m);
-    std::vector<std::string> log_columns;
     std::ostringstream summary;
     summary << "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s\n";
     summary.precision(17);
     for (const RunResult& r : results) {
-      const Log log = ReportLog(r, kinematics, settings.log_every);
-      log_columns = log.column_names;
-      WriteCsv((out / "logs" / (r.scenario + "_" + r.variant + ".csv")).string(), {&log});
       const auto paper = PaperRms(r.scenario, r.variant);
       summary << r.scenario << ',' << r.variant << ',' << r.rms_rad[0] << ',' << r.rms_rad[1] << ',';
       if (paper) summary << (*paper)[0] << ',' << (*paper)[1];
@@ -396,17 +430,18 @@ int main(int argc, char** argv) {
       summary << ',' << r.wall_s << '\n';
     }
     WriteText(out / "summary.csv", summary.str());
-    // Figures and diagram pictures are drawn by gnuplot and dot, two processes at a time.
-    const std::vector<Drawing> figure_plan = PlanFigures(out, log_columns, results);
-    std::vector<Drawing> plan = figure_plan;
-    for (const Drawing& d : PlanDiagrams(out, options.controller)) plan.push_back(d);
+    // Figures are drawn by gnuplot, two processes at a time.
+    const std::vector<Drawing> figure_plan = PlanFigures(out, log_columns, first_row, results);
     std::vector<std::string> commands;
-    for (const Drawing& d : plan) commands.push_back(d.command);
+    for (const Drawing& d : figure_plan) commands.push_back(d.command);
     const std::vector<bool> drawn = RunCommands(commands);
     std::vector<std::string> figures;
-    for (std::size_t k = 0; k < plan.size(); ++k) {
-      if (k < figure_plan.size() && drawn[k]) figures.push_back(plan[k].name);
-      if (!drawn[k]) std::cerr << "warning: could not draw " << plan[k].name << " (" << plan[k].command << ")\n";
+    for (std::size_t k = 0; k < figure_plan.size(); ++k) {
+      if (drawn[k]) figures.push_back(figure_plan[k].name);
+      else std::cerr << "warning: could not draw " << figure_plan[k].name << " (" << figure_plan[k].command << ")\n";
+    }
+    for (std::size_t k = 0; k < diagrams.size(); ++k) {
+      if (!diagram_drawn[k]) std::cerr << "warning: could not draw " << diagrams[k].name << " (" << diagrams[k].command << ")\n";
     }
 
     const std::string table3 = PaperTable(
