@@ -31,7 +31,8 @@ void BM_FusedBaseline(benchmark::State& state) {
 void RunDiagram(benchmark::State& state, ArmBackend backend) {
   ExperimentOptions options;
   options.backend = backend;
-  options.w2_log_period_s = 0;  // the fused loop records q only
+  options.estimates_log_period_s = 0;  // the fused loop records q only
+  options.w2_log_period_s = 0;
   std::int64_t evaluations = 0;
   for (auto _ : state) {
     const RunResult r = RunExperiment(ScenarioByName("sine"), Variant::kAfDsmcDf, options);

@@ -51,6 +51,13 @@ std::vector<std::string> Columns(const std::vector<std::string>& stems) {
 
 ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
                                   const ExperimentOptions& options) {
+  for (const auto& [name, period] : {std::pair{"estimates_log_period_s", options.estimates_log_period_s},
+                                      std::pair{"w2_log_period_s", options.w2_log_period_s}}) {
+    if (!(period >= 0)) {
+      throw std::invalid_argument(std::string("ExperimentOptions: ") + name + " = " + std::to_string(period) +
+                                  ", must be >= 0 (0: not logged)");
+    }
+  }
   ExperimentDiagram e{scenario, variant, nullptr, {}, options.plant, {}, nullptr, nullptr, nullptr, nullptr};
   e.plant_params.arm.payload_kg += scenario.payload_kg;
   ControllerParams controller = options.controller;
@@ -128,15 +135,17 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
       Columns({"q", "qd", "dq", "V", "i", "chi", "Tf_hat"}), controller.period_s, "tracking_log");
   b.Connect(tracking.get_output_port("y"), e.tracking_log->get_input_port("u"));
 
-  const std::vector<std::string>& names = EstimateOutputNames();
-  auto& estimates = b.AddSystem<Multiplexer>(std::vector<int>(names.size() - 1, 2), "estimate_signals");
-  for (std::size_t k = 0; k + 1 < names.size(); ++k) {
-    b.Connect(ctrl.get_output_port(names[k]), estimates.get_input_port("u" + std::to_string(k)));
+  if (options.estimates_log_period_s > 0) {
+    const std::vector<std::string>& names = EstimateOutputNames();
+    auto& estimates = b.AddSystem<Multiplexer>(std::vector<int>(names.size() - 1, 2), "estimate_signals");
+    for (std::size_t k = 0; k + 1 < names.size(); ++k) {
+      b.Connect(ctrl.get_output_port(names[k]), estimates.get_input_port("u" + std::to_string(k)));
+    }
+    e.estimates_log = &b.AddSystem<LogSink>(
+        Columns(std::vector<std::string>(names.begin(), names.end() - 1)),
+        options.estimates_log_period_s, "estimates_log");
+    b.Connect(estimates.get_output_port("y"), e.estimates_log->get_input_port("u"));
   }
-  e.estimates_log = &b.AddSystem<LogSink>(
-      Columns(std::vector<std::string>(names.begin(), names.end() - 1)), controller.period_s,
-      "estimates_log");
-  b.Connect(estimates.get_output_port("y"), e.estimates_log->get_input_port("u"));
   if (options.w2_log_period_s > 0) {
     std::vector<std::string> w2_names;
     for (int j = 1; j <= 2; ++j)

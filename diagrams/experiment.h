@@ -47,6 +47,7 @@ struct ExperimentOptions {
   /// trajectory; the run then lasts until the file's last time. Empty: the built-in one.
   std::string reference_csv;
   bool record_logs = true;                       // false: no loggers (long runs; no RMS)
+  double estimates_log_period_s = 1e-3;          // ρ̂, σ̂, θ̂, B̂, m̂; 0: not logged
   double w2_log_period_s = 1e-3;                 // the 98 fuzzy weights (17 MB per sine run at
                                                  // 1 kHz); 0: not logged
 };

@@ -106,8 +106,9 @@ Log ReportLog(const RunResult& r, const TwoLinkKinematics& kinematics, int every
                      t.value(k, chi1), t.value(k, chi1 + 1), t.value(k, tf1), t.value(k, tf1 + 1)}) {
       log.values.push_back(v);
     }
-    for (int c = 0; c < r.estimates.width(); ++c) log.values.push_back(r.estimates.value(k, c));
-    const std::size_t w = k / every;  // the weights are logged every `every` samples
+    const std::size_t w = k / every;  // the estimates and weights are logged every `every` samples
+    for (int c = 0; c < r.estimates.width(); ++c)
+      log.values.push_back(w < r.estimates.num_samples() ? r.estimates.value(w, c) : NAN);
     log.values.push_back(w < r.w2.num_samples() ? r.w2.sample(w).head(49).mean() : NAN);
     log.values.push_back(w < r.w2.num_samples() ? r.w2.sample(w).tail(49).mean() : NAN);
   }
@@ -349,7 +350,8 @@ int main(int argc, char** argv) {
     jobs = SelectJobs(settings.only);
     options.backend = ParseArmBackend(settings.plant);
     options.simulator.scheme = ParseIntegrationScheme(settings.integrator);
-    options.w2_log_period_s = settings.log_every * options.controller.period_s;
+    options.estimates_log_period_s = settings.log_every * options.controller.period_s;
+    options.w2_log_period_s = options.estimates_log_period_s;
     options.simulator.rk45.rtol = options_rtol;
     options.simulator.rk45.atol = options_atol;
     Rk45Integrator check(options.simulator.rk45);  // rejects a non-positive tolerance now

@@ -87,5 +87,32 @@ TEST(ClosedLoop, BadControllerParametersAreNamed) {
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("rho2_initial[0] = 3")));
 }
 
+TEST(ClosedLoop, NegativeLogPeriodsAreNamed) {
+  ExperimentOptions options;
+  options.estimates_log_period_s = -1e-3;
+  EXPECT_THAT([&] { BuildExperiment(ScenarioByName("sine"), Variant::kAfDsc, options); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("estimates_log_period_s = -0.001")));
+  options = ExperimentOptions{};
+  options.w2_log_period_s = -1;
+  EXPECT_THAT([&] { BuildExperiment(ScenarioByName("sine"), Variant::kAfDsc, options); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("w2_log_period_s = -1")));
+}
+
+TEST(ClosedLoop, EstimatesAreLoggedAtTheirOwnPeriod) {
+  ExperimentOptions options;
+  options.backend = ArmBackend::kAnalytic;
+  options.preroll_s = 0;
+  options.estimates_log_period_s = 0.01;
+  options.w2_log_period_s = 0;
+  Scenario sine = ScenarioByName("sine");
+  sine.duration_s = 0.1;
+  const RunResult r = RunExperiment(sine, Variant::kAfDsmcDf, options);
+  // t = 0 ... 0.099 s at 1 kHz: the sample at the final time belongs to a later AdvanceTo.
+  EXPECT_EQ(r.tracking.num_samples(), 100u);
+  EXPECT_EQ(r.estimates.num_samples(), 10u);
+  EXPECT_EQ(r.w2.num_samples(), 0u);
+  EXPECT_DOUBLE_EQ(r.estimates.times[1], 0.01);
+}
+
 }  // namespace
 }  // namespace blocksim
