@@ -42,12 +42,12 @@ void BM_AnalyticTwoLinkArm(benchmark::State& state) { BM_ArmBlock<AnalyticTwoLin
 
 void BM_BareSimbodyLoop(benchmark::State& state) {
   SimbodyArmModel model(ArmModel::ScorbotPaper());
-  SimTK::State s = model.system.getDefaultState();
+  SimbodyArmModel::Workspace w = model.MakeWorkspace();
   double x[4] = {0.1, -0.2, 0.3, -0.4}, tau[2] = {60.0, 14.0}, xdot[4];
   double phase = 0;
   for (auto _ : state) {
     Perturb(x, phase);
-    const SimTK::Vector& udot = model.CalcAccelerations(s, x, x + 2, tau);
+    const SimTK::Vector& udot = model.CalcAccelerations(w, x, x + 2, tau);
     xdot[0] = x[2];
     xdot[1] = x[3];
     xdot[2] = udot[0];

@@ -8,7 +8,8 @@ namespace {
 // The Simbody State of one context: realizing it caches kinematics inside it, so each context
 // needs its own.
 struct SimbodyScratch final : LeafRecords {
-  SimTK::State state;
+  explicit SimbodyScratch(SimbodyArmModel::Workspace w) : workspace(std::move(w)) {}
+  SimbodyArmModel::Workspace workspace;
 };
 }  // namespace
 
@@ -25,18 +26,16 @@ SimbodyArm::SimbodyArm(const ArmModel& arm, std::string name)
 SimbodyArm::~SimbodyArm() = default;
 
 std::unique_ptr<LeafRecords> SimbodyArm::DoAllocateRecords() const {
-  auto scratch = std::make_unique<SimbodyScratch>();
-  scratch->state = model_->system.getDefaultState();
-  return scratch;
+  return std::make_unique<SimbodyScratch>(model_->MakeWorkspace());
 }
 
-// Hot path: one Simbody realization per integrator stage.
+// Hot path: one Simbody evaluation per integrator stage.
 void SimbodyArm::DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const {
-  auto& state = static_cast<SimbodyScratch*>(c.records())->state;
+  auto& workspace = static_cast<SimbodyScratch*>(c.records())->workspace;
   const auto x = c.continuous_state();
   const auto tau = c.input(0);
   const SimTK::Vector& udot =
-      model_->CalcAccelerations(state, x.data(), x.data() + num_joints_, tau.data());
+      model_->CalcAccelerations(workspace, x.data(), x.data() + num_joints_, tau.data());
   xdot.head(num_joints_) = x.tail(num_joints_);
   for (int j = 0; j < num_joints_; ++j) xdot[num_joints_ + j] = udot[j];
 }

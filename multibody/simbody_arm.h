@@ -15,7 +15,7 @@ struct SimbodyArmModel;
 ///   outputs: q [n] [rad], qdot [n] [rad/s]   (no direct feedthrough)
 ///   state:   (q, q̇), zero by default; owned by the shared integrator
 /// Each derivative evaluation writes the state into a Simbody State (kept per context),
-/// realizes it through Acceleration and reads q̈.
+/// realizes it through Velocity and gets q̈ from Simbody's inverse-dynamics and M⁻¹ operators.
 class SimbodyArm final : public LeafSystem {
  public:
   explicit SimbodyArm(const ArmModel& arm, std::string name = "arm");

@@ -52,36 +52,42 @@ std::unique_ptr<LeafRecords> ElastoplasticFriction::DoAllocateRecords() const {
   return memo;
 }
 
-double ElastoplasticFriction::HAt(const LeafContext& c, int j, double v) const {
-  auto& memo = *static_cast<FrictionMemo*>(c.records());
-  if (!(memo.v[j] == v)) {
-    memo.v[j] = v;
-    memo.h[j] = p_.H(j, v);
-  }
-  return memo.h[j];
-}
-
 ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::string name)
     : LeafSystem(std::move(name)), p_(params) {
   p_.Validate(path());
+  theta_sigma0_ = p_.theta.cwiseProduct(p_.sigma0);
   DeclareInputPort("qdot", p_.num_joints());
   DeclareOutputPort("torque", p_.num_joints(), &ElastoplasticFriction::CalcTorque,
                     DirectFeedthrough::All());
   DeclareContinuousState(Vector::Zero(p_.num_joints()));
 }
 
+// Scalar loops: Eigen's dynamic-size expressions cost more than the arithmetic on 2 joints.
+void ElastoplasticFriction::CalcZDot(const LeafContext& c, VectorRef zdot) const {
+  auto& memo = *static_cast<FrictionMemo*>(c.records());
+  const auto z = c.continuous_state();
+  const auto v = c.input(0);
+  const int n = p_.num_joints();
+  for (int j = 0; j < n; ++j) {
+    if (!(memo.v[j] == v[j])) {  // NaN never compares equal: the first call computes
+      memo.v[j] = v[j];
+      memo.h[j] = p_.H(j, v[j]);
+    }
+    zdot[j] = v[j] - theta_sigma0_[j] * memo.h[j] * z[j];  // eq. (10)
+  }
+}
+
 void ElastoplasticFriction::CalcTorque(const LeafContext& c, VectorRef torque) const {
+  CalcZDot(c, torque);  // torque holds ż until it is overwritten
   const auto z = c.continuous_state();
   const auto v = c.input(0);
   for (int j = 0; j < p_.num_joints(); ++j) {
-    torque[j] = p_.sigma0[j] * z[j] + p_.sigma1[j] * ZDot(c, j, z[j], v[j]) + p_.sigma2[j] * v[j];  // eq. (12)
+    torque[j] = p_.sigma0[j] * z[j] + p_.sigma1[j] * torque[j] + p_.sigma2[j] * v[j];  // eq. (12)
   }
 }
 
 void ElastoplasticFriction::DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const {
-  const auto z = c.continuous_state();
-  const auto v = c.input(0);
-  for (int j = 0; j < p_.num_joints(); ++j) zdot[j] = ZDot(c, j, z[j], v[j]);
+  CalcZDot(c, zdot);
 }
 
 }  // namespace blocksim

@@ -35,17 +35,16 @@ class ElastoplasticFriction final : public LeafSystem {
   const FrictionParams& params() const { return p_; }
 
  private:
-  // h(q̇) holds the model's one exp; an evaluation needs it for the torque and again for ż at
-  // the same q̇, so each context remembers the last one (records: per context, thread-safe).
-  double HAt(const LeafContext& c, int j, double v) const;
-  double ZDot(const LeafContext& c, int j, double z, double v) const {
-    return v - p_.theta[j] * p_.sigma0[j] * HAt(c, j, v) * z;  // eq. (10)
-  }
+  // h(q̇) holds the model's one exp; an evaluation needs ż for the torque and again for the
+  // derivative at the same q̇, so each context remembers the last h (records: per context,
+  // thread-safe).
+  void CalcZDot(const LeafContext& c, VectorRef zdot) const;
   std::unique_ptr<LeafRecords> DoAllocateRecords() const override;
   void CalcTorque(const LeafContext& c, VectorRef torque) const;
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const override;
 
   FrictionParams p_;
+  Vector theta_sigma0_;  // θ σ0, per joint
 };
 
 }  // namespace blocksim
