@@ -17,3 +17,9 @@ add_library(blocksim_fused_baseline STATIC fused_baseline.cc)
 target_link_libraries(blocksim_fused_baseline PUBLIC blocksim PRIVATE blocksim_warnings)
 add_executable(closed_loop_bench closed_loop_bench.cc)
 target_link_libraries(closed_loop_bench PRIVATE blocksim_fused_baseline benchmark::benchmark blocksim_warnings)
+
+# RK4 against RK45 over the paper's runs (a timed program, not a Google Benchmark: each row is
+# 20 closed-loop runs).
+find_package(CLI11 REQUIRED)
+add_executable(integrator_study integrator_study.cc)
+target_link_libraries(integrator_study PRIVATE blocksim CLI11::CLI11 blocksim_warnings)

@@ -37,7 +37,7 @@ void RunDiagram(benchmark::State& state, ArmBackend backend) {
   for (auto _ : state) {
     const RunResult r = RunExperiment(ScenarioByName("sine"), Variant::kAfDsmcDf, options);
     benchmark::DoNotOptimize(r.rms_rad.data());
-    evaluations = r.derivative_evaluations;
+    evaluations = r.integrator.derivative_evaluations;
   }
   Report(state, evaluations);
 }

@@ -218,7 +218,7 @@ RunResult RunExperiment(const Scenario& preset, Variant variant, const Experimen
     ++n;
   }
   if (n > 0) r.rms_rad = (sum / static_cast<double>(n)).cwiseSqrt();
-  r.derivative_evaluations = sim.integrator_stats().derivative_evaluations;
+  r.integrator = sim.integrator_stats();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -77,7 +77,7 @@ struct RunResult {
   double stop_time_s = 0;   // the end time, or when the run was stopped
   std::string stop_reason;  // empty unless diverged
   double wall_s = 0;
-  std::int64_t derivative_evaluations = 0;
+  IntegratorStats integrator;  // steps, rejected steps, derivative evaluations
   Log tracking, estimates, w2;  // the logs, pre-roll included (w2 empty unless logged)
 };
 

@@ -35,7 +35,7 @@ int ScenarioMain(int argc, char** argv, const std::string& scenario_name, const 
     const RunResult r = RunExperiment(ScenarioByName(scenario_name), variant, options);
     std::printf("%s %s: RMS q1 = %.4e rad, q2 = %.4e rad (%.2f s wall, %lld derivative evaluations)\n",
                 r.scenario.c_str(), r.variant.c_str(), r.rms_rad[0], r.rms_rad[1], r.wall_s,
-                static_cast<long long>(r.derivative_evaluations));
+                static_cast<long long>(r.integrator.derivative_evaluations));
     if (r.diverged) std::printf("stopped: %s\n", r.stop_reason.c_str());
     const std::string csv = out_dir + "/" + r.scenario + "_" + r.variant + ".csv";
     WriteCsv(csv, {&r.tracking, &r.estimates});

@@ -400,7 +400,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s simulated %5.1f s in %6.2f s wall, %lld derivative evaluations%s\n",
                      ++done, jobs.size(), r.scenario.c_str(), r.variant.c_str(),
                      r.stop_time_s + options.preroll_s, r.wall_s,
-                     static_cast<long long>(r.derivative_evaluations),
+                     static_cast<long long>(r.integrator.derivative_evaluations),
                      r.diverged ? (" - " + r.stop_reason).c_str() : "");
       } catch (const std::exception& e) {
         errors[k] = e.what();

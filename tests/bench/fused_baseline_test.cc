@@ -27,14 +27,14 @@ TEST(FusedBaseline, AfDscFollowsTheSameTrajectoryAsTheDiagram) {
                       std::abs(f.q2[k] - d.tracking.value(k, q1 + 1))});
   }
   EXPECT_LT(worst, 1e-9);
-  EXPECT_EQ(f.derivative_evaluations, d.derivative_evaluations);
+  EXPECT_EQ(f.derivative_evaluations, d.integrator.derivative_evaluations);
 }
 
 TEST(FusedBaseline, AfDsmcDfMatchesTheDiagramStatistically) {
   // The switching terms amplify last-bit differences (CONTROL.md 9): compare RMS, not digits.
   const fused::FusedResult f = fused::RunSine(fused::FusedVariant::kAfDsmcDf);
   const RunResult d = Diagram(Variant::kAfDsmcDf);
-  EXPECT_EQ(f.derivative_evaluations, d.derivative_evaluations);
+  EXPECT_EQ(f.derivative_evaluations, d.integrator.derivative_evaluations);
   for (int j = 0; j < 2; ++j) EXPECT_NEAR(f.rms_rad[j] / d.rms_rad[j], 1.0, 0.02) << "link " << j + 1;
 }
 

@@ -28,7 +28,7 @@ void ExpectDeterministic(ArmBackend backend, double duration_s) {
     EXPECT_TRUE(SameLog(first.tracking, r->tracking));
     EXPECT_TRUE(SameLog(first.estimates, r->estimates));
     EXPECT_TRUE(SameLog(first.w2, r->w2));
-    EXPECT_EQ(first.derivative_evaluations, r->derivative_evaluations);
+    EXPECT_EQ(first.integrator.derivative_evaluations, r->integrator.derivative_evaluations);
   }
   EXPECT_GT(first.tracking.num_samples(), 1000u);
 }
