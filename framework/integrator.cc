@@ -76,6 +76,8 @@ void Rk45Integrator::Integrate(OdeRhs& f, double t0, double t1, Vector& x) {
   }
   double t = t0;
   f(t, x, k_[0]);  // restart: the right-hand side may jump at an event
+  if (std::isfinite(h_opening_)) h_ = h_opening_;
+  bool opening = true;
   ++stats_.derivative_evaluations;
   if (!k_[0].allFinite()) throw NonFiniteStateError(t, x);
   while (t < t1) {
@@ -114,6 +116,8 @@ void Rk45Integrator::Integrate(OdeRhs& f, double t0, double t1, Vector& x) {
       if (!x.allFinite()) throw NonFiniteStateError(t, x);
       // A step shortened to land on t1 says little about the next: keep the larger proposal.
       h_ = std::min(s_.max_step_s, last ? std::max(h_, h * factor) : h * factor);
+      if (opening) h_opening_ = h_;
+      opening = false;
     } else {
       ++stats_.rejected_steps;
       h_ = h * factor;

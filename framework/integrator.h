@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <limits>
 #include <string>
 
 #include "framework/types.h"
@@ -75,8 +76,9 @@ struct Rk45Settings {
 };
 
 /// Dormand–Prince 5(4) with error control (5th-order solution, embedded 4th-order error
-/// estimate, FSAL). The step size proposal survives event restarts: only the derivative at
-/// the start of each interval is re-evaluated.
+/// estimate, FSAL). The step size survives event restarts: only the derivative at the start
+/// of each interval is re-evaluated, and an interval opens with the step that followed the
+/// last opening (events such as a ZOH's jump start similar transients each time).
 class Rk45Integrator final : public IntegratorBase {
  public:
   explicit Rk45Integrator(Rk45Settings settings = {});
@@ -86,6 +88,10 @@ class Rk45Integrator final : public IntegratorBase {
  private:
   Rk45Settings s_;
   double h_;  // next step size proposal
+  // The proposal after the first step of the last interval: an interval opens with the
+  // transient its event started (a ZOH's jump), like the one before, not like the calm end of
+  // the last interval, where h_ has grown. NaN until the first interval.
+  double h_opening_ = std::numeric_limits<double>::quiet_NaN();
   Vector k_[7];
   Vector stage_, x5_, err_;
 };

@@ -112,6 +112,33 @@ TEST(Rk45, StepProposalSurvivesRestarts) {
   EXPECT_NEAR(x[0], std::exp(-1.0), 1e-8);
 }
 
+// ẋ = −λ (x − u), u flipping sign at every 1 ms interval as a ZOH's output would: each
+// interval opens with a transient that has died out by its end.
+struct Relaxation final : OdeRhs {
+  double lambda = 1300, u = 1;
+  void operator()(double, const Vector& x, Vector& xdot) override { xdot[0] = -lambda * (x[0] - u); }
+};
+
+TEST(Rk45, OpensEachIntervalWithTheStepThatSuitedTheLastOpening) {
+  Relaxation f;
+  Rk45Settings s;
+  s.rtol = 1e-6;
+  s.atol = 1e-12;
+  Rk45Integrator rk45(s);
+  Vector x = Vector::Zero(1);
+  double exact = 0;
+  const int intervals = 200;
+  for (int k = 0; k < intervals; ++k) {
+    f.u = (k % 2 == 0) ? 1.0 : -1.0;
+    rk45.Integrate(f, k * 1e-3, (k + 1) * 1e-3, x);
+    exact = f.u + (exact - f.u) * std::exp(-f.lambda * 1e-3);
+    ASSERT_NEAR(x[0], exact, 1e-5) << "interval " << k;
+  }
+  // The growing steps of the decay see one rejection per interval; starting each interval with
+  // the grown end-of-interval proposal would add a second one at every opening.
+  EXPECT_LE(rk45.stats().rejected_steps, intervals + intervals / 20);
+}
+
 TEST(Rk45, RejectsBadSettings) {
   Rk45Settings s;
   s.rtol = 0;
