@@ -7,9 +7,8 @@
 
 namespace blocksim {
 
-const OutputPort& LeafSystem::DeclareOutputPort(std::string name, int size, OutputCalc calc,
-                                                DirectFeedthrough feedthrough,
-                                                ReadsTimeOrState reads) {
+const OutputPort& LeafSystem::AddOutput(std::string name, int size, OutputCalcs calc,
+                                        DirectFeedthrough feedthrough, ReadsTimeOrState reads) {
   std::vector<int> inputs;
   if (feedthrough.all()) {
     for (int i = 0; i < num_input_ports(); ++i) inputs.push_back(i);

@@ -68,7 +68,9 @@ class LeafSystem : public System {
 
   // --- used by the framework's evaluation program -------------------------------------------
   void CalcOutput(const LeafContext& context, int port, VectorRef y) const {
-    output_calcs_[port](context, y);
+    const OutputCalcs& calc = output_calcs_[port];
+    if (calc.method) (this->*calc.method)(context, y);  // one indirect call on the hot path
+    else calc.function(context, y);
   }
   void CalcLeafTimeDerivatives(const LeafContext& context, VectorRef xdot) const {
     DoCalcTimeDerivatives(context, xdot);
@@ -95,15 +97,15 @@ class LeafSystem : public System {
                                       void (Derived::*calc)(const LeafContext&, VectorRef) const,
                                       DirectFeedthrough feedthrough,
                                       ReadsTimeOrState reads = ReadsTimeOrState::kYes) {
-    const auto* self = static_cast<const Derived*>(this);
-    return DeclareOutputPort(
-        std::move(name), size,
-        [self, calc](const LeafContext& c, VectorRef y) { (self->*calc)(c, y); },
-        std::move(feedthrough), reads);
+    // Called on this object (a Derived), so the cast to a LeafSystem member is safe.
+    return AddOutput(std::move(name), size, {static_cast<OutputMethod>(calc), nullptr},
+                     std::move(feedthrough), reads);
   }
   const OutputPort& DeclareOutputPort(std::string name, int size, OutputCalc calc,
                                       DirectFeedthrough feedthrough,
-                                      ReadsTimeOrState reads = ReadsTimeOrState::kYes);
+                                      ReadsTimeOrState reads = ReadsTimeOrState::kYes) {
+    return AddOutput(std::move(name), size, {nullptr, std::move(calc)}, std::move(feedthrough), reads);
+  }
 
 
   /// Continuous state x whose ẋ DoCalcTimeDerivatives gives; the shared integrator owns it.
@@ -147,10 +149,17 @@ class LeafSystem : public System {
   virtual void DoReserveRecords(LeafRecords& /*records*/, std::size_t /*samples*/) const {}
 
  private:
+  using OutputMethod = void (LeafSystem::*)(const LeafContext&, VectorRef) const;
+  struct OutputCalcs {  // a method of the derived block, or else a function
+    OutputMethod method;
+    OutputCalc function;
+  };
+  const OutputPort& AddOutput(std::string name, int size, OutputCalcs calc,
+                              DirectFeedthrough feedthrough, ReadsTimeOrState reads);
   std::unique_ptr<Program> Compile() const final;
   void AddPeriodicEvent(double period_s, double offset_s, UpdateCalc update, PublishCalc publish);
 
-  std::vector<OutputCalc> output_calcs_;
+  std::vector<OutputCalcs> output_calcs_;
   std::vector<std::vector<int>> feedthrough_;
   std::vector<bool> reads_time_or_state_;
   Vector default_xc_;
