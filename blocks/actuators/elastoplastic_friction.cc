@@ -31,13 +31,6 @@ void FrictionParams::Validate(const std::string& who) const {
   CheckPerJoint(who, "theta", theta, n, Positive, "> 0");
 }
 
-double FrictionParams::Stribeck(int j, double v) const {
-  const double r = v / stribeck_rad_s[j];
-  return coulomb_nm[j] + (static_nm[j] - coulomb_nm[j]) * std::exp(-r * r);
-}
-
-double FrictionParams::H(int j, double v) const { return std::abs(v) / Stribeck(j, v); }
-
 namespace {
 struct FrictionMemo final : LeafRecords {
   Vector v;  // the q̇ of the last h computed (NaN: none yet)

@@ -1,5 +1,6 @@
 #pragma once
 // ElastoplasticFriction: LuGre-type bristle friction per joint (CONTROL.md 2.4, eq. 10–12).
+#include <cmath>
 #include <string>
 
 #include "framework/leaf_system.h"
@@ -20,9 +21,12 @@ struct FrictionParams {
   int num_joints() const { return static_cast<int>(coulomb_nm.size()); }
   void Validate(const std::string& who) const;
   /// g_j(v) = F_c + (F_s − F_c) e^(−(v/v_s)²)
-  double Stribeck(int j, double v) const;
+  double Stribeck(int j, double v) const {
+    const double r = v / stribeck_rad_s[j];
+    return coulomb_nm[j] + (static_nm[j] - coulomb_nm[j]) * std::exp(-r * r);
+  }
   /// h_j(v) = |v| / g_j(v)
-  double H(int j, double v) const;
+  double H(int j, double v) const { return std::abs(v) / Stribeck(j, v); }
 };
 
 /// ElastoplasticFriction   ż = q̇ − θ σ0 h(q̇) z ;  T_f = σ0 z + σ1 ż + σ2 q̇
