@@ -5,6 +5,7 @@
 // paper's scenarios, and for sine_nograv apart (CONTROL.md 9: there the torque hovers at the
 // deadzone's edge and last-bit differences grow by factors).
 //   build/bench/integrator_study [--plant analytic|simbody] [--tolerances 1e-6:1e-12,...]
+// A tolerance may carry a maximum step, rtol:atol:max_step_s.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
   std::string tolerances = "1e-5:1e-9,1e-6:1e-10,1e-6:1e-12,1e-7:1e-12,1e-8:1e-13";
   CLI::App app("RK4 against RK45 over the paper's 20 runs");
   app.add_option("--plant", plant, "simbody | analytic")->capture_default_str();
-  app.add_option("--tolerances", tolerances, "RK45 rtol:atol pairs, comma-separated")->capture_default_str();
+  app.add_option("--tolerances", tolerances, "RK45 rtol:atol[:max_step_s], comma-separated")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   std::vector<Config> configs;
@@ -125,15 +126,28 @@ int main(int argc, char** argv) {
     rk4_20k.rk4_step_s = 5e-5;
     configs.push_back({"RK4 20 kHz", rk4_20k});
     std::stringstream list(tolerances);
-    for (std::string pair; std::getline(list, pair, ',');) {
-      const auto colon = pair.find(':');
-      if (colon == std::string::npos) throw std::invalid_argument("'" + pair + "': expected rtol:atol");
+    for (std::string item; std::getline(list, item, ',');) {
+      std::vector<std::string> fields;
+      std::stringstream parts(item);
+      for (std::string f; std::getline(parts, f, ':');) fields.push_back(f);
+      if (fields.size() < 2 || fields.size() > 3) {
+        throw std::invalid_argument("'" + item + "': expected rtol:atol or rtol:atol:max_step_s");
+      }
       SimulatorConfig c;
       c.scheme = IntegrationScheme::kRk45;
-      c.rk45.rtol = std::stod(pair.substr(0, colon));
-      c.rk45.atol = std::stod(pair.substr(colon + 1));
+      std::string label = "RK45 rtol " + fields[0] + " atol " + fields[1];
+      try {
+        c.rk45.rtol = std::stod(fields[0]);
+        c.rk45.atol = std::stod(fields[1]);
+        if (fields.size() == 3) {
+          c.rk45.max_step_s = std::stod(fields[2]);
+          label += " max step " + fields[2] + " s";
+        }
+      } catch (const std::logic_error&) {
+        throw std::invalid_argument("'" + item + "': not numbers");
+      }
       Rk45Integrator check(c.rk45);  // names a bad tolerance before any run
-      configs.push_back({"RK45 rtol " + pair.substr(0, colon) + " atol " + pair.substr(colon + 1), c});
+      configs.push_back({label, c});
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
