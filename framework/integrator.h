@@ -3,9 +3,9 @@
 // exactly. They sit behind one interface; the Simulator calls them between events.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <stdexcept>
-#include <limits>
 #include <string>
 
 #include "framework/types.h"

@@ -5,8 +5,8 @@
 namespace blocksim {
 
 namespace {
-// The Simbody State of one context: realizing it caches kinematics inside it, so each context
-// needs its own.
+// The Simbody workspace of one context: realizing its State caches kinematics inside it, so
+// each context needs its own.
 struct SimbodyScratch final : LeafRecords {
   explicit SimbodyScratch(SimbodyArmModel::Workspace w) : workspace(std::move(w)) {}
   SimbodyArmModel::Workspace workspace;

@@ -217,9 +217,10 @@ std::string WriteFigure(const fs::path& out, const std::vector<std::string>& col
   return "gnuplot '" + script.string() + "'";
 }
 
-// Runs the drawing commands (gnuplot, dot) two at a time; returns which succeeded.
-std::vector<bool> RunCommands(const std::vector<std::string>& commands) {
-  std::vector<bool> ok(commands.size(), false);
+// Runs the drawing commands (gnuplot, dot) two at a time; returns which succeeded (char, not a
+// bit-packed vector<bool>: the two threads write neighbouring entries).
+std::vector<char> RunCommands(const std::vector<std::string>& commands) {
+  std::vector<char> ok(commands.size(), false);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t k = next++; k < commands.size(); k = next++) {
@@ -382,7 +383,7 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  std::vector<bool> diagram_drawn(diagrams.size(), false);
+  std::vector<char> diagram_drawn(diagrams.size(), false);  // written by the threads: not vector<bool>
   std::atomic<std::size_t> next{0}, next_diagram{0}, done{0};
   std::mutex print;
   auto worker = [&] {
@@ -436,7 +437,7 @@ int main(int argc, char** argv) {
     const std::vector<Drawing> figure_plan = PlanFigures(out, log_columns, first_row, results);
     std::vector<std::string> commands;
     for (const Drawing& d : figure_plan) commands.push_back(d.command);
-    const std::vector<bool> drawn = RunCommands(commands);
+    const std::vector<char> drawn = RunCommands(commands);
     std::vector<std::string> figures;
     for (std::size_t k = 0; k < figure_plan.size(); ++k) {
       if (drawn[k]) figures.push_back(figure_plan[k].name);
