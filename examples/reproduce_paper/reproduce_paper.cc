@@ -176,20 +176,59 @@ struct Panel {
   bool equal_axes = false;
 };
 
-// gnuplot reads columns fastest by number: 1 is t, then the report log's names in order.
-int GnuplotColumn(const std::vector<std::string>& names, const std::string& name) {
-  if (name == "t") return 1;
-  for (std::size_t c = 0; c < names.size(); ++c)
-    if (names[c] == name) return static_cast<int>(c) + 2;
-  throw std::logic_error("figure asks for log column '" + name + "', which the logs do not have");
-}
+// The report logs of the runs, by run name ("sine_AF_DSC").
+using RunLogs = std::map<std::string, const Log*>;
 
-// Writes the figure's gnuplot script; returns the command that draws it.
-// `first_row` maps a run to its first logged sample at t >= 0 (the pre-roll is not part of the
-// experiment); `every ::K` skips rows without gnuplot evaluating an expression per row.
-std::string WriteFigure(const fs::path& out, const std::vector<std::string>& columns_of_logs,
-                        const std::map<std::string, std::size_t>& first_row, const std::string& name,
+// Writes the figure's data and gnuplot script; returns the command that draws it. The data
+// (`figures/NAME.csv`) holds exactly what the figure plots: t >= 0 only (the pre-roll is not
+// part of the experiment), one column per run and quantity, already divided by the curve's
+// scale, so gnuplot reads a narrow file and evaluates no expression.
+std::string WriteFigure(const fs::path& out, const RunLogs& logs, const std::string& name,
                         const std::string& title, const std::vector<Panel>& panels, int columns) {
+  Log data;
+  std::map<std::string, int> column_of;  // "run.quantity[/scale]" -> gnuplot column (1 is t)
+  std::vector<std::pair<const Log*, int>> sources;  // per data column: log and its column
+  std::vector<double> scales;
+  auto column = [&](const std::string& run, const std::string& quantity, double scale) {
+    if (quantity == "t") return 1;
+    std::string key = run + "." + quantity;
+    if (scale != 1) key += "/" + Sci(scale);
+    const auto found = column_of.find(key);
+    if (found != column_of.end()) return found->second;
+    const Log* log = logs.at(run);
+    sources.emplace_back(log, log->ColumnIndex(quantity));
+    scales.push_back(scale);
+    data.column_names.push_back(key);
+    return column_of[key] = static_cast<int>(data.column_names.size()) + 1;
+  };
+  std::ostringstream plots;
+  for (const Panel& p : panels) {
+    plots << "set title '" << p.title << "'\nset xlabel '" << p.xlabel << "'\nset ylabel '" << p.ylabel << "'\n"
+          << (p.equal_axes ? "set size ratio -1\n" : "set size noratio\n") << "plot ";
+    for (std::size_t c = 0; c < p.curves.size(); ++c) {
+      const Curve& curve = p.curves[c];
+      plots << (c ? ", " : "") << "'" << (out / "figures" / (name + ".csv")).string() << "' using "
+            << column(curve.run, curve.x, 1) << ":" << column(curve.run, curve.y, curve.scale)
+            << " with lines lw 1.2 title '" << curve.label << "'";
+    }
+    plots << "\n";
+  }
+  // Rows: the longest run's samples at t >= 0; a run that stopped earlier has NaN there.
+  const Log* longest = sources.front().first;
+  for (const auto& [log, col] : sources)
+    if (log->num_samples() > longest->num_samples()) longest = log;
+  const auto first = [](const Log& log) {
+    return static_cast<std::size_t>(std::lower_bound(log.times.begin(), log.times.end(), 0.0) - log.times.begin());
+  };
+  for (std::size_t k = first(*longest); k < longest->num_samples(); ++k) {
+    data.times.push_back(longest->times[k]);
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const Log& log = *sources[s].first;
+      data.values.push_back(k < log.num_samples() ? log.value(k, sources[s].second) / scales[s] : NAN);
+    }
+  }
+  WriteCsv((out / "figures" / (name + ".csv")).string(), {&data});
+
   const fs::path script = out / "figures" / (name + ".gp");
   const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
   std::ostringstream gp;
@@ -197,22 +236,8 @@ std::string WriteFigure(const fs::path& out, const std::vector<std::string>& col
      << "set output '" << (out / "figures" / (name + ".png")).string() << "'\n"
      << "set datafile separator comma\nset datafile columnheaders\nset termoption noenhanced\n"
      << "set grid\nset key top right\nset format y \"%.7g\"\n"
-     << "set multiplot layout " << rows << "," << columns << " title '" << title << "'\n";
-  for (const Panel& p : panels) {
-    gp << "set title '" << p.title << "'\nset xlabel '" << p.xlabel << "'\nset ylabel '" << p.ylabel << "'\n"
-       << (p.equal_axes ? "set size ratio -1\n" : "set size noratio\n") << "plot ";
-    for (std::size_t c = 0; c < p.curves.size(); ++c) {
-      const Curve& curve = p.curves[c];
-      const int y = GnuplotColumn(columns_of_logs, curve.y);
-      gp << (c ? ", " : "") << "'" << (out / "logs" / (curve.run + ".csv")).string() << "' every ::"
-         << first_row.at(curve.run) << " using " << GnuplotColumn(columns_of_logs, curve.x) << ":";
-      if (curve.scale == 1) gp << y;
-      else gp << "($" << y << " / " << curve.scale << ")";
-      gp << " with lines lw 1.2 title '" << curve.label << "'";
-    }
-    gp << "\n";
-  }
-  gp << "unset multiplot\n";
+     << "set multiplot layout " << rows << "," << columns << " title '" << title << "'\n"
+     << plots.str() << "unset multiplot\n";
   WriteText(script, gp.str());
   return "gnuplot '" + script.string() + "'";
 }
@@ -238,8 +263,7 @@ struct Drawing {
   std::string command;
 };
 
-std::vector<Drawing> PlanFigures(const fs::path& out, const std::vector<std::string>& log_columns,
-                                 const std::map<std::string, std::size_t>& first_row,
+std::vector<Drawing> PlanFigures(const fs::path& out, const RunLogs& logs,
                                  const std::vector<RunResult>& runs) {
   auto have = [&](const std::string& s, const std::vector<std::string>& variants) {
     for (const auto& v : variants)
@@ -264,7 +288,7 @@ std::vector<Drawing> PlanFigures(const fs::path& out, const std::vector<std::str
   };
   std::vector<Drawing> drawn;
   auto draw = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
-    drawn.push_back({name, WriteFigure(out, log_columns, first_row, name, title, panels, cols)});
+    drawn.push_back({name, WriteFigure(out, logs, name, title, panels, cols)});
   };
   const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"};
   if (have("sine", fig3)) {
@@ -372,8 +396,7 @@ int main(int argc, char** argv) {
   const TwoLinkKinematics kinematics(arm.links[0].length_m, arm.links[1].length_m);
   std::vector<RunResult> results(jobs.size());
   std::vector<std::string> errors(jobs.size());
-  std::vector<std::string> log_columns;
-  std::map<std::string, std::size_t> first_row;  // run name -> first log row at t >= 0
+  std::vector<Log> report_logs(jobs.size());  // what logs/ holds, kept for the figures
   // The controller diagrams do not depend on the runs: a thread without a run left draws them
   // while the others finish theirs.
   std::vector<Drawing> diagrams;
@@ -392,12 +415,9 @@ int main(int argc, char** argv) {
         results[k] = RunExperiment(*jobs[k].scenario, jobs[k].variant, options);
         const RunResult& r = results[k];
         const std::string run = r.scenario + "_" + r.variant;
-        const Log log = ReportLog(r, kinematics, settings.log_every);
-        WriteCsv((out / "logs" / (run + ".csv")).string(), {&log});
-        const auto experiment = std::lower_bound(log.times.begin(), log.times.end(), 0.0);
+        report_logs[k] = ReportLog(r, kinematics, settings.log_every);
+        WriteCsv((out / "logs" / (run + ".csv")).string(), {&report_logs[k]});
         std::lock_guard<std::mutex> lock(print);
-        log_columns = log.column_names;
-        first_row[run] = static_cast<std::size_t>(experiment - log.times.begin());
         std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s simulated %5.1f s in %6.2f s wall, %lld derivative evaluations%s\n",
                      ++done, jobs.size(), r.scenario.c_str(), r.variant.c_str(),
                      r.stop_time_s + options.preroll_s, r.wall_s,
@@ -434,7 +454,9 @@ int main(int argc, char** argv) {
     }
     WriteText(out / "summary.csv", summary.str());
     // Figures are drawn by gnuplot, two processes at a time.
-    const std::vector<Drawing> figure_plan = PlanFigures(out, log_columns, first_row, results);
+    RunLogs logs;
+    for (std::size_t k = 0; k < results.size(); ++k) logs[results[k].scenario + "_" + results[k].variant] = &report_logs[k];
+    const std::vector<Drawing> figure_plan = PlanFigures(out, logs, results);
     std::vector<std::string> commands;
     for (const Drawing& d : figure_plan) commands.push_back(d.command);
     const std::vector<char> drawn = RunCommands(commands);

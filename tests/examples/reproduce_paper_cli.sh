@@ -32,4 +32,16 @@ for f in summary.csv report.md logs/sine_AF_DSC.csv diagrams/AF_DSMC_DF.dot; do
 done
 [ "$(head -1 "$scratch/ok/summary.csv")" = "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s" ] \
   || fail "summary.csv header"
+
+# The sine runs draw Figs 3-5; each figure's data holds what it plots, from t = 0.
+if command -v gnuplot >/dev/null; then
+  "$bin" --only sine --plant analytic --integrator rk45 --out "$scratch/sine" >/dev/null 2>&1 || fail "sine runs failed"
+  for f in fig3_sine_dsc_vs_dsmc fig4_sine_compensation fig5_sine_estimates; do
+    for ext in png gp csv; do [ -s "$scratch/sine/figures/$f.$ext" ] || fail "missing figures/$f.$ext"; done
+  done
+  data="$scratch/sine/figures/fig4_sine_compensation.csv"
+  # t, then e1 and e2 of AF_DSMC, AF_DSMC_D, AF_DSMC_DF
+  [ "$(head -1 "$data" | tr ',' '\n' | wc -l)" -eq 7 ] || fail "fig4 data columns: $(head -1 "$data")"
+  [ "$(sed -n 2p "$data" | cut -d, -f1)" = "0" ] || fail "fig4 data does not start at t = 0: $(sed -n 2p "$data")"
+fi
 echo "1 passed, 0 failed"
