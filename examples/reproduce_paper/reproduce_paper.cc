@@ -345,8 +345,11 @@ std::vector<Drawing> PlanDiagrams(const fs::path& out, const ControllerParams& p
     const fs::path dot = out / "diagrams" / (VariantName(v) + ".dot");
     WriteText(dot, MakeController(v, params)->GetGraphvizString());
     const fs::path png = out / "diagrams" / (VariantName(v) + ".png");
-    // 72 dpi keeps the labels legible and halves dot's time (PNG encoding dominates it).
-    if (have_dot) drawings.push_back({VariantName(v), "dot -Gdpi=72 -Tpng '" + dot.string() + "' -o '" + png.string() + "'"});
+    // 72 dpi and the gd renderer keep the labels legible at a quarter of the time of cairo at
+    // 96 dpi (rendering and encoding the ~2000×1500 picture dominate dot's time).
+    if (have_dot) {
+      drawings.push_back({VariantName(v), "dot -Gdpi=72 -Tpng:gd '" + dot.string() + "' -o '" + png.string() + "'"});
+    }
   }
   return drawings;
 }
