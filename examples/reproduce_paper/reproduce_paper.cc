@@ -358,7 +358,9 @@ std::vector<Drawing> PlanDiagrams(const fs::path& out, const ControllerParams& p
 
 int main(int argc, char** argv) {
   Settings settings;
-  double options_rtol = Rk45Settings{}.rtol, options_atol = Rk45Settings{}.atol;
+  // RK45's defaults here: the loosest tolerance bench/integrator_study found to keep the paper
+  // runs' RMS errors where the README says (AF_DSC within 1e-3 of RK4 at 10 kHz).
+  double options_rtol = 1e-6, options_atol = 1e-12;
   CLI::App app("Reproduces the paper's Tables 3 and 4 and Figures 3-7 on the simulated Scorbot");
   app.add_option("--out", settings.out, "output folder")->capture_default_str();
   app.add_option("--only", settings.only, "SCENARIO or SCENARIO,VARIANT (default: all 20 runs)");
@@ -437,7 +439,7 @@ int main(int argc, char** argv) {
   std::vector<std::thread> threads;
   for (int t = 0; t < std::min<int>(settings.jobs, static_cast<int>(jobs.size())); ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
-  const double simulate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double runs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const std::string& e : errors) {
     if (e.empty()) continue;
     std::cerr << "error: " << e << "\n";
@@ -485,12 +487,18 @@ int main(int argc, char** argv) {
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::ostringstream report;
+    std::ostringstream integrator;
+    if (options.simulator.scheme == IntegrationScheme::kRk45) {
+      integrator << "rtol " << options.simulator.rk45.rtol << ", atol " << options.simulator.rk45.atol;
+    } else {
+      integrator << "step " << options.simulator.rk4_step_s << " s";
+    }
     report << "# AF_DSMC on the simulated Scorbot: the paper's experiments\n\n"
            << "Settings: plant `" << settings.plant << "`, integrator `" << settings.integrator
-           << "` (RK4 step " << options.simulator.rk4_step_s << " s), controller `ControllerParams::Paper()` "
+           << "` (" << integrator.str() << "), controller `ControllerParams::Paper()` "
            << "(CONTROL.md 4.10), sample period " << options.controller.period_s << " s, pre-roll "
            << options.preroll_s << " s, " << results.size() << " runs on " << settings.jobs
-           << " threads: " << Percent(simulate_s) << " s simulating, " << Percent(total_s)
+           << " threads: " << Percent(runs_s) << " s for the runs, their logs and the diagrams, " << Percent(total_s)
            << " s in all. Ours: simulation; paper: experiment on the real arm.\n\n"
            << table3 << table4 << extra;
     for (const auto& f : figures) report << "![" << f << "](figures/" << f << ".png)\n\n";
@@ -499,8 +507,8 @@ int main(int argc, char** argv) {
     WriteText(out / "report.md", report.str());
 
     std::cout << table3 << table4 << extra;
-    std::printf("%zu runs: %.1f s simulating, %.1f s in all; wrote %s/report.md, summary.csv, %zu figures\n",
-                results.size(), simulate_s, total_s, settings.out.c_str(), figures.size());
+    std::printf("%zu runs: %.1f s for the runs, their logs and the diagrams, %.1f s in all; wrote %s/report.md, summary.csv, %zu figures\n",
+                results.size(), runs_s, total_s, settings.out.c_str(), figures.size());
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
