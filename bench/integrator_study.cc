@@ -30,17 +30,16 @@ struct Worst {
   double bound;
   double deviation = 0;  // max |ΔRMS| / RMS_RK4 over both links
   std::string run;
-  std::vector<std::string> beyond;
+  int beyond = 0;  // runs × links over the bound
   void Add(double d, const RunResult& r, int joint) {
-    const std::string name = r.scenario + " " + r.variant + " link " + std::to_string(joint + 1);
-    if (d > bound) beyond.push_back(name);
+    if (d > bound) ++beyond;
     if (d <= deviation) return;
     deviation = d;
-    run = name;
+    run = r.scenario + " " + r.variant + " link " + std::to_string(joint + 1);
   }
   std::string Format() const {
     std::string text = Sci(deviation) + " (" + (run.empty() ? "-" : run) + ")";
-    if (bound > 0) text += "; over " + Sci(bound) + ": " + std::to_string(beyond.size());
+    if (bound > 0) text += "; over " + Sci(bound) + ": " + std::to_string(beyond);
     return text;
   }
   static std::string Sci(double v) {
