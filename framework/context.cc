@@ -17,6 +17,8 @@ Context::Context(const System& system, const Program& program)
   signals_.setZero(program.num_signals);
   input_fixed_.assign(program.inputs.size(), false);
   records_.resize(program.slots.size());
+  cache_values_.setZero(program.num_cache_values);
+  cache_pass_.assign(program.num_cache_entries, UINT64_MAX);
   for (std::size_t s = 0; s < program.slots.size(); ++s) {
     const LeafSlot& slot = program.slots[s];
     xc_.segment(slot.xc.begin, slot.xc.size) = slot.leaf->default_continuous_state();

@@ -2,6 +2,7 @@
 // Context: every run-time value of one simulation of a system — time, the concatenated
 // continuous and discrete states of all its leaves, the signal buffer (inputs and outputs of
 // every port, allocated once) and per-leaf records such as logs.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -64,6 +65,12 @@ class Context {
   Vector signals_;
   std::vector<bool> input_fixed_;
   std::vector<std::unique_ptr<LeafRecords>> records_;  // per slot
+  // Cache entries (LeafSystem::DeclareCacheEntry): a value is current while its pass equals
+  // pass_, which every computation of outputs advances. Mutable: a cache is not a value of the
+  // context, only a memo of one.
+  mutable Vector cache_values_;
+  mutable std::vector<std::uint64_t> cache_pass_;  // per entry; UINT64_MAX: never computed
+  std::uint64_t pass_ = 0;
 };
 
 }  // namespace blocksim

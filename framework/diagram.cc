@@ -160,15 +160,36 @@ class Flattener {
     }
     std::vector<Vertex> reversed;
     boost::topological_sort(g, std::back_inserter(reversed));
-    // Outputs the derivatives need: those read by continuous leaves, then, through direct
-    // feedthrough, whatever those outputs read.
     std::vector<std::vector<int>> sources(num_vertices_);
     for (auto [e, end] = boost::edges(g); e != end; ++e) {
       sources[boost::target(*e, g)].push_back(static_cast<int>(boost::source(*e, g)));
     }
+    // What the derivatives need, and what the events (and initialization updates) need.
+    const std::vector<bool> needed = NeededBy(p_.continuous_slots, sources);
+    std::vector<int> event_slots = p_.initialization_slots;
+    for (const ScheduledEvent& ev : p_.events) event_slots.push_back(ev.slot);
+    const std::vector<bool> needed_by_events = NeededBy(event_slots, sources);
+    // An output varies between events if it reads time or continuous state, or reads an output
+    // that varies.
+    std::vector<bool> varies(num_vertices_, false);
+    for (auto it = reversed.rbegin(); it != reversed.rend(); ++it) {
+      const auto [s, k] = vertex_port[*it];
+      bool v = p_.slots[s].leaf->output_reads_time_or_state(k);
+      for (int u : sources[*it]) v = v || varies[u];
+      varies[*it] = v;
+      p_.output_order.push_back(vertex_port[*it]);
+      if (needed_by_events[*it]) p_.event_order.push_back(vertex_port[*it]);
+      if (needed[*it]) (v ? p_.derivative_order : p_.refresh_order).push_back(vertex_port[*it]);
+    }
+  }
+
+  // The output vertices the inputs of `slots` read, and, through direct feedthrough, whatever
+  // those read.
+  std::vector<bool> NeededBy(const std::vector<int>& slots,
+                             const std::vector<std::vector<int>>& sources) const {
     std::vector<bool> needed(num_vertices_, false);
     std::vector<int> stack;
-    for (int s : p_.continuous_slots) {
+    for (int s : slots) {
       for (const Segment& in : p_.slots[s].inputs) {
         const int v = VertexWriting(in);
         if (v >= 0 && !needed[v]) needed[v] = true, stack.push_back(v);
@@ -181,17 +202,7 @@ class Flattener {
         if (!needed[u]) needed[u] = true, stack.push_back(u);
       }
     }
-    // An output varies between events if it reads time or continuous state, or reads an output
-    // that varies.
-    std::vector<bool> varies(num_vertices_, false);
-    for (auto it = reversed.rbegin(); it != reversed.rend(); ++it) {
-      const auto [s, k] = vertex_port[*it];
-      bool v = p_.slots[s].leaf->output_reads_time_or_state(k);
-      for (int u : sources[*it]) v = v || varies[u];
-      varies[*it] = v;
-      p_.output_order.push_back(vertex_port[*it]);
-      if (needed[*it]) (v ? p_.derivative_order : p_.refresh_order).push_back(vertex_port[*it]);
-    }
+    return needed;
   }
 
   [[noreturn]] void ThrowLoop(const DependencyGraph& g, const std::vector<Edge>& tree_parent,
@@ -230,6 +241,7 @@ class Flattener {
 std::unique_ptr<Program> Diagram::Compile() const {
   auto p = std::make_unique<Program>();
   Flattener(*this, *p).Run();
+  p->LayOutCaches();
   return p;
 }
 

@@ -33,6 +33,9 @@ class LeafContext {
   /// This leaf's per-context records (nullptr if it keeps none): logs, or scratch space such as
   /// a multibody engine's state. Mutable, because they belong to the context, not the block.
   LeafRecords* records() const { return context_->records_[slot_->index].get(); }
+  /// The value of cache entry `entry` of this leaf (see LeafSystem::DeclareCacheEntry), computed
+  /// now if this evaluation has not computed it yet.
+  inline ConstVectorRef cache(int entry) const;
 
  private:
   const Context* context_;

@@ -75,6 +75,11 @@ class LeafSystem : public System {
   void CalcLeafTimeDerivatives(const LeafContext& context, VectorRef xdot) const {
     DoCalcTimeDerivatives(context, xdot);
   }
+  int num_cache_entries() const { return static_cast<int>(cache_calcs_.size()); }
+  int cache_entry_size(int entry) const { return cache_sizes_[entry]; }
+  void CalcCacheEntry(const LeafContext& context, int entry, VectorRef value) const {
+    (this->*cache_calcs_[entry])(context, value);
+  }
   /// Input indices read directly by output `port`.
   const std::vector<int>& feedthrough_inputs(int port) const { return feedthrough_[port]; }
   /// Whether output `port` reads time or continuous state itself (see ReadsTimeOrState).
@@ -107,6 +112,17 @@ class LeafSystem : public System {
     return AddOutput(std::move(name), size, {nullptr, std::move(calc)}, std::move(feedthrough), reads);
   }
 
+
+  /// A value that several outputs (or the derivatives, or an update) of this leaf share: `calc`
+  /// computes it at most once per evaluation, on the first c.cache(entry). Any output that
+  /// reads it must declare direct feedthrough on every input `calc` reads. Returns `entry`.
+  template <class Derived>
+  int DeclareCacheEntry(int size, void (Derived::*calc)(const LeafContext&, VectorRef) const) {
+    if (size <= 0) ThrowInvalid("cache entry size " + std::to_string(size) + ", must be > 0");
+    cache_calcs_.push_back(static_cast<OutputMethod>(calc));
+    cache_sizes_.push_back(size);
+    return num_cache_entries() - 1;
+  }
 
   /// Continuous state x whose ẋ DoCalcTimeDerivatives gives; the shared integrator owns it.
   void DeclareContinuousState(const Vector& initial);
@@ -160,6 +176,8 @@ class LeafSystem : public System {
   void AddPeriodicEvent(double period_s, double offset_s, UpdateCalc update, PublishCalc publish);
 
   std::vector<OutputCalcs> output_calcs_;
+  std::vector<OutputMethod> cache_calcs_;
+  std::vector<int> cache_sizes_;
   std::vector<std::vector<int>> feedthrough_;
   std::vector<bool> reads_time_or_state_;
   Vector default_xc_;
@@ -167,5 +185,16 @@ class LeafSystem : public System {
   std::vector<PeriodicEvent> periodic_events_;
   UpdateCalc initialization_update_;
 };
+
+ConstVectorRef LeafContext::cache(int entry) const {
+  const int k = slot_->first_cache + entry;
+  const Segment& s = slot_->caches[entry];
+  double* value = context_->cache_values_.data() + s.begin;
+  if (context_->cache_pass_[k] != context_->pass_) {
+    slot_->leaf->CalcCacheEntry(*this, entry, VectorRef(value, s.size));
+    context_->cache_pass_[k] = context_->pass_;
+  }
+  return ConstVectorRef(value, s.size);
+}
 
 }  // namespace blocksim

@@ -9,35 +9,42 @@
 
 namespace blocksim {
 
-namespace {
-// Hot path: every derivative evaluation computes its outputs through here.
-void CalcOutputsIn(const Program& p, const std::vector<std::pair<int, int>>& order, Context& context,
-                   double* signals) {
+// Hot path: every derivative evaluation computes its outputs through here. Each call starts a
+// new evaluation pass: the time, states or inputs may have changed, so cache entries are stale.
+void Program::CalcOutputsIn(const std::vector<std::pair<int, int>>& order, Context& context) const {
+  ++context.pass_;
+  double* signals = context.signals_.data();
   for (const auto& [s, port] : order) {
-    const LeafSlot& slot = p.slots[s];
+    const LeafSlot& slot = slots[s];
     const Segment& out = slot.outputs[port];
     slot.leaf->CalcOutput(LeafContext(context, slot), port, VectorRef(signals + out.begin, out.size));
   }
 }
-}  // namespace
 
-double* Program::Signals(Context& context) { return context.signals_.data(); }
+void Program::CalcOutputs(Context& context) const { CalcOutputsIn(output_order, context); }
 
-void Program::CalcOutputs(Context& context) const {
-  CalcOutputsIn(*this, output_order, context, Signals(context));
-}
+void Program::CalcEventOutputs(Context& context) const { CalcOutputsIn(event_order, context); }
 
-void Program::RefreshSampledOutputs(Context& context) const {
-  CalcOutputsIn(*this, refresh_order, context, Signals(context));
-}
+void Program::RefreshSampledOutputs(Context& context) const { CalcOutputsIn(refresh_order, context); }
 
 // Hot path: outputs, then ẋ of every leaf with continuous state.
 void Program::CalcDerivatives(Context& context, double* xdot) const {
-  CalcOutputsIn(*this, derivative_order, context, Signals(context));
+  CalcOutputsIn(derivative_order, context);
   for (int s : continuous_slots) {
     const LeafSlot& slot = slots[s];
     slot.leaf->CalcLeafTimeDerivatives(LeafContext(context, slot),
                                    VectorRef(xdot + slot.xc.begin, slot.xc.size));
+  }
+}
+
+void Program::LayOutCaches() {
+  for (LeafSlot& slot : slots) {
+    slot.first_cache = num_cache_entries;
+    for (int k = 0; k < slot.leaf->num_cache_entries(); ++k) {
+      slot.caches.push_back({num_cache_values, slot.leaf->cache_entry_size(k)});
+      num_cache_values += slot.leaf->cache_entry_size(k);
+    }
+    num_cache_entries += slot.leaf->num_cache_entries();
   }
 }
 

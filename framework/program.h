@@ -26,6 +26,8 @@ struct LeafSlot {
   Segment xd;                      // in Context discrete state
   std::vector<Segment> inputs;     // in Context signals: where each input reads from
   std::vector<Segment> outputs;    // in Context signals: where each output is written
+  std::vector<Segment> caches;     // in Context cache values: each cache entry of the leaf
+  int first_cache = 0;             // the index of its first cache entry in Context
 };
 
 struct ScheduledEvent {
@@ -45,10 +47,15 @@ struct Program {
   // The outputs the derivatives need that are constant between events (sampled outputs, and
   // what only they feed): computed after each event's updates, not at every stage.
   std::vector<std::pair<int, int>> refresh_order;
+  // The outputs read by leaves with periodic events or initialization updates, directly or
+  // through direct feedthrough: what an event time computes before its updates.
+  std::vector<std::pair<int, int>> event_order;
   std::vector<int> continuous_slots;              // slots with continuous state
   std::vector<Segment> inputs;                    // the compiled system's own input ports
   std::vector<Segment> outputs;                   // the compiled system's own output ports
   int num_signals = 0;
+  int num_cache_values = 0;
+  int num_cache_entries = 0;
   int num_continuous = 0;
   int num_discrete = 0;
   std::vector<ScheduledEvent> events;
@@ -57,18 +64,22 @@ struct Program {
 
   /// Computes every leaf output, in dependency order, into the context's signal buffer.
   void CalcOutputs(Context& context) const;
+  /// Computes the outputs of event_order: before publishes and discrete updates.
+  void CalcEventOutputs(Context& context) const;
   /// Computes the outputs of refresh_order: after any change of discrete state or fixed inputs.
   void RefreshSampledOutputs(Context& context) const;
   /// The varying outputs the derivatives need, then ẋ of every leaf into `xdot`
   /// (num_continuous doubles). Sampled outputs are used as last refreshed; others are left.
   void CalcDerivatives(Context& context, double* xdot) const;
+  /// Lays out the cache entries of every slot (both compilers call it last).
+  void LayOutCaches();
   /// The slot of a leaf of this program; throws naming the system otherwise.
   int SlotOf(const System& leaf) const;
   /// The slot whose continuous state holds global index `i`.
   int SlotOfContinuousIndex(int i) const;
 
  private:
-  static double* Signals(Context& context);
+  void CalcOutputsIn(const std::vector<std::pair<int, int>>& order, Context& context) const;
 };
 
 }  // namespace blocksim

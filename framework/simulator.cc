@@ -51,7 +51,13 @@ Simulator::Simulator(const System& system, std::unique_ptr<Context> context, Sim
     throw std::invalid_argument("Simulator: the context belongs to " + context_->system().path() +
                                 ", not to " + system.path());
   }
-  due_.reserve(program_.events.size());
+  for (int e = 0; e < static_cast<int>(program_.events.size()); ++e) {
+    const ScheduledEvent& ev = program_.events[e];
+    auto same = [&](const EventGroup& g) { return g.period_s == ev.period_s && g.offset_s == ev.offset_s; };
+    auto g = std::find_if(groups_.begin(), groups_.end(), same);
+    if (g == groups_.end()) g = groups_.insert(groups_.end(), {ev.period_s, ev.offset_s, {}});
+    g->events.push_back(e);
+  }
   updated_slots_.reserve(program_.slots.size());
 }
 
@@ -61,14 +67,13 @@ void Simulator::Rhs::operator()(double t, const Vector& x, Vector& xdot) {
   program_.CalcDerivatives(context_, xdot.data());
 }
 
-double Simulator::EventTime(std::size_t e, std::int64_t k) const {
-  const ScheduledEvent& ev = program_.events[e];
-  return static_cast<double>(k) * ev.period_s + ev.offset_s;
+double Simulator::EventTime(std::size_t group, std::int64_t k) const {
+  return static_cast<double>(k) * groups_[group].period_s + groups_[group].offset_s;
 }
 
 double Simulator::NextEventTime() const {
   double next = std::numeric_limits<double>::infinity();
-  for (std::size_t e = 0; e < next_k_.size(); ++e) next = std::min(next, EventTime(e, next_k_[e]));
+  for (std::size_t g = 0; g < next_k_.size(); ++g) next = std::min(next, EventTime(g, next_k_[g]));
   return next;
 }
 
@@ -78,17 +83,16 @@ void Simulator::Initialize() {
   if (!std::isfinite(t0)) throw std::invalid_argument("Simulator: the context's time is not finite");
   x_ = context_->xc_;
   if (!x_.allFinite()) ThrowNonFinite(t0, x_);
-  next_k_.resize(program_.events.size());
-  for (std::size_t e = 0; e < program_.events.size(); ++e) {
-    const ScheduledEvent& ev = program_.events[e];
-    auto k = static_cast<std::int64_t>(std::ceil((t0 - ev.offset_s) / ev.period_s));
-    while (EventTime(e, k) < t0) ++k;
-    while (EventTime(e, k - 1) >= t0) --k;
-    next_k_[e] = k;
+  next_k_.resize(groups_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    auto k = static_cast<std::int64_t>(std::ceil((t0 - groups_[g].offset_s) / groups_[g].period_s));
+    while (EventTime(g, k) < t0) ++k;
+    while (EventTime(g, k - 1) >= t0) --k;
+    next_k_[g] = k;
   }
   next_event_time_ = NextEventTime();
   if (!program_.initialization_slots.empty()) {
-    program_.CalcOutputs(*context_);
+    program_.CalcEventOutputs(*context_);
     context_->xd_next_ = context_->xd_;
     for (int s : program_.initialization_slots) {
       const LeafSlot& slot = program_.slots[s];
@@ -102,15 +106,17 @@ void Simulator::Initialize() {
 }
 
 void Simulator::CommitDiscrete(const std::vector<int>& slots) {
-  for (int s : slots) {
-    const Segment& xd = program_.slots[s].xd;
-    for (int i = 0; i < xd.size; ++i) {
-      if (!std::isfinite(context_->xd_next_[xd.begin + i])) {
-        throw SimulationError("simulation stopped at t = " + Num(context_->time_) +
-                                  ": discrete update of block '" + program_.slots[s].leaf->path() +
-                                  "' made its discrete state " + std::to_string(i) + " " +
-                                  Num(context_->xd_next_[xd.begin + i]),
-                              context_->time_);
+  if (!context_->xd_next_.allFinite()) {  // one vectorised check; the culprit search is rare
+    for (int s : slots) {
+      const Segment& xd = program_.slots[s].xd;
+      for (int i = 0; i < xd.size; ++i) {
+        if (!std::isfinite(context_->xd_next_[xd.begin + i])) {
+          throw SimulationError("simulation stopped at t = " + Num(context_->time_) +
+                                    ": discrete update of block '" + program_.slots[s].leaf->path() +
+                                    "' made its discrete state " + std::to_string(i) + " " +
+                                    Num(context_->xd_next_[xd.begin + i]),
+                                context_->time_);
+        }
       }
     }
   }
@@ -123,28 +129,27 @@ void Simulator::HandleEventsAt(double t) {
   ++num_event_times_;
   context_->time_ = t;
   context_->xc_ = x_;
-  program_.CalcOutputs(*context_);
-  due_.clear();
-  for (std::size_t e = 0; e < next_k_.size(); ++e) {
-    if (EventTime(e, next_k_[e]) <= t) due_.push_back(static_cast<int>(e));
-  }
+  program_.CalcEventOutputs(*context_);
   // Publishes and updates all read the pre-event context; updates are committed together.
   updated_slots_.clear();
   bool copied = false;
-  for (int e : due_) {
-    const ScheduledEvent& ev = program_.events[e];
-    const LeafSlot& slot = program_.slots[ev.slot];
-    const auto& event = slot.leaf->periodic_events()[ev.event];
-    if (event.publish) {
-      event.publish(LeafContext(*context_, slot), *context_->records_[ev.slot]);
-    } else {
-      if (!copied) context_->xd_next_ = context_->xd_;
-      copied = true;
-      event.update(LeafContext(*context_, slot),
-                   VectorRef(context_->xd_next_.data() + slot.xd.begin, slot.xd.size));
-      updated_slots_.push_back(ev.slot);
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    if (EventTime(g, next_k_[g]) > t) continue;
+    for (int e : groups_[g].events) {
+      const ScheduledEvent& ev = program_.events[e];
+      const LeafSlot& slot = program_.slots[ev.slot];
+      const auto& event = slot.leaf->periodic_events()[ev.event];
+      if (event.publish) {
+        event.publish(LeafContext(*context_, slot), *context_->records_[ev.slot]);
+      } else {
+        if (!copied) context_->xd_next_ = context_->xd_;
+        copied = true;
+        event.update(LeafContext(*context_, slot),
+                     VectorRef(context_->xd_next_.data() + slot.xd.begin, slot.xd.size));
+        updated_slots_.push_back(ev.slot);
+      }
     }
-    ++next_k_[e];
+    ++next_k_[g];
   }
   next_event_time_ = NextEventTime();
   if (copied) CommitDiscrete(updated_slots_);

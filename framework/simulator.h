@@ -65,7 +65,14 @@ class Simulator {
     Context& context_;
   };
 
-  double EventTime(std::size_t e, std::int64_t k) const;
+  // Events with the same period and offset fire together: one schedule for all of them.
+  struct EventGroup {
+    double period_s;
+    double offset_s;
+    std::vector<int> events;  // indices into Program::events
+  };
+
+  double EventTime(std::size_t group, std::int64_t k) const;
   double NextEventTime() const;
   void HandleEventsAt(double t);
   void CommitDiscrete(const std::vector<int>& slots);
@@ -79,9 +86,9 @@ class Simulator {
   std::unique_ptr<IntegratorBase> integrator_;
   Rhs rhs_;
   Vector x_;
-  std::vector<std::int64_t> next_k_;  // per scheduled event: the next k to fire
-  double next_event_time_ = 0;        // min over events of k·period + offset at next_k_
-  std::vector<int> due_;              // scratch: indices of events due now
+  std::vector<EventGroup> groups_;
+  std::vector<std::int64_t> next_k_;  // per event group: the next k to fire
+  double next_event_time_ = 0;        // min over groups of k·period + offset at next_k_
   std::vector<int> updated_slots_;    // scratch
   bool initialized_ = false;
   std::int64_t num_discrete_updates_ = 0;

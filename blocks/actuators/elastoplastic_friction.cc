@@ -31,20 +31,6 @@ void FrictionParams::Validate(const std::string& who) const {
   CheckPerJoint(who, "theta", theta, n, Positive, "> 0");
 }
 
-namespace {
-struct FrictionMemo final : LeafRecords {
-  Vector v;  // the q̇ of the last h computed (NaN: none yet)
-  Vector h;
-};
-}  // namespace
-
-std::unique_ptr<LeafRecords> ElastoplasticFriction::DoAllocateRecords() const {
-  auto memo = std::make_unique<FrictionMemo>();
-  memo->v = Vector::Constant(p_.num_joints(), std::numeric_limits<double>::quiet_NaN());
-  memo->h = Vector::Zero(p_.num_joints());
-  return memo;
-}
-
 ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::string name)
     : LeafSystem(std::move(name)), p_(params) {
   p_.Validate(path());
@@ -53,34 +39,29 @@ ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::
   DeclareOutputPort("torque", p_.num_joints(), &ElastoplasticFriction::CalcTorque,
                     DirectFeedthrough::All());
   DeclareContinuousState(Vector::Zero(p_.num_joints()));
+  zdot_ = DeclareCacheEntry(p_.num_joints(), &ElastoplasticFriction::CalcZDot);
 }
 
 // Scalar loops: Eigen's dynamic-size expressions cost more than the arithmetic on 2 joints.
 void ElastoplasticFriction::CalcZDot(const LeafContext& c, VectorRef zdot) const {
-  auto& memo = *static_cast<FrictionMemo*>(c.records());
   const auto z = c.continuous_state();
   const auto v = c.input(0);
-  const int n = p_.num_joints();
-  for (int j = 0; j < n; ++j) {
-    if (!(memo.v[j] == v[j])) {  // NaN never compares equal: the first call computes
-      memo.v[j] = v[j];
-      memo.h[j] = p_.H(j, v[j]);
-    }
-    zdot[j] = v[j] - theta_sigma0_[j] * memo.h[j] * z[j];  // eq. (10)
+  for (int j = 0; j < p_.num_joints(); ++j) {
+    zdot[j] = v[j] - theta_sigma0_[j] * p_.H(j, v[j]) * z[j];  // eq. (10)
   }
 }
 
 void ElastoplasticFriction::CalcTorque(const LeafContext& c, VectorRef torque) const {
-  CalcZDot(c, torque);  // torque holds ż until it is overwritten
+  const auto zdot = c.cache(zdot_);
   const auto z = c.continuous_state();
   const auto v = c.input(0);
   for (int j = 0; j < p_.num_joints(); ++j) {
-    torque[j] = p_.sigma0[j] * z[j] + p_.sigma1[j] * torque[j] + p_.sigma2[j] * v[j];  // eq. (12)
+    torque[j] = p_.sigma0[j] * z[j] + p_.sigma1[j] * zdot[j] + p_.sigma2[j] * v[j];  // eq. (12)
   }
 }
 
 void ElastoplasticFriction::DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const {
-  CalcZDot(c, zdot);
+  zdot = c.cache(zdot_);
 }
 
 }  // namespace blocksim

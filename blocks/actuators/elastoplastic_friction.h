@@ -39,16 +39,15 @@ class ElastoplasticFriction final : public LeafSystem {
   const FrictionParams& params() const { return p_; }
 
  private:
-  // h(q̇) holds the model's one exp; an evaluation needs ż for the torque and again for the
-  // derivative at the same q̇, so each context remembers the last h (records: per context,
-  // thread-safe).
+  // ż holds the model's one exp per joint; the torque and the derivative both need it, so it is
+  // a cache entry: computed once per evaluation.
   void CalcZDot(const LeafContext& c, VectorRef zdot) const;
-  std::unique_ptr<LeafRecords> DoAllocateRecords() const override;
   void CalcTorque(const LeafContext& c, VectorRef torque) const;
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const override;
 
   FrictionParams p_;
   Vector theta_sigma0_;  // θ σ0, per joint
+  int zdot_;             // cache entry
 };
 
 }  // namespace blocksim

@@ -19,17 +19,19 @@ class DeadzoneInverse final : public LeafSystem {
   explicit DeadzoneInverse(const TwoLinkModel& nominal, std::string name = "deadzone_inverse");
 
  private:
-  struct Result {
-    Eigen::Vector2d u_c, delta;
-  };
-  Result Invert(const LeafContext& c) const;
+  // Cache entries, shared by the outputs: [M_n(q) column-major, τ_d, δ] (reads alpha2, q) and
+  // u_c (reads every input).
+  void CalcTorque(const LeafContext& c, VectorRef m_tau_delta) const;
+  void CalcUcEntry(const LeafContext& c, VectorRef u_c) const;
+  Eigen::Vector2d Delta(const LeafContext& c) const { return Eigen::Vector2d(c.cache(torque_).tail<2>()); }
   void CalcAlpha2c(const LeafContext& c, VectorRef y) const;
-  void CalcUc(const LeafContext& c, VectorRef y) const { y = Invert(c).u_c; }
-  void CalcRight(const LeafContext& c, VectorRef y) const { y = Invert(c).delta; }
-  void CalcLeft(const LeafContext& c, VectorRef y) const { y = Eigen::Vector2d::Ones() - Invert(c).delta; }
+  void CalcUc(const LeafContext& c, VectorRef y) const { y = c.cache(u_c_); }
+  void CalcRight(const LeafContext& c, VectorRef y) const { y = Delta(c); }
+  void CalcLeft(const LeafContext& c, VectorRef y) const { y = Eigen::Vector2d::Ones() - Delta(c); }
   void CalcUcRight(const LeafContext& c, VectorRef y) const;
   void CalcUcLeft(const LeafContext& c, VectorRef y) const;
   TwoLinkModel nominal_;
+  int torque_, u_c_;
 };
 
 }  // namespace blocksim

@@ -28,10 +28,15 @@ FrictionObserver::FrictionObserver(const FrictionParams& nominal, double period_
   DeclareOutputPort("z_hat", 2, &FrictionObserver::CalcZ, DirectFeedthrough::None());
   DeclareDiscreteState(Vector::Zero(2));
   DeclarePeriodicDiscreteUpdate(period_s, 0.0, &FrictionObserver::Step);
+  h_ = DeclareCacheEntry(2, &FrictionObserver::CalcH);
+}
+
+void FrictionObserver::CalcH(const LeafContext& c, VectorRef h) const {
+  for (int j = 0; j < 2; ++j) h[j] = nominal_.H(j, c.input(kQdot)[j]);
 }
 
 double FrictionObserver::A(const LeafContext& c, int j) const {
-  return c.input(kTheta)[j] * c.input(kSigma0)[j] * nominal_.H(j, c.input(kQdot)[j]);
+  return c.input(kTheta)[j] * c.input(kSigma0)[j] * c.cache(h_)[j];
 }
 
 double FrictionObserver::ZDot(const LeafContext& c, int j) const {
@@ -52,8 +57,7 @@ void FrictionObserver::CalcZDot(const LeafContext& c, VectorRef zdot) const {
 
 void FrictionObserver::CalcThetaRegressor(const LeafContext& c, VectorRef r) const {
   for (int j = 0; j < 2; ++j) {
-    r[j] = c.input(kSigma1)[j] * c.input(kSigma0)[j] * nominal_.H(j, c.input(kQdot)[j]) *
-           c.discrete_state()[j];
+    r[j] = c.input(kSigma1)[j] * c.input(kSigma0)[j] * c.cache(h_)[j] * c.discrete_state()[j];
   }
 }
 

@@ -19,6 +19,7 @@ class FrictionObserver final : public LeafSystem {
   FrictionObserver(const FrictionParams& nominal, double period_s, std::string name = "friction_observer");
 
  private:
+  void CalcH(const LeafContext& c, VectorRef h) const;  // cache entry: h(q̇), reads qdot
   double A(const LeafContext& c, int j) const;  // θ̂ σ̂0 h(q̇)
   double ZDot(const LeafContext& c, int j) const;
   void CalcFriction(const LeafContext& c, VectorRef t) const;
@@ -29,6 +30,7 @@ class FrictionObserver final : public LeafSystem {
 
   FrictionParams nominal_;
   double period_s_;
+  int h_;  // cache entry
 };
 
 }  // namespace blocksim

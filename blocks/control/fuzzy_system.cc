@@ -1,8 +1,6 @@
 #include "blocks/control/fuzzy_system.h"
 
-#include <array>
 #include <cmath>
-#include <limits>
 
 #include "blocks/actuators/per_joint.h"
 
@@ -21,6 +19,7 @@ FuzzySystem::FuzzySystem(const Vector& spacing, std::string name)
   DeclareInputPort("weights", num_rules_);
   DeclareOutputPort("f", 1, &FuzzySystem::CalcF, DirectFeedthrough::All());
   DeclareOutputPort("basis", num_rules_, &FuzzySystem::CalcBasis, DirectFeedthrough::On({"x"}));
+  basis_ = DeclareCacheEntry(num_rules_, &FuzzySystem::CalcBasisEntry);
 }
 
 void FuzzySystem::Memberships(double x, double d, double* mu) {
@@ -50,35 +49,8 @@ void FuzzySystem::Basis(const double* x, double* basis) const {
   for (int r = 0; r < length; ++r) basis[r] /= sum;  // eq. (21): normalised firing strengths
 }
 
-namespace {
-struct BasisMemo final : LeafRecords {
-  Vector x;  // where `basis` was computed (NaN: not yet)
-  std::array<double, 343> basis;  // 7³, the most rules kMaxInputs allows
-};
-}  // namespace
-
-std::unique_ptr<LeafRecords> FuzzySystem::DoAllocateRecords() const {
-  auto memo = std::make_unique<BasisMemo>();
-  memo->x = Vector::Constant(spacing_.size(), std::numeric_limits<double>::quiet_NaN());
-  return memo;
-}
-
-const double* FuzzySystem::BasisAt(const LeafContext& c) const {
-  auto& memo = *static_cast<BasisMemo*>(c.records());
-  const auto x = c.input(0);
-  if (!(memo.x.array() == x.array()).all()) {
-    memo.x = x;
-    Basis(x.data(), memo.basis.data());
-  }
-  return memo.basis.data();
-}
-
-void FuzzySystem::CalcBasis(const LeafContext& c, VectorRef basis) const {
-  basis = ConstVectorRef(BasisAt(c), num_rules_);
-}
-
 void FuzzySystem::CalcF(const LeafContext& c, VectorRef f) const {
-  f[0] = c.input(1).dot(ConstVectorRef(BasisAt(c), num_rules_));  // eq. (22): f̂ = Wᵀ X
+  f[0] = c.input(1).dot(c.cache(basis_));  // eq. (22): f̂ = Wᵀ X
 }
 
 }  // namespace blocksim

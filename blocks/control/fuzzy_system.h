@@ -25,15 +25,14 @@ class FuzzySystem final : public LeafSystem {
   void Basis(const double* x, double* basis) const;
 
  private:
-  // The f and basis outputs need the same basis (28 exps for two inputs): each context keeps
-  // the last one computed and the x it was computed at.
-  const double* BasisAt(const LeafContext& c) const;
+  // The f and basis outputs need the same basis (14 exps for two inputs): a cache entry.
+  void CalcBasisEntry(const LeafContext& c, VectorRef basis) const { Basis(c.input(0).data(), basis.data()); }
   void CalcF(const LeafContext& c, VectorRef f) const;
-  void CalcBasis(const LeafContext& c, VectorRef basis) const;
-  std::unique_ptr<LeafRecords> DoAllocateRecords() const override;
+  void CalcBasis(const LeafContext& c, VectorRef basis) const { basis = c.cache(basis_); }
 
   Vector spacing_;
   int num_rules_;
+  int basis_;  // cache entry
 };
 
 }  // namespace blocksim

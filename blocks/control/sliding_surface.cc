@@ -19,27 +19,35 @@ SlidingSurface::SlidingSurface(const Eigen::Vector2d& gamma1, const Eigen::Vecto
   DeclareOutputPort("chi", 2, &SlidingSurface::CalcChi, DirectFeedthrough::All());
   DeclareOutputPort("s", 2, &SlidingSurface::CalcS, DirectFeedthrough::All());
   DeclareOutputPort("phi", 2, &SlidingSurface::CalcPhi, DirectFeedthrough::All());
+  g_n_ = DeclareCacheEntry(4, &SlidingSurface::CalcGn);          // reads q
+  s3_ = DeclareCacheEntry(2, &SlidingSurface::CalcS3Entry);      // reads q, i, xi3
+  chi_ = DeclareCacheEntry(2, &SlidingSurface::CalcChiEntry);    // reads every input
 }
 
-Eigen::Vector2d SlidingSurface::S3(const LeafContext& c) const {
-  const Eigen::Matrix2d g_n = nominal_.MassMatrix(c.input(kQ)).inverse();
+void SlidingSurface::CalcGn(const LeafContext& c, VectorRef g_n) const {
+  Eigen::Map<Eigen::Matrix2d>(g_n.data()) = nominal_.MassMatrix(c.input(kQ)).inverse();
+}
+
+void SlidingSurface::CalcS3Entry(const LeafContext& c, VectorRef s3) const {
+  const Eigen::Map<const Eigen::Matrix2d> g_n(c.cache(g_n_).data());
   const Eigen::Vector2d x3 = g_n * torque_per_amp_.cwiseProduct(Eigen::Vector2d(c.input(kI)));  // x3 = g_n n k_t i
-  return x3 - Eigen::Vector2d(c.input(kXi3));
+  s3 = x3 - Eigen::Vector2d(c.input(kXi3));
 }
 
-Eigen::Vector2d SlidingSurface::Chi(const LeafContext& c) const {
+void SlidingSurface::CalcChiEntry(const LeafContext& c, VectorRef chi) const {
   // eq. (51): χ = γ1 S1 + γ2 S2 + S3
-  return gamma1_.cwiseProduct(Eigen::Vector2d(c.input(kS1))) +
-         gamma2_.cwiseProduct(Eigen::Vector2d(c.input(kS2))) + S3(c);
+  chi = gamma1_.cwiseProduct(Eigen::Vector2d(c.input(kS1))) +
+        gamma2_.cwiseProduct(Eigen::Vector2d(c.input(kS2))) + Eigen::Vector2d(c.cache(s3_));
 }
 
 void SlidingSurface::CalcS(const LeafContext& c, VectorRef y) const {
-  y = Eigen::Vector2d(c.input(kS2)) + gamma2_.cwiseProduct(Chi(c));  // s = S2 + γ2 χ
+  y = Eigen::Vector2d(c.input(kS2)) + gamma2_.cwiseProduct(Eigen::Vector2d(c.cache(chi_)));  // s = S2 + γ2 χ
 }
 
 void SlidingSurface::CalcPhi(const LeafContext& c, VectorRef y) const {
-  const Eigen::Matrix2d g_n = nominal_.MassMatrix(c.input(kQ)).inverse();
-  y = g_n.transpose() * (Eigen::Vector2d(c.input(kS2)) + gamma2_.cwiseProduct(Chi(c)));  // φ = g_nᵀ s
+  const Eigen::Map<const Eigen::Matrix2d> g_n(c.cache(g_n_).data());
+  y = g_n.transpose() *
+      (Eigen::Vector2d(c.input(kS2)) + gamma2_.cwiseProduct(Eigen::Vector2d(c.cache(chi_))));  // φ = g_nᵀ s
 }
 
 }  // namespace blocksim

@@ -21,14 +21,17 @@ class SlidingSurface final : public LeafSystem {
                  std::string name = "sliding_surface");
 
  private:
-  Eigen::Vector2d S3(const LeafContext& c) const;
-  Eigen::Vector2d Chi(const LeafContext& c) const;
-  void CalcS3(const LeafContext& c, VectorRef y) const { y = S3(c); }
-  void CalcChi(const LeafContext& c, VectorRef y) const { y = Chi(c); }
+  // Cache entries, shared by the outputs: g_n = M_n(q)⁻¹ (column-major), S3 and χ.
+  void CalcGn(const LeafContext& c, VectorRef g_n) const;
+  void CalcS3Entry(const LeafContext& c, VectorRef s3) const;
+  void CalcChiEntry(const LeafContext& c, VectorRef chi) const;
+  void CalcS3(const LeafContext& c, VectorRef y) const { y = c.cache(s3_); }
+  void CalcChi(const LeafContext& c, VectorRef y) const { y = c.cache(chi_); }
   void CalcS(const LeafContext& c, VectorRef y) const;
   void CalcPhi(const LeafContext& c, VectorRef y) const;
   Eigen::Vector2d gamma1_, gamma2_, torque_per_amp_;  // n k_t
   TwoLinkModel nominal_;
+  int g_n_, s3_, chi_;
 };
 
 }  // namespace blocksim

@@ -211,6 +211,38 @@ TEST(Simulator, BlocksBehindAZohAreEvaluatedOnlyAtSamples) {
   EXPECT_EQ(sim.integrator_stats().derivative_evaluations, 40000);
 }
 
+TEST(Simulator, EventTimesComputeOnlyWhatTheEventsRead) {
+  // The plant-side output below feeds no event and no state: nothing computes it during a run.
+  DiagramBuilder b("lean");
+  auto& x = b.AddSystem<Integrator>(Vector::Ones(1), "x");
+  auto& unread = b.AddSystem<testing::CountingPassThrough>();
+  auto& zoh = b.AddSystem<ZeroOrderHold>(1e-3, 1, "zoh");
+  b.Connect(x.get_output_port("y"), unread.get_input_port("u"));
+  b.Connect(x.get_output_port("y"), zoh.get_input_port("u"));
+  b.Connect(zoh.get_output_port("y"), x.get_input_port("u"));
+  b.ExportOutput(unread.get_output_port("y"), "y");
+  auto d = b.Build();
+  Simulator sim(*d);
+  sim.AdvanceTo(0.1);
+  EXPECT_EQ(unread.evaluations, 0);
+  EXPECT_EQ(d->EvalOutput(sim.get_mutable_context(), "y")[0], sim.get_context().continuous_state()[0]);
+}
+
+TEST(Simulator, EventsOfDifferentRatesEachFireOnTheirOwnSchedule) {
+  DiagramBuilder b("rates");
+  auto& time = b.AddSystem<testing::TimeSource>();
+  auto& fast = b.AddSystem<ZeroOrderHold>(1e-3, 1, "fast");
+  auto& slow = b.AddSystem<ZeroOrderHold>(7e-3, 1, "slow");
+  b.Connect(time.get_output_port("y"), fast.get_input_port("u"));
+  b.Connect(time.get_output_port("y"), slow.get_input_port("u"));
+  auto d = b.Build();
+  Simulator sim(*d);
+  sim.AdvanceTo(1.0);
+  EXPECT_EQ(sim.num_event_times(), 1000);  // every slow sample is also a fast one
+  EXPECT_NEAR(sim.get_context().discrete_state(fast)[0], 0.999, 1e-12);
+  EXPECT_NEAR(sim.get_context().discrete_state(slow)[0], 0.994, 1e-12);  // k = 142
+}
+
 TEST(Simulator, NonFiniteStateStopsTheRunNamingBlockAndState) {
   DiagramBuilder b("sick");
   b.AddSystem<testing::GoesBad>(0.5);
