@@ -241,7 +241,7 @@ class Flattener {
 std::unique_ptr<Program> Diagram::Compile() const {
   auto p = std::make_unique<Program>();
   Flattener(*this, *p).Run();
-  p->LayOutCaches();
+  p->Finalize();
   return p;
 }
 

@@ -81,7 +81,7 @@ std::unique_ptr<Program> LeafSystem::Compile() const {
   if (initialization_update_) p->initialization_slots.push_back(0);
   p->slots.push_back(std::move(slot));
   p->slot_of[this] = 0;
-  p->LayOutCaches();
+  p->Finalize();
   return p;
 }
 

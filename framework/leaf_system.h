@@ -50,6 +50,7 @@ enum class ReadsTimeOrState { kYes, kNo };
 class LeafSystem : public System {
  public:
   using OutputCalc = std::function<void(const LeafContext&, VectorRef)>;
+  using OutputMethod = void (LeafSystem::*)(const LeafContext&, VectorRef) const;
   using UpdateCalc = std::function<void(const LeafContext&, VectorRef)>;
   using PublishCalc = std::function<void(const LeafContext&, LeafRecords&)>;
 
@@ -67,11 +68,11 @@ class LeafSystem : public System {
   const Vector& default_discrete_state() const { return default_xd_; }
 
   // --- used by the framework's evaluation program -------------------------------------------
-  void CalcOutput(const LeafContext& context, int port, VectorRef y) const {
-    const OutputCalcs& calc = output_calcs_[port];
-    if (calc.method) (this->*calc.method)(context, y);  // one indirect call on the hot path
-    else calc.function(context, y);
-  }
+  struct OutputCalcs {  // a method of the derived block, or else a function
+    OutputMethod method;
+    OutputCalc function;
+  };
+  const OutputCalcs& output_calc(int port) const { return output_calcs_[port]; }
   void CalcLeafTimeDerivatives(const LeafContext& context, VectorRef xdot) const {
     DoCalcTimeDerivatives(context, xdot);
   }
@@ -165,11 +166,6 @@ class LeafSystem : public System {
   virtual void DoReserveRecords(LeafRecords& /*records*/, std::size_t /*samples*/) const {}
 
  private:
-  using OutputMethod = void (LeafSystem::*)(const LeafContext&, VectorRef) const;
-  struct OutputCalcs {  // a method of the derived block, or else a function
-    OutputMethod method;
-    OutputCalc function;
-  };
   const OutputPort& AddOutput(std::string name, int size, OutputCalcs calc,
                               DirectFeedthrough feedthrough, ReadsTimeOrState reads);
   std::unique_ptr<Program> Compile() const final;

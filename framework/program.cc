@@ -11,25 +11,29 @@ namespace blocksim {
 
 // Hot path: every derivative evaluation computes its outputs through here. Each call starts a
 // new evaluation pass: the time, states or inputs may have changed, so cache entries are stale.
-void Program::CalcOutputsIn(const std::vector<std::pair<int, int>>& order, Context& context) const {
+void Program::CalcOutputsIn(const std::vector<OutputCall>& calls, Context& context) {
   ++context.pass_;
   double* signals = context.signals_.data();
-  for (const auto& [s, port] : order) {
-    const LeafSlot& slot = slots[s];
-    const Segment& out = slot.outputs[port];
-    slot.leaf->CalcOutput(LeafContext(context, slot), port, VectorRef(signals + out.begin, out.size));
+  for (const OutputCall& call : calls) {
+    // The views are built in the call expressions: a named copy costs a store-forwarding stall.
+    if (call.method) {
+      (call.leaf->*call.method)(LeafContext(context, *call.slot),
+                                VectorRef(signals + call.out.begin, call.out.size));
+    } else {
+      (*call.function)(LeafContext(context, *call.slot), VectorRef(signals + call.out.begin, call.out.size));
+    }
   }
 }
 
-void Program::CalcOutputs(Context& context) const { CalcOutputsIn(output_order, context); }
+void Program::CalcOutputs(Context& context) const { CalcOutputsIn(output_calls_, context); }
 
-void Program::CalcEventOutputs(Context& context) const { CalcOutputsIn(event_order, context); }
+void Program::CalcEventOutputs(Context& context) const { CalcOutputsIn(event_calls_, context); }
 
-void Program::RefreshSampledOutputs(Context& context) const { CalcOutputsIn(refresh_order, context); }
+void Program::RefreshSampledOutputs(Context& context) const { CalcOutputsIn(refresh_calls_, context); }
 
 // Hot path: outputs, then ẋ of every leaf with continuous state.
 void Program::CalcDerivatives(Context& context, double* xdot) const {
-  CalcOutputsIn(derivative_order, context);
+  CalcOutputsIn(derivative_calls_, context);
   for (int s : continuous_slots) {
     const LeafSlot& slot = slots[s];
     slot.leaf->CalcLeafTimeDerivatives(LeafContext(context, slot),
@@ -37,7 +41,21 @@ void Program::CalcDerivatives(Context& context, double* xdot) const {
   }
 }
 
-void Program::LayOutCaches() {
+std::vector<OutputCall> Program::Resolve(const std::vector<std::pair<int, int>>& order) const {
+  std::vector<OutputCall> calls;
+  for (const auto& [s, port] : order) {
+    const LeafSystem::OutputCalcs& calc = slots[s].leaf->output_calc(port);
+    calls.push_back({slots[s].leaf, &slots[s], calc.method, calc.method ? nullptr : &calc.function,
+                     slots[s].outputs[port]});
+  }
+  return calls;
+}
+
+void Program::Finalize() {
+  output_calls_ = Resolve(output_order);
+  event_calls_ = Resolve(event_order);
+  refresh_calls_ = Resolve(refresh_order);
+  derivative_calls_ = Resolve(derivative_order);
   for (LeafSlot& slot : slots) {
     slot.first_cache = num_cache_entries;
     for (int k = 0; k < slot.leaf->num_cache_entries(); ++k) {

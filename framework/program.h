@@ -2,14 +2,18 @@
 // Program: a system flattened at Build() into leaves, buffer offsets and an evaluation order.
 // Everything the hot path needs is resolved here to integers: no strings, no lookups, no
 // allocation while evaluating.
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "framework/types.h"
+
 namespace blocksim {
 
 class Context;
+class LeafContext;
 class LeafSystem;
 class System;
 
@@ -28,6 +32,15 @@ struct LeafSlot {
   std::vector<Segment> outputs;    // in Context signals: where each output is written
   std::vector<Segment> caches;     // in Context cache values: each cache entry of the leaf
   int first_cache = 0;             // the index of its first cache entry in Context
+};
+
+/// One output computation resolved at Build(): what the evaluation loops call, in order.
+struct OutputCall {
+  const LeafSystem* leaf = nullptr;
+  const LeafSlot* slot = nullptr;
+  void (LeafSystem::*method)(const LeafContext&, VectorRef) const = nullptr;  // or else
+  const std::function<void(const LeafContext&, VectorRef)>* function = nullptr;
+  Segment out;  // in Context signals
 };
 
 struct ScheduledEvent {
@@ -71,15 +84,19 @@ struct Program {
   /// The varying outputs the derivatives need, then ẋ of every leaf into `xdot`
   /// (num_continuous doubles). Sampled outputs are used as last refreshed; others are left.
   void CalcDerivatives(Context& context, double* xdot) const;
-  /// Lays out the cache entries of every slot (both compilers call it last).
-  void LayOutCaches();
+  /// Lays out the cache entries of every slot and resolves the orders into calls (both
+  /// compilers call it last).
+  void Finalize();
   /// The slot of a leaf of this program; throws naming the system otherwise.
   int SlotOf(const System& leaf) const;
   /// The slot whose continuous state holds global index `i`.
   int SlotOfContinuousIndex(int i) const;
 
  private:
-  void CalcOutputsIn(const std::vector<std::pair<int, int>>& order, Context& context) const;
+  std::vector<OutputCall> Resolve(const std::vector<std::pair<int, int>>& order) const;
+  static void CalcOutputsIn(const std::vector<OutputCall>& calls, Context& context);
+
+  std::vector<OutputCall> output_calls_, event_calls_, refresh_calls_, derivative_calls_;
 };
 
 }  // namespace blocksim
