@@ -46,7 +46,8 @@ void FuzzySystem::Basis(const double* x, double* basis) const {
   }
   double sum = 0;
   for (int r = 0; r < length; ++r) sum += basis[r];
-  for (int r = 0; r < length; ++r) basis[r] /= sum;  // eq. (21): normalised firing strengths
+  const double inverse = 1.0 / sum;  // one division instead of one per rule
+  for (int r = 0; r < length; ++r) basis[r] *= inverse;  // eq. (21): normalised firing strengths
 }
 
 void FuzzySystem::CalcF(const LeafContext& c, VectorRef f) const {

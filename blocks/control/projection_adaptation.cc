@@ -40,13 +40,19 @@ ProjectionAdaptation::ProjectionAdaptation(const ProjectionAdaptationParams& par
 }
 
 void ProjectionAdaptation::Step(const LeafContext& c, VectorRef next) const {
-  const auto theta = c.discrete_state();
-  const auto regressor = c.input(0);
-  for (Eigen::Index i = 0; i < theta.size(); ++i) {
-    double rate = p_.gain[i] * regressor[i];
-    if (p_.signal_size == 1) rate *= c.input(1)[0];
-    if (p_.signal_size > 1) rate *= c.input(1)[i];
-    next[i] = std::clamp(theta[i] + p_.period_s * rate, p_.lower[i], p_.upper[i]);  // eq. (59)
+  const double* theta = c.discrete_state().data();
+  const double* regressor = c.input(0).data();
+  const double* gain = p_.gain.data();
+  const double* lower = p_.lower.data();
+  const double* upper = p_.upper.data();
+  const Eigen::Index n = next.size();
+  // signal: none, one value for all elements, or one per element (stride 0 or 1)
+  const double one = 1.0;
+  const double* signal = p_.signal_size == 0 ? &one : c.input(1).data();
+  const Eigen::Index stride = p_.signal_size > 1 ? 1 : 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double rate = gain[i] * regressor[i] * signal[i * stride];
+    next[i] = std::clamp(theta[i] + p_.period_s * rate, lower[i], upper[i]);  // eq. (59)
   }
 }
 
