@@ -8,7 +8,7 @@ namespace blocksim {
 CircleTrajectory::CircleTrajectory(const Eigen::Vector2d& center_m, double radius_m,
                                    double frequency_rad_s, const TwoLinkKinematics& kinematics,
                                    double start_s, std::string name)
-    : LeafSystem(std::move(name)),
+    : JointTrajectory(std::move(name)),
       center_(center_m),
       radius_(radius_m),
       omega_(frequency_rad_s),
@@ -30,8 +30,6 @@ CircleTrajectory::CircleTrajectory(const Eigen::Vector2d& center_m, double radiu
         << radius_m << " m) leaves the reachable annulus " << inner << " < r < " << outer << " m";
     ThrowInvalid(msg.str());
   }
-  DeclareOutputPort("qd", 2, &CircleTrajectory::CalcQd, DirectFeedthrough::None());
-  DeclareOutputPort("qd_dot", 2, &CircleTrajectory::CalcQdDot, DirectFeedthrough::None());
 }
 
 Eigen::Vector2d CircleTrajectory::CartesianTarget(double t) const {

@@ -7,7 +7,7 @@
 namespace blocksim {
 
 CsvJointTrajectory::CsvJointTrajectory(const std::string& path, std::string name)
-    : LeafSystem(std::move(name)) {
+    : JointTrajectory(std::move(name)) {
   const CsvTable table = ReadCsvTable(path);
   const int tc = table.ColumnIndex("t"), q1 = table.ColumnIndex("q1"), q2 = table.ColumnIndex("q2");
   if (table.num_rows() < 2) {
@@ -29,8 +29,6 @@ CsvJointTrajectory::CsvJointTrajectory(const std::string& path, std::string name
       dq_.push_back((q_[b] - q_[a]) / (t_[b] - t_[a]));  // finite differences
     }
   }
-  DeclareOutputPort("qd", 2, &CsvJointTrajectory::CalcQd, DirectFeedthrough::None());
-  DeclareOutputPort("qd_dot", 2, &CsvJointTrajectory::CalcQdDot, DirectFeedthrough::None());
 }
 
 JointReference CsvJointTrajectory::Eval(double t) const {

@@ -4,8 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "blocks/trajectories/sine_trajectory.h"
-#include "framework/leaf_system.h"
+#include "blocks/trajectories/joint_trajectory.h"
 
 namespace blocksim {
 
@@ -15,17 +14,15 @@ namespace blocksim {
 ///                      q̇d = 0 (the pre-roll); after the last: held at the last with q̇d = 0.
 ///   outputs: qd [2] [rad], qd_dot [2] [rad/s]   (no direct feedthrough)
 /// Bad files are rejected naming file, line and column (csv_table.h); a file needs 2 rows.
-class CsvJointTrajectory final : public LeafSystem {
+class CsvJointTrajectory final : public JointTrajectory {
  public:
   explicit CsvJointTrajectory(const std::string& path, std::string name = "reference");
-  JointReference Eval(double t) const;
+  JointReference Eval(double t) const override;
   double start_time() const { return t_.front(); }
   double end_time() const { return t_.back(); }
   bool has_velocity_columns() const { return has_velocity_; }
 
  private:
-  void CalcQd(const LeafContext& c, VectorRef y) const { y = Eval(c.time()).qd; }
-  void CalcQdDot(const LeafContext& c, VectorRef y) const { y = Eval(c.time()).qd_dot; }
 
   std::vector<double> t_;
   std::vector<Eigen::Vector2d> q_, dq_;

@@ -3,27 +3,20 @@
 // section 6.
 #include <string>
 
-#include "framework/leaf_system.h"
+#include "blocks/trajectories/joint_trajectory.h"
 
 namespace blocksim {
-
-struct JointReference {
-  Eigen::Vector2d qd;
-  Eigen::Vector2d qd_dot;
-};
 
 /// SineTrajectory   qd = A sin(ω (t − t0)), q̇d = A ω cos(ω (t − t0)) for t ≥ t0;
 ///                  before t0 held at qd(t0) = 0 with q̇d = 0 (the pre-roll)
 ///   outputs: qd [2] [rad], qd_dot [2] [rad/s]   (no direct feedthrough)
-class SineTrajectory final : public LeafSystem {
+class SineTrajectory final : public JointTrajectory {
  public:
   SineTrajectory(const Eigen::Vector2d& amplitude_rad, double frequency_rad_s, double start_s = 0.0,
                  std::string name = "reference");
-  JointReference Eval(double t) const;
+  JointReference Eval(double t) const override;
 
  private:
-  void CalcQd(const LeafContext& c, VectorRef y) const { y = Eval(c.time()).qd; }
-  void CalcQdDot(const LeafContext& c, VectorRef y) const { y = Eval(c.time()).qd_dot; }
   Eigen::Vector2d amplitude_;
   double omega_, start_;
 };
