@@ -33,19 +33,23 @@ DcMotor::DcMotor(const DcMotorParams& params, std::string name)
   DeclareOutputPort("torque", n, &DcMotor::CalcTorque, DirectFeedthrough::None());
   DeclareOutputPort("i", n, &DcMotor::CalcCurrent, DirectFeedthrough::None());
   DeclareContinuousState(Vector::Zero(n));
+  torque_per_amp_ = p_.gear_ratio.cwiseProduct(p_.torque_constant);
+  back_emf_gear_ = p_.back_emf_constant.cwiseProduct(p_.gear_ratio);
 }
 
+// Scalar loops: Eigen's dynamic-size expressions cost more than the arithmetic on 2 joints.
 void DcMotor::CalcTorque(const LeafContext& c, VectorRef torque) const {
-  torque = p_.gear_ratio.cwiseProduct(p_.torque_constant).cwiseProduct(c.continuous_state());
+  const auto i = c.continuous_state();
+  for (Eigen::Index j = 0; j < torque.size(); ++j) torque[j] = torque_per_amp_[j] * i[j];
 }
 
 void DcMotor::DoCalcTimeDerivatives(const LeafContext& c, VectorRef di) const {
   const auto i = c.continuous_state();
   const auto v = c.input(0), qdot = c.input(1);
-  // eq. (2) with back-EMF through the gear: L di/dt = V − R i − k_b n q̇
-  di = (v - p_.resistance_ohm.cwiseProduct(i) -
-        p_.back_emf_constant.cwiseProduct(p_.gear_ratio).cwiseProduct(qdot))
-           .cwiseQuotient(p_.inductance_h);
+  for (Eigen::Index j = 0; j < di.size(); ++j) {
+    // eq. (2) with back-EMF through the gear: L di/dt = V − R i − k_b n q̇
+    di[j] = (v[j] - p_.resistance_ohm[j] * i[j] - back_emf_gear_[j] * qdot[j]) / p_.inductance_h[j];
+  }
 }
 
 }  // namespace blocksim

@@ -35,6 +35,8 @@ class DcMotor final : public LeafSystem {
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef di) const override;
 
   DcMotorParams p_;
+  Vector torque_per_amp_;   // n k_t, per joint
+  Vector back_emf_gear_;    // k_b n, per joint
 };
 
 }  // namespace blocksim

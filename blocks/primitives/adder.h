@@ -21,13 +21,18 @@ class Adder final : public LeafSystem {
   }
 
  private:
-  // Hot path (the plant's joint torque): plain loops beat Eigen's dynamic-size expressions here.
+  // Hot path (the plant's joint torque): plain loops beat Eigen's dynamic-size expressions here;
+  // the sign and the input are read once per input, not once per element.
   void CalcY(const LeafContext& c, VectorRef y) const {
-    const auto first = c.input(0);
-    for (Eigen::Index k = 0; k < y.size(); ++k) y[k] = signs_[0] * first[k];
+    const Eigen::Index n = y.size();
+    double* out = y.data();
+    const double first_sign = signs_[0];
+    const double* first = c.input(0).data();
+    for (Eigen::Index k = 0; k < n; ++k) out[k] = first_sign * first[k];
     for (std::size_t i = 1; i < signs_.size(); ++i) {
-      const auto u = c.input(static_cast<int>(i));
-      for (Eigen::Index k = 0; k < y.size(); ++k) y[k] += signs_[i] * u[k];
+      const double sign = signs_[i];
+      const double* u = c.input(static_cast<int>(i)).data();
+      for (Eigen::Index k = 0; k < n; ++k) out[k] += sign * u[k];
     }
   }
   std::vector<double> signs_;
