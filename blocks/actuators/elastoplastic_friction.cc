@@ -35,6 +35,8 @@ ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::
     : LeafSystem(std::move(name)), p_(params) {
   p_.Validate(path());
   theta_sigma0_ = p_.theta.cwiseProduct(p_.sigma0);
+  inverse_stribeck_ = p_.stribeck_rad_s.cwiseInverse();
+  static_minus_coulomb_ = p_.static_nm - p_.coulomb_nm;
   DeclareInputPort("qdot", p_.num_joints());
   DeclareOutputPort("torque", p_.num_joints(), &ElastoplasticFriction::CalcTorque,
                     DirectFeedthrough::All());
@@ -47,7 +49,11 @@ void ElastoplasticFriction::CalcZDot(const LeafContext& c, VectorRef zdot) const
   const auto z = c.continuous_state();
   const auto v = c.input(0);
   for (int j = 0; j < p_.num_joints(); ++j) {
-    zdot[j] = v[j] - theta_sigma0_[j] * p_.H(j, v[j]) * z[j];  // eq. (10)
+    // eq. (10) with h = |v|/g(v), arranged so that one division follows the exp: the
+    // numerator is ready by then.
+    const double r = v[j] * inverse_stribeck_[j];
+    const double g = p_.coulomb_nm[j] + static_minus_coulomb_[j] * std::exp(-r * r);
+    zdot[j] = v[j] - theta_sigma0_[j] * std::abs(v[j]) * z[j] / g;
   }
 }
 

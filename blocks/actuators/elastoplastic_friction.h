@@ -46,7 +46,8 @@ class ElastoplasticFriction final : public LeafSystem {
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const override;
 
   FrictionParams p_;
-  Vector theta_sigma0_;  // θ σ0, per joint
+  // Per joint, for the hot path: θ σ0, 1/v_s, F_s − F_c.
+  Vector theta_sigma0_, inverse_stribeck_, static_minus_coulomb_;
   int zdot_;             // cache entry
 };
 

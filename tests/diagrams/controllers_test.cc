@@ -57,7 +57,12 @@ TEST(ClosedLoop, Table2LiteralStopsWithAClearDivergenceError) {
   const RunResult r = RunExperiment(ScenarioByName("sine"), Variant::kAfDsmcDf, options);
   EXPECT_TRUE(r.diverged);
   EXPECT_LT(r.stop_time_s, 2.0);
-  EXPECT_THAT(r.stop_reason, AllOf(HasSubstr("t = "), HasSubstr("plant/arm")));
+  // Where it blows up depends on last bits (the bristle stiffness makes RK4 at 10 kHz unstable
+  // once |q̇| grows): either the state turns non-finite, named by block, or the tracking error
+  // passes the divergence bound first, named by joint. Both name the time.
+  EXPECT_THAT(r.stop_reason,
+              AllOf(HasSubstr("t = "), ::testing::AnyOf(HasSubstr("plant/arm"), HasSubstr("|q1 - qd1|"),
+                                                        HasSubstr("|q2 - qd2|"))));
   for (std::size_t k = 0; k < r.tracking.num_samples(); ++k) {
     ASSERT_TRUE(r.tracking.sample(k).allFinite()) << "sample " << k << " of the log is not finite";
   }
