@@ -36,13 +36,13 @@ void LeafSystem::DeclareDiscreteState(const Vector& initial) {
   default_xd_ = initial;
 }
 
-void LeafSystem::AddPeriodicEvent(double period_s, double offset_s, UpdateCalc update,
-                                  PublishCalc publish) {
+void LeafSystem::AddPeriodicEvent(double period_s, double offset_s, UpdateMethod update,
+                                  PublishMethod publish) {
   if (!(period_s > 0) || !std::isfinite(period_s)) {
     ThrowInvalid("periodic event period_s = " + std::to_string(period_s) + ", must be > 0");
   }
   if (!std::isfinite(offset_s)) ThrowInvalid("periodic event offset_s must be finite");
-  periodic_events_.push_back({period_s, offset_s, std::move(update), std::move(publish)});
+  periodic_events_.push_back({period_s, offset_s, update, publish});
 }
 
 void LeafSystem::DoCalcTimeDerivatives(const LeafContext&, VectorRef) const {

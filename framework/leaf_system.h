@@ -51,14 +51,15 @@ class LeafSystem : public System {
  public:
   using OutputCalc = std::function<void(const LeafContext&, VectorRef)>;
   using OutputMethod = void (LeafSystem::*)(const LeafContext&, VectorRef) const;
-  using UpdateCalc = std::function<void(const LeafContext&, VectorRef)>;
-  using PublishCalc = std::function<void(const LeafContext&, LeafRecords&)>;
+  // Methods of the derived block, called through one member-function pointer each.
+  using UpdateMethod = OutputMethod;  // (context, next discrete state)
+  using PublishMethod = void (LeafSystem::*)(const LeafContext&, LeafRecords&) const;
 
   struct PeriodicEvent {
     double period_s;
     double offset_s;
-    UpdateCalc update;    // set for a discrete update
-    PublishCalc publish;  // set for a publish (records only, no state change)
+    UpdateMethod update;    // set for a discrete update
+    PublishMethod publish;  // set for a publish (records only, no state change)
   };
 
   bool is_diagram() const final { return false; }
@@ -86,7 +87,7 @@ class LeafSystem : public System {
   /// Whether output `port` reads time or continuous state itself (see ReadsTimeOrState).
   bool output_reads_time_or_state(int port) const { return reads_time_or_state_[port]; }
   const std::vector<PeriodicEvent>& periodic_events() const { return periodic_events_; }
-  const UpdateCalc& initialization_update() const { return initialization_update_; }
+  UpdateMethod initialization_update() const { return initialization_update_; }
   std::unique_ptr<LeafRecords> AllocateRecords() const { return DoAllocateRecords(); }
   void ReserveRecords(LeafRecords& records, std::size_t samples) const {
     DoReserveRecords(records, samples);
@@ -136,26 +137,19 @@ class LeafSystem : public System {
   template <class Derived>
   void DeclarePeriodicDiscreteUpdate(double period_s, double offset_s,
                                      void (Derived::*update)(const LeafContext&, VectorRef) const) {
-    const auto* self = static_cast<const Derived*>(this);
-    AddPeriodicEvent(period_s, offset_s,
-                     [self, update](const LeafContext& c, VectorRef next) { (self->*update)(c, next); },
-                     nullptr);
+    // Called on this object (a Derived), so the casts to LeafSystem members are safe.
+    AddPeriodicEvent(period_s, offset_s, static_cast<UpdateMethod>(update), nullptr);
   }
   /// Once, when the simulator initializes, at the start time (pre-event semantics as above).
   template <class Derived>
   void DeclareInitializationUpdate(void (Derived::*update)(const LeafContext&, VectorRef) const) {
-    const auto* self = static_cast<const Derived*>(this);
-    initialization_update_ = [self, update](const LeafContext& c, VectorRef next) {
-      (self->*update)(c, next);
-    };
+    initialization_update_ = static_cast<UpdateMethod>(update);
   }
   /// At t = k·period + offset `publish` may write this leaf's records (logs), nothing else.
   template <class Derived>
   void DeclarePeriodicPublish(double period_s, double offset_s,
                               void (Derived::*publish)(const LeafContext&, LeafRecords&) const) {
-    const auto* self = static_cast<const Derived*>(this);
-    AddPeriodicEvent(period_s, offset_s, nullptr,
-                     [self, publish](const LeafContext& c, LeafRecords& r) { (self->*publish)(c, r); });
+    AddPeriodicEvent(period_s, offset_s, nullptr, static_cast<PublishMethod>(publish));
   }
 
   /// ẋ; required when the leaf declares continuous state.
@@ -169,7 +163,7 @@ class LeafSystem : public System {
   const OutputPort& AddOutput(std::string name, int size, OutputCalcs calc,
                               DirectFeedthrough feedthrough, ReadsTimeOrState reads);
   std::unique_ptr<Program> Compile() const final;
-  void AddPeriodicEvent(double period_s, double offset_s, UpdateCalc update, PublishCalc publish);
+  void AddPeriodicEvent(double period_s, double offset_s, UpdateMethod update, PublishMethod publish);
 
   std::vector<OutputCalcs> output_calcs_;
   std::vector<OutputMethod> cache_calcs_;
@@ -179,7 +173,7 @@ class LeafSystem : public System {
   Vector default_xc_;
   Vector default_xd_;
   std::vector<PeriodicEvent> periodic_events_;
-  UpdateCalc initialization_update_;
+  UpdateMethod initialization_update_ = nullptr;
 };
 
 ConstVectorRef LeafContext::cache(int entry) const {

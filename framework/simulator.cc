@@ -96,7 +96,7 @@ void Simulator::Initialize() {
     context_->xd_next_ = context_->xd_;
     for (int s : program_.initialization_slots) {
       const LeafSlot& slot = program_.slots[s];
-      slot.leaf->initialization_update()(
+      (slot.leaf->*slot.leaf->initialization_update())(
           LeafContext(*context_, slot),
           VectorRef(context_->xd_next_.data() + slot.xd.begin, slot.xd.size));
     }
@@ -140,12 +140,12 @@ void Simulator::HandleEventsAt(double t) {
       const LeafSlot& slot = program_.slots[ev.slot];
       const auto& event = slot.leaf->periodic_events()[ev.event];
       if (event.publish) {
-        event.publish(LeafContext(*context_, slot), *context_->records_[ev.slot]);
+        (slot.leaf->*event.publish)(LeafContext(*context_, slot), *context_->records_[ev.slot]);
       } else {
         if (!copied) context_->xd_next_ = context_->xd_;
         copied = true;
-        event.update(LeafContext(*context_, slot),
-                     VectorRef(context_->xd_next_.data() + slot.xd.begin, slot.xd.size));
+        (slot.leaf->*event.update)(LeafContext(*context_, slot),
+                                   VectorRef(context_->xd_next_.data() + slot.xd.begin, slot.xd.size));
         updated_slots_.push_back(ev.slot);
       }
     }
