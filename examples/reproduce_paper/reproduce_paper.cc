@@ -13,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -176,6 +177,13 @@ struct Panel {
   bool equal_axes = false;
 };
 
+// A figure of panels, drawn once every run its curves read has finished.
+struct Figure {
+  std::string name, title;
+  std::vector<Panel> panels;
+  int columns;
+};
+
 // The report logs of the runs, by run name ("sine_AF_DSC").
 using RunLogs = std::map<std::string, const Log*>;
 
@@ -183,8 +191,10 @@ using RunLogs = std::map<std::string, const Log*>;
 // (`figures/NAME.csv`) holds exactly what the figure plots: t >= 0 only (the pre-roll is not
 // part of the experiment), one column per run and quantity, already divided by the curve's
 // scale, so gnuplot reads a narrow file and evaluates no expression.
-std::string WriteFigure(const fs::path& out, const RunLogs& logs, const std::string& name,
-                        const std::string& title, const std::vector<Panel>& panels, int columns) {
+std::string WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& figure) {
+  const std::string& name = figure.name;
+  const std::vector<Panel>& panels = figure.panels;
+  const int columns = figure.columns;
   Log data;
   std::map<std::string, int> column_of;  // "run.quantity[/scale]" -> gnuplot column (1 is t)
   std::vector<std::pair<const Log*, int>> sources;  // per data column: log and its column
@@ -236,26 +246,10 @@ std::string WriteFigure(const fs::path& out, const RunLogs& logs, const std::str
      << "set output '" << (out / "figures" / (name + ".png")).string() << "'\n"
      << "set datafile separator comma\nset datafile columnheaders\nset termoption noenhanced\n"
      << "set grid\nset key top right\nset format y \"%.7g\"\n"
-     << "set multiplot layout " << rows << "," << columns << " title '" << title << "'\n"
+     << "set multiplot layout " << rows << "," << columns << " title '" << figure.title << "'\n"
      << plots.str() << "unset multiplot\n";
   WriteText(script, gp.str());
   return "gnuplot '" + script.string() + "'";
-}
-
-// Runs the drawing commands (gnuplot, dot) two at a time; returns which succeeded (char, not a
-// bit-packed vector<bool>: the two threads write neighbouring entries).
-std::vector<char> RunCommands(const std::vector<std::string>& commands) {
-  std::vector<char> ok(commands.size(), false);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t k = next++; k < commands.size(); k = next++) {
-      ok[k] = std::system((commands[k] + " 2>/dev/null").c_str()) == 0;
-    }
-  };
-  std::thread a(work), b(work);
-  a.join();
-  b.join();
-  return ok;
 }
 
 struct Drawing {
@@ -263,11 +257,13 @@ struct Drawing {
   std::string command;
 };
 
-std::vector<Drawing> PlanFigures(const fs::path& out, const RunLogs& logs,
-                                 const std::vector<RunResult>& runs) {
+// The figures whose runs are all among `jobs`.
+std::vector<Figure> PlanFigures(const std::vector<Job>& jobs) {
   auto have = [&](const std::string& s, const std::vector<std::string>& variants) {
-    for (const auto& v : variants)
-      if (!Find(runs, s, v)) return false;
+    for (const auto& v : variants) {
+      const auto is_run = [&](const Job& j) { return j.scenario->name == s && VariantName(j.variant) == v; };
+      if (std::none_of(jobs.begin(), jobs.end(), is_run)) return false;
+    }
     return true;
   };
   auto errors = [](const std::string& scenario, const std::vector<std::string>& variants, int joint) {
@@ -286,9 +282,9 @@ std::vector<Drawing> PlanFigures(const fs::path& out, const RunLogs& logs,
     for (const auto& v : variants) p.curves.push_back({scenario + "_" + v, "x", "y", v});
     return p;
   };
-  std::vector<Drawing> drawn;
+  std::vector<Figure> drawn;
   auto draw = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
-    drawn.push_back({name, WriteFigure(out, logs, name, title, panels, cols)});
+    drawn.push_back({name, title, panels, cols});
   };
   const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"};
   if (have("sine", fig3)) {
@@ -344,12 +340,9 @@ std::vector<Drawing> PlanDiagrams(const fs::path& out, const ControllerParams& p
   for (Variant v : AllVariants()) {
     const fs::path dot = out / "diagrams" / (VariantName(v) + ".dot");
     WriteText(dot, MakeController(v, params)->GetGraphvizString());
-    const fs::path png = out / "diagrams" / (VariantName(v) + ".png");
-    // 72 dpi and the gd renderer keep the labels legible at a quarter of the time of cairo at
-    // 96 dpi (rendering and encoding the ~2000×1500 picture dominate dot's time).
-    if (have_dot) {
-      drawings.push_back({VariantName(v), "dot -Gdpi=72 -Tpng:gd '" + dot.string() + "' -o '" + png.string() + "'"});
-    }
+    const fs::path svg = out / "diagrams" / (VariantName(v) + ".svg");
+    // SVG: scalable, its text searchable, and half the time of a PNG (no rasterising).
+    if (have_dot) drawings.push_back({VariantName(v), "dot -Tsvg '" + dot.string() + "' -o '" + svg.string() + "'"});
   }
   return drawings;
 }
@@ -412,6 +405,30 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<char> diagram_drawn(diagrams.size(), false);  // written by the threads: not vector<bool>
+  // A figure is drawn by the thread that finishes the last of its runs, while the other threads
+  // go on with theirs.
+  const std::vector<Figure> figures = PlanFigures(jobs);
+  RunLogs logs;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    logs[jobs[k].scenario->name + "_" + VariantName(jobs[k].variant)] = &report_logs[k];
+  }
+  std::vector<std::vector<std::size_t>> figures_of_run(jobs.size());
+  std::vector<std::atomic<int>> runs_left(figures.size());
+  for (std::size_t f = 0; f < figures.size(); ++f) {
+    std::set<std::string> runs;
+    for (const Panel& p : figures[f].panels)
+      for (const Curve& c : p.curves) runs.insert(c.run);
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      if (runs.count(jobs[k].scenario->name + "_" + VariantName(jobs[k].variant))) figures_of_run[k].push_back(f);
+    }
+    runs_left[f] = static_cast<int>(runs.size());
+  }
+  std::vector<char> figure_drawn(figures.size(), false);
+  std::vector<std::string> figure_commands(figures.size());
+  auto draw_figure = [&](std::size_t f) {
+    figure_commands[f] = WriteFigure(out, logs, figures[f]);
+    figure_drawn[f] = std::system((figure_commands[f] + " 2>/dev/null").c_str()) == 0;
+  };
   std::atomic<std::size_t> next{0}, next_diagram{0}, done{0};
   std::mutex print;
   auto worker = [&] {
@@ -428,6 +445,14 @@ int main(int argc, char** argv) {
                      r.stop_time_s + options.preroll_s, r.wall_s,
                      static_cast<long long>(r.integrator.derivative_evaluations),
                      r.diverged ? (" - " + r.stop_reason).c_str() : "");
+      } catch (const std::exception& e) {
+        errors[k] = e.what();
+        continue;
+      }
+      try {
+        for (std::size_t f : figures_of_run[k]) {
+          if (--runs_left[f] == 0) draw_figure(f);
+        }
       } catch (const std::exception& e) {
         errors[k] = e.what();
       }
@@ -458,17 +483,10 @@ int main(int argc, char** argv) {
       summary << ',' << r.wall_s << '\n';
     }
     WriteText(out / "summary.csv", summary.str());
-    // Figures are drawn by gnuplot, two processes at a time.
-    RunLogs logs;
-    for (std::size_t k = 0; k < results.size(); ++k) logs[results[k].scenario + "_" + results[k].variant] = &report_logs[k];
-    const std::vector<Drawing> figure_plan = PlanFigures(out, logs, results);
-    std::vector<std::string> commands;
-    for (const Drawing& d : figure_plan) commands.push_back(d.command);
-    const std::vector<char> drawn = RunCommands(commands);
-    std::vector<std::string> figures;
-    for (std::size_t k = 0; k < figure_plan.size(); ++k) {
-      if (drawn[k]) figures.push_back(figure_plan[k].name);
-      else std::cerr << "warning: could not draw " << figure_plan[k].name << " (" << figure_plan[k].command << ")\n";
+    std::vector<std::string> drawn_figures;
+    for (std::size_t f = 0; f < figures.size(); ++f) {
+      if (figure_drawn[f]) drawn_figures.push_back(figures[f].name);
+      else std::cerr << "warning: could not draw " << figures[f].name << " (" << figure_commands[f] << ")\n";
     }
     for (std::size_t k = 0; k < diagrams.size(); ++k) {
       if (!diagram_drawn[k]) std::cerr << "warning: could not draw " << diagrams[k].name << " (" << diagrams[k].command << ")\n";
@@ -498,17 +516,17 @@ int main(int argc, char** argv) {
            << "` (" << integrator.str() << "), controller `ControllerParams::Paper()` "
            << "(CONTROL.md 4.10), sample period " << options.controller.period_s << " s, pre-roll "
            << options.preroll_s << " s, " << results.size() << " runs on " << settings.jobs
-           << " threads: " << Percent(runs_s) << " s for the runs, their logs and the diagrams, " << Percent(total_s)
+           << " threads: " << Percent(runs_s) << " s for the runs, their logs, figures and diagrams, " << Percent(total_s)
            << " s in all. Ours: simulation; paper: experiment on the real arm.\n\n"
            << table3 << table4 << extra;
-    for (const auto& f : figures) report << "![" << f << "](figures/" << f << ".png)\n\n";
+    for (const auto& f : drawn_figures) report << "![" << f << "](figures/" << f << ".png)\n\n";
     report << "Logs: `logs/SCENARIO_VARIANT.csv` (every " << settings.log_every
-           << "th sample of the 1 kHz controller); controller diagrams: `diagrams/VARIANT.png`.\n";
+           << "th sample of the 1 kHz controller); controller diagrams: `diagrams/VARIANT.svg`.\n";
     WriteText(out / "report.md", report.str());
 
     std::cout << table3 << table4 << extra;
-    std::printf("%zu runs: %.1f s for the runs, their logs and the diagrams, %.1f s in all; wrote %s/report.md, summary.csv, %zu figures\n",
-                results.size(), runs_s, total_s, settings.out.c_str(), figures.size());
+    std::printf("%zu runs: %.1f s for the runs, their logs, figures and diagrams, %.1f s in all; wrote %s/report.md, summary.csv, %zu figures\n",
+                results.size(), runs_s, total_s, settings.out.c_str(), drawn_figures.size());
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
