@@ -15,10 +15,14 @@ using namespace blocksim;
 namespace {
 
 // A state that changes every call, so that no stage of Simbody's cache survives.
+// A new state every evaluation, positions and velocities both, so no block can reuse a value;
+// bounded (phase wraps at 1), like a trajectory.
 void Perturb(double* x, double& phase) {
-  phase += 1e-3;
+  phase = phase < 1 ? phase + 1e-3 : 0;
   x[0] = 0.1 + phase;
   x[1] = -0.2 + 0.5 * phase;
+  x[2] = 0.3 + 0.1 * phase;
+  x[3] = -0.4 + 0.2 * phase;
 }
 
 template <class Arm>

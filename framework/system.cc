@@ -125,7 +125,7 @@ void System::CalcTimeDerivatives(Context& context, Vector* derivatives) const {
   context.CheckInputsFixed();
   const Program& p = program();
   derivatives->resize(p.num_continuous);
-  p.CalcOutputs(context);  // sampled outputs too: the context may have been edited
+  p.RefreshSampledOutputs(context);  // the context may have been edited since the last event
   p.CalcDerivatives(context, derivatives->data());
 }
 
