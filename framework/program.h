@@ -51,6 +51,11 @@ struct ScheduledEvent {
 };
 
 struct Program {
+  // The call lists point into `slots`: a copy would point into the original.
+  Program() = default;
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
   std::vector<LeafSlot> slots;
   std::vector<std::pair<int, int>> output_order;  // (slot, output port), topologically sorted
   // The part of output_order that the derivatives need: outputs read, directly or through
