@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -187,11 +188,14 @@ struct Figure {
 // The report logs of the runs, by run name ("sine_AF_DSC").
 using RunLogs = std::map<std::string, const Log*>;
 
-// Writes the figure's data and gnuplot script; returns the command that draws it. The data
+fs::path FigurePng(const fs::path& out, const Figure& figure) { return out / "figures" / (figure.name + ".png"); }
+fs::path FigureScript(const fs::path& out, const Figure& figure) { return out / "figures" / (figure.name + ".gp"); }
+
+// Writes the figure's data and gnuplot script; returns the script's path. The data
 // (`figures/NAME.csv`) holds exactly what the figure plots: t >= 0 only (the pre-roll is not
 // part of the experiment), one column per run and quantity, already divided by the curve's
 // scale, so gnuplot reads a narrow file and evaluates no expression.
-std::string WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& figure) {
+fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& figure) {
   const std::string& name = figure.name;
   const std::vector<Panel>& panels = figure.panels;
   const int columns = figure.columns;
@@ -239,22 +243,58 @@ std::string WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& 
   }
   WriteCsv((out / "figures" / (name + ".csv")).string(), {&data});
 
-  const fs::path script = out / "figures" / (name + ".gp");
+  const fs::path script = FigureScript(out, figure);
   const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
   std::ostringstream gp;
   gp << "set terminal pngcairo size " << 560 * columns << "," << 380 * rows << " font 'Sans,9'\n"
-     << "set output '" << (out / "figures" / (name + ".png")).string() << "'\n"
+     << "set output '" << FigurePng(out, figure).string() << "'\n"
      << "set datafile separator comma\nset datafile columnheaders\nset termoption noenhanced\n"
      << "set grid\nset key top right\nset format y \"%.7g\"\n"
      << "set multiplot layout " << rows << "," << columns << " title '" << figure.title << "'\n"
      << plots.str() << "unset multiplot\n";
   WriteText(script, gp.str());
-  return "gnuplot '" + script.string() + "'";
+  return script;
 }
 
-struct Drawing {
-  std::string name;
-  std::string command;
+// One gnuplot process draws every figure, each as soon as its data is written: starting gnuplot
+// (cairo, fonts) costs as much as drawing a figure. A figure is drawn when its PNG exists once
+// gnuplot has finished.
+class FigurePipe {
+ public:
+  FigurePipe() {
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return;
+    std::signal(SIGPIPE, SIG_IGN);  // a gnuplot that dies makes writes fail, not the program
+    pipe_ = popen("gnuplot 2>/dev/null", "w");
+  }
+  FigurePipe(const FigurePipe&) = delete;
+  FigurePipe& operator=(const FigurePipe&) = delete;
+  ~FigurePipe() { Finish(); }
+
+  /// Queues `script`, which writes `png`; any older `png` is removed first.
+  void Draw(const fs::path& script, const fs::path& png) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    fs::remove(png);
+    if (pipe_ == nullptr) return;
+    // Each script sets its own terminal and output; reset clears what a script leaves set.
+    std::fprintf(pipe_, "load '%s'\nunset output\nreset\n", script.c_str());
+    std::fflush(pipe_);
+  }
+  /// Waits for gnuplot to draw everything queued.
+  void Finish() {
+    if (pipe_ != nullptr) pclose(pipe_);
+    pipe_ = nullptr;
+  }
+
+ private:
+  std::mutex mutex_;
+  FILE* pipe_ = nullptr;
+};
+
+// The controller diagrams, laid out by one dot process: its start costs more than a layout.
+struct Diagrams {
+  std::vector<fs::path> dots;  // dot writes X.dot.svg beside each X.dot
+  std::string command;         // empty without Graphviz
+  static fs::path Svg(const fs::path& dot) { return fs::path(dot).replace_extension(".svg"); }
 };
 
 // The figures whose runs are all among `jobs`.
@@ -334,17 +374,29 @@ std::vector<Figure> PlanFigures(const std::vector<Job>& jobs) {
   return drawn;
 }
 
-std::vector<Drawing> PlanDiagrams(const fs::path& out, const ControllerParams& params) {
-  const bool have_dot = std::system("command -v dot >/dev/null 2>&1") == 0;
-  std::vector<Drawing> drawings;
+Diagrams PlanDiagrams(const fs::path& out, const ControllerParams& params) {
+  Diagrams diagrams;
   for (Variant v : AllVariants()) {
     const fs::path dot = out / "diagrams" / (VariantName(v) + ".dot");
     WriteText(dot, MakeController(v, params)->GetGraphvizString());
-    const fs::path svg = out / "diagrams" / (VariantName(v) + ".svg");
-    // SVG: scalable, its text searchable, and half the time of a PNG (no rasterising).
-    if (have_dot) drawings.push_back({VariantName(v), "dot -Tsvg '" + dot.string() + "' -o '" + svg.string() + "'"});
+    fs::remove(Diagrams::Svg(dot));
+    diagrams.dots.push_back(dot);
   }
-  return drawings;
+  // SVG: scalable, its text searchable, and half the time of a PNG (no rasterising).
+  if (std::system("command -v dot >/dev/null 2>&1") == 0) {
+    diagrams.command = "dot -Tsvg -O";
+    for (const fs::path& dot : diagrams.dots) diagrams.command += " '" + dot.string() + "'";
+  }
+  return diagrams;
+}
+
+void DrawDiagrams(const Diagrams& diagrams) {
+  if (diagrams.command.empty()) return;
+  (void)std::system((diagrams.command + " 2>/dev/null").c_str());
+  for (const fs::path& dot : diagrams.dots) {
+    std::error_code ignored;  // a diagram dot did not write is reported missing by the caller
+    fs::rename(dot.string() + ".svg", Diagrams::Svg(dot), ignored);
+  }
 }
 
 }  // namespace
@@ -395,18 +447,17 @@ int main(int argc, char** argv) {
   std::vector<RunResult> results(jobs.size());
   std::vector<std::string> errors(jobs.size());
   std::vector<Log> report_logs(jobs.size());  // what logs/ holds, kept for the figures
-  // The controller diagrams do not depend on the runs: a thread without a run left draws them
-  // while the others finish theirs.
-  std::vector<Drawing> diagrams;
+  // The controller diagrams do not depend on the runs: the first thread without a run left
+  // draws them while the others finish theirs.
+  Diagrams diagrams;
   try {
     diagrams = PlanDiagrams(out, options.controller);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  std::vector<char> diagram_drawn(diagrams.size(), false);  // written by the threads: not vector<bool>
-  // A figure is drawn by the thread that finishes the last of its runs, while the other threads
-  // go on with theirs.
+  // The thread that finishes the last run of a figure writes its data and queues it to gnuplot,
+  // which draws it while the threads go on with their runs.
   const std::vector<Figure> figures = PlanFigures(jobs);
   RunLogs logs;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
@@ -423,13 +474,12 @@ int main(int argc, char** argv) {
     }
     runs_left[f] = static_cast<int>(runs.size());
   }
-  std::vector<char> figure_drawn(figures.size(), false);
-  std::vector<std::string> figure_commands(figures.size());
+  FigurePipe gnuplot;
   auto draw_figure = [&](std::size_t f) {
-    figure_commands[f] = WriteFigure(out, logs, figures[f]);
-    figure_drawn[f] = std::system((figure_commands[f] + " 2>/dev/null").c_str()) == 0;
+    gnuplot.Draw(WriteFigure(out, logs, figures[f]), FigurePng(out, figures[f]));
   };
-  std::atomic<std::size_t> next{0}, next_diagram{0}, done{0};
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> diagrams_started{false};
   std::mutex print;
   auto worker = [&] {
     for (std::size_t k = next++; k < jobs.size(); k = next++) {
@@ -457,13 +507,12 @@ int main(int argc, char** argv) {
         errors[k] = e.what();
       }
     }
-    for (std::size_t k = next_diagram++; k < diagrams.size(); k = next_diagram++) {
-      diagram_drawn[k] = std::system((diagrams[k].command + " 2>/dev/null").c_str()) == 0;
-    }
+    if (!diagrams_started.exchange(true)) DrawDiagrams(diagrams);
   };
   std::vector<std::thread> threads;
   for (int t = 0; t < std::min<int>(settings.jobs, static_cast<int>(jobs.size())); ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
+  gnuplot.Finish();
   const double runs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const std::string& e : errors) {
     if (e.empty()) continue;
@@ -484,12 +533,14 @@ int main(int argc, char** argv) {
     }
     WriteText(out / "summary.csv", summary.str());
     std::vector<std::string> drawn_figures;
-    for (std::size_t f = 0; f < figures.size(); ++f) {
-      if (figure_drawn[f]) drawn_figures.push_back(figures[f].name);
-      else std::cerr << "warning: could not draw " << figures[f].name << " (" << figure_commands[f] << ")\n";
+    for (const Figure& figure : figures) {
+      if (fs::exists(FigurePng(out, figure))) drawn_figures.push_back(figure.name);
+      else std::cerr << "warning: could not draw " << figure.name << " (gnuplot '" << FigureScript(out, figure).string() << "')\n";
     }
-    for (std::size_t k = 0; k < diagrams.size(); ++k) {
-      if (!diagram_drawn[k]) std::cerr << "warning: could not draw " << diagrams[k].name << " (" << diagrams[k].command << ")\n";
+    for (const fs::path& dot : diagrams.dots) {
+      if (!fs::exists(Diagrams::Svg(dot))) {
+        std::cerr << "warning: could not draw " << Diagrams::Svg(dot).string() << " (dot -Tsvg '" << dot.string() << "' -o '" << Diagrams::Svg(dot).string() << "')\n";
+      }
     }
 
     const std::string table3 = PaperTable(

@@ -30,6 +30,12 @@ grep -q "sine" "$scratch/progress" || fail "no progress line on stderr"
 for f in summary.csv report.md logs/sine_AF_DSC.csv diagrams/AF_DSMC_DF.dot; do
   [ -s "$scratch/ok/$f" ] || fail "missing $f"
 done
+if command -v dot >/dev/null; then  # one dot lays out all five diagrams, named VARIANT.svg
+  for v in AF_DSC AF_DSMC AF_DSMC_D AF_DSMC_DF AF_DSC_DF; do
+    [ -s "$scratch/ok/diagrams/$v.svg" ] || fail "missing diagrams/$v.svg"
+  done
+  ! ls "$scratch/ok/diagrams" | grep -q '\.dot\.svg$' || fail "dot's own output names left in diagrams/"
+fi
 [ "$(head -1 "$scratch/ok/summary.csv")" = "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s" ] \
   || fail "summary.csv header"
 
@@ -44,4 +50,15 @@ if command -v gnuplot >/dev/null; then
   [ "$(head -1 "$data" | tr ',' '\n' | wc -l)" -eq 7 ] || fail "fig4 data columns: $(head -1 "$data")"
   [ "$(sed -n 2p "$data" | cut -d, -f1)" = "0" ] || fail "fig4 data does not start at t = 0: $(sed -n 2p "$data")"
 fi
+# A gnuplot that fails draws nothing: a PNG left from an earlier run is not reported as drawn.
+fake="$scratch/fakebin"
+mkdir -p "$fake" "$scratch/stale/figures"
+printf '#!/bin/sh\ncat >/dev/null\nexit 1\n' >"$fake/gnuplot"
+chmod +x "$fake/gnuplot"
+echo "old" >"$scratch/stale/figures/fig3_sine_dsc_vs_dsmc.png"
+PATH="$fake:$PATH" "$bin" --only sine --plant analytic --integrator rk45 --out "$scratch/stale" \
+  >/dev/null 2>"$scratch/stale.err" || fail "sine runs with a failing gnuplot failed"
+grep -q "could not draw fig3_sine_dsc_vs_dsmc" "$scratch/stale.err" || fail "no warning for the undrawn figure"
+[ ! -e "$scratch/stale/figures/fig3_sine_dsc_vs_dsmc.png" ] || fail "the stale PNG was left in place"
+! grep -q "fig3_sine_dsc_vs_dsmc.png" "$scratch/stale/report.md" || fail "report.md shows an undrawn figure"
 echo "1 passed, 0 failed"
