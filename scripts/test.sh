@@ -3,15 +3,17 @@
 #   release   — every test (unit, regression, soak, examples, install) on the Release build
 #   sanitize  — the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer
 #               (build-asan/); any report fails the run
+#   thread    — ThreadSanitizer (build-tsan/) on what runs threads: the determinism tests (runs in
+#               parallel threads) and reproduce_paper's run threads and figure pipe; any report fails
 #   fuzz      — the CSV reader's libFuzzer target (clang, build-fuzz/) for 60 s from the
 #               committed seeds in tests/fuzz/corpus; any crash fails the run
 # Name stages to run only those: scripts/test.sh release, scripts/test.sh sanitize fuzz.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 stages=("$@")
-[ ${#stages[@]} -gt 0 ] || stages=(release sanitize fuzz)
+[ ${#stages[@]} -gt 0 ] || stages=(release sanitize thread fuzz)
 for s in "${stages[@]}"; do
-  case "$s" in release|sanitize|fuzz) ;; *) echo "error: unknown stage '$s' (valid: release, sanitize, fuzz)" >&2; exit 2 ;; esac
+  case "$s" in release|sanitize|thread|fuzz) ;; *) echo "error: unknown stage '$s' (valid: release, sanitize, thread, fuzz)" >&2; exit 2 ;; esac
 done
 jobs=$(nproc)
 
@@ -28,6 +30,20 @@ run_sanitize() {
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE install
+}
+
+run_thread() {
+  BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=thread >/dev/null
+  cmake --build build-tsan -j "$jobs" --target diagrams_tests reproduce_paper
+  local out
+  out=$(mktemp -d)
+  export TSAN_OPTIONS=halt_on_error=1
+  build-tsan/tests/diagrams_tests --gtest_filter='Determinism.*'
+  build-tsan/examples/reproduce_paper --only sine --plant analytic --integrator rk45 --out "$out" >/dev/null
+  rm -rf "$out"
+  unset TSAN_OPTIONS
+  echo "thread: 2 passed, 0 failed"
 }
 
 run_fuzz() {
