@@ -17,6 +17,9 @@ add_library(blocksim_fused_baseline STATIC fused_baseline.cc)
 target_link_libraries(blocksim_fused_baseline PUBLIC blocksim PRIVATE blocksim_warnings)
 add_executable(closed_loop_bench closed_loop_bench.cc)
 target_link_libraries(closed_loop_bench PRIVATE blocksim_fused_baseline benchmark::benchmark blocksim_warnings)
+# The same two runs alternated in one process (a timed program): a ratio less exposed to a noisy VM.
+add_executable(closed_loop_pairs closed_loop_pairs.cc)
+target_link_libraries(closed_loop_pairs PRIVATE blocksim_fused_baseline blocksim_warnings)
 
 # RK4 against RK45 over the paper's runs (a timed program, not a Google Benchmark: each row is
 # 20 closed-loop runs).
