@@ -258,7 +258,8 @@ fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& fig
 
 // One gnuplot process draws every figure, each as soon as its data is written: starting gnuplot
 // (cairo, fonts) costs as much as drawing a figure. A figure is drawn when its PNG exists once
-// gnuplot has finished.
+// gnuplot has finished: gnuplot removes the PNG of a script that fails (and goes on with the
+// next).
 class FigurePipe {
  public:
   FigurePipe() {
@@ -276,7 +277,10 @@ class FigurePipe {
     fs::remove(png);
     if (pipe_ == nullptr) return;
     // Each script sets its own terminal and output; reset clears what a script leaves set.
-    std::fprintf(pipe_, "load '%s'\nunset output\nreset\n", script.c_str());
+    std::fprintf(pipe_,
+                 "reset errors\nload '%s'\nunset output\n"
+                 "if (GPVAL_ERRNO != 0) { system \"rm -f '%s'\" }\nreset\n",
+                 script.c_str(), png.c_str());
     std::fflush(pipe_);
   }
   /// Waits for gnuplot to draw everything queued.

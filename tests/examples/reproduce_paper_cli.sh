@@ -50,6 +50,30 @@ if command -v gnuplot >/dev/null; then
   [ "$(head -1 "$data" | tr ',' '\n' | wc -l)" -eq 7 ] || fail "fig4 data columns: $(head -1 "$data")"
   [ "$(sed -n 2p "$data" | cut -d, -f1)" = "0" ] || fail "fig4 data does not start at t = 0: $(sed -n 2p "$data")"
 fi
+# A figure whose script fails in gnuplot is reported, and the others are still drawn: a gnuplot
+# that appends a failing plot to Fig. 3's script before loading it.
+if command -v gnuplot >/dev/null; then
+  real=$(command -v gnuplot)
+  broken="$scratch/brokenbin"
+  mkdir -p "$broken"
+  cat >"$broken/gnuplot" <<EOS
+#!/bin/sh
+while IFS= read -r line; do
+  case "\$line" in
+    "load '"*fig3_sine_dsc_vs_dsmc.gp"'") f=\${line#load \'}; echo "plot undefined_function(x)" >>"\${f%\'}" ;;
+  esac
+  printf '%s\n' "\$line"
+done | "$real"
+EOS
+  chmod +x "$broken/gnuplot"
+  PATH="$broken:$PATH" "$bin" --only sine --plant analytic --integrator rk45 --out "$scratch/broken" \
+    >/dev/null 2>"$scratch/broken.err" || fail "sine runs with a failing figure script failed"
+  grep -q "could not draw fig3_sine_dsc_vs_dsmc" "$scratch/broken.err" || fail "no warning for the failed figure"
+  [ ! -e "$scratch/broken/figures/fig3_sine_dsc_vs_dsmc.png" ] || fail "the failed figure left a PNG"
+  for f in fig4_sine_compensation fig5_sine_estimates; do
+    [ -s "$scratch/broken/figures/$f.png" ] || fail "$f not drawn after fig3's script failed"
+  done
+fi
 # A gnuplot that fails draws nothing: a PNG left from an earlier run is not reported as drawn.
 fake="$scratch/fakebin"
 mkdir -p "$fake" "$scratch/stale/figures"
