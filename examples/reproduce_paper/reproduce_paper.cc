@@ -256,6 +256,10 @@ fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& fig
   return script;
 }
 
+bool HaveCommand(const std::string& name) {
+  return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
+}
+
 // One gnuplot process draws every figure, each as soon as its data is written: starting gnuplot
 // (cairo, fonts) costs as much as drawing a figure. A figure is drawn when its PNG exists once
 // gnuplot has finished: gnuplot removes the PNG of a script that fails (and goes on with the
@@ -263,7 +267,7 @@ fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& fig
 class FigurePipe {
  public:
   FigurePipe() {
-    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return;
+    if (!HaveCommand("gnuplot")) return;
     std::signal(SIGPIPE, SIG_IGN);  // a gnuplot that dies makes writes fail, not the program
     pipe_ = popen("gnuplot 2>/dev/null", "w");
   }
@@ -387,7 +391,7 @@ Diagrams PlanDiagrams(const fs::path& out, const ControllerParams& params) {
     diagrams.dots.push_back(dot);
   }
   // SVG: scalable, its text searchable, and half the time of a PNG (no rasterising).
-  if (std::system("command -v dot >/dev/null 2>&1") == 0) {
+  if (HaveCommand("dot")) {
     diagrams.command = "dot -Tsvg -O";
     for (const fs::path& dot : diagrams.dots) diagrams.command += " '" + dot.string() + "'";
   }
@@ -542,8 +546,9 @@ int main(int argc, char** argv) {
       else std::cerr << "warning: could not draw " << figure.name << " (gnuplot '" << FigureScript(out, figure).string() << "')\n";
     }
     for (const fs::path& dot : diagrams.dots) {
-      if (!fs::exists(Diagrams::Svg(dot))) {
-        std::cerr << "warning: could not draw " << Diagrams::Svg(dot).string() << " (dot -Tsvg '" << dot.string() << "' -o '" << Diagrams::Svg(dot).string() << "')\n";
+      const std::string svg = Diagrams::Svg(dot).string();
+      if (!fs::exists(svg)) {
+        std::cerr << "warning: could not draw " << svg << " (dot -Tsvg '" << dot.string() << "' -o '" << svg << "')\n";
       }
     }
 
