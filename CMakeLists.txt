@@ -60,7 +60,8 @@ install(TARGETS blocksim EXPORT blocksimTargets)
 
 foreach(dir framework blocks multibody diagrams)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/blocksim/${dir}
-          FILES_MATCHING PATTERN "*.h")
+          FILES_MATCHING PATTERN "*.h"
+          PATTERN "simbody_model.h" EXCLUDE)  # Simbody's headers stay out of blocksim's
 endforeach()
 
 include(CMakePackageConfigHelpers)

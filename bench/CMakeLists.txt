@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(framework_bench framework_bench.cc)
 target_link_libraries(framework_bench PRIVATE blocksim benchmark::benchmark blocksim_warnings)
 
-# Includes simbody_arm_model.h for the bare Simbody loop: C++17 and no NDEBUG, as in
+# Includes simbody_model.h for the bare Simbody loop: C++17 and no NDEBUG, as in
 # multibody/CMakeLists.txt.
 find_package(Simbody REQUIRED)
 add_executable(arm_bench arm_bench.cc)

@@ -8,7 +8,7 @@
 #include "framework/program.h"
 #include "multibody/analytic_two_link_arm.h"
 #include "multibody/simbody_arm.h"
-#include "multibody/simbody_arm_model.h"
+#include "multibody/simbody_model.h"
 
 using namespace blocksim;
 
@@ -45,8 +45,8 @@ void BM_SimbodyArm(benchmark::State& state) { BM_ArmBlock<SimbodyArm>(state); }
 void BM_AnalyticTwoLinkArm(benchmark::State& state) { BM_ArmBlock<AnalyticTwoLinkArm>(state); }
 
 void BM_BareSimbodyLoop(benchmark::State& state) {
-  SimbodyArmModel model(ArmModel::ScorbotPaper());
-  SimbodyArmModel::Workspace w = model.MakeWorkspace();
+  SimbodyModel model(PlanarArmDescription(ArmModel::ScorbotPaper()));
+  SimbodyModel::Workspace w = model.MakeWorkspace();
   double x[4] = {0.1, -0.2, 0.3, -0.4}, tau[2] = {60.0, 14.0}, xdot[4];
   double phase = 0;
   for (auto _ : state) {

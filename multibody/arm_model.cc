@@ -32,4 +32,32 @@ void ArmModel::Validate(const std::string& who) const {
   if (!(gravity_m_s2 >= 0) || !std::isfinite(gravity_m_s2)) fail("gravity_m_s2", gravity_m_s2, ">= 0");
 }
 
+RobotDescription PlanarArmDescription(const ArmModel& arm) {
+  arm.Validate("ArmModel");
+  RobotDescription robot;
+  robot.name = "planar_arm";
+  robot.source = "ArmModel";
+  robot.root_link = "base";
+  robot.links.push_back({"base", 0.0, {0, 0, 0}, {}});
+  robot.gravity_m_s2 = {0, -arm.gravity_m_s2, 0};
+  std::string parent = "base";
+  double parent_length = 0;
+  for (int j = 0; j < arm.num_joints(); ++j) {
+    const std::string index = std::to_string(j + 1);
+    const double length = arm.links[j].length_m;
+    robot.links.push_back({"link" + index, arm.tip_mass_kg(j), {length, 0, 0}, {}});
+    JointDescription joint;
+    joint.name = "joint" + index;
+    joint.type = JointType::kContinuous;
+    joint.parent = parent;
+    joint.child = "link" + index;
+    joint.origin_xyz_m = {parent_length, 0, 0};
+    joint.axis = {0, 0, 1};
+    robot.joints.push_back(joint);
+    parent = joint.child;
+    parent_length = length;
+  }
+  return robot;
+}
+
 }  // namespace blocksim

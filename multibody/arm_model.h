@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "multibody/robot_description.h"
+
 namespace blocksim {
 
 struct ArmLink {
@@ -25,5 +27,10 @@ struct ArmModel {
   /// Mass at the tip of link j, payload included on the last link.
   double tip_mass_kg(int j) const;
 };
+
+/// The arm as a rigid-body tree: root link "base", joints "joint1" … about z (pins in the x–y
+/// plane), link j a point mass at (L_j, 0, 0) of its frame with no rotational inertia, the
+/// payload on the last, gravity (0, −g, 0). Validates the arm first.
+RobotDescription PlanarArmDescription(const ArmModel& arm);
 
 }  // namespace blocksim

@@ -63,4 +63,17 @@ double TwoLinkModel::Energy(const Eigen::Vector2d& q, const Eigen::Vector2d& qdo
   return 0.5 * qdot.dot(MassMatrix(q) * qdot) + g_ * (m1_ * y1 + m2_ * y2);
 }
 
+void TwoLinkModel::CalcMassMatrix(const ConstVectorView& q, Eigen::Ref<Eigen::MatrixXd> m) const {
+  m = MassMatrix(q.head<2>());
+}
+
+void TwoLinkModel::CalcBias(const ConstVectorView& q, const ConstVectorView& qdot,
+                            Eigen::Ref<Eigen::VectorXd> bias) const {
+  bias = CoriolisTimesVelocity(q.head<2>(), qdot.head<2>()) + Gravity(q.head<2>());
+}
+
+void TwoLinkModel::CalcGravity(const ConstVectorView& q, Eigen::Ref<Eigen::VectorXd> g) const {
+  g = Gravity(q.head<2>());
+}
+
 }  // namespace blocksim

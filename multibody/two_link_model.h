@@ -4,10 +4,11 @@
 #include <Eigen/Dense>
 
 #include "multibody/arm_model.h"
+#include "multibody/nominal_dynamics.h"
 
 namespace blocksim {
 
-class TwoLinkModel {
+class TwoLinkModel final : public NominalDynamics {
  public:
   /// The arm must have exactly two links; the payload adds to m2.
   explicit TwoLinkModel(const ArmModel& arm);
@@ -23,6 +24,13 @@ class TwoLinkModel {
                                const Eigen::Vector2d& tau) const;
   /// Kinetic plus potential energy (zero potential at y = 0).
   double Energy(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot) const;
+
+  // NominalDynamics, through the fixed-size forms above.
+  int num_joints() const override { return 2; }
+  void CalcMassMatrix(const ConstVectorView& q, Eigen::Ref<Eigen::MatrixXd> m) const override;
+  void CalcBias(const ConstVectorView& q, const ConstVectorView& qdot,
+                Eigen::Ref<Eigen::VectorXd> bias) const override;
+  void CalcGravity(const ConstVectorView& q, Eigen::Ref<Eigen::VectorXd> g) const override;
 
   double m1() const { return m1_; }
   double m2() const { return m2_; }

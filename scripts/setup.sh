@@ -8,6 +8,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 packages=(build-essential cmake libeigen3-dev libsimbody-dev libboost-graph-dev libgtest-dev
           libgmock-dev libbenchmark-dev libfccp-dev libcli11-dev graphviz gnuplot-nox
+          liburdfdom-dev
           ${BLOCKSIM_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do

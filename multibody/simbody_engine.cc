@@ -1,0 +1,49 @@
+#include "multibody/simbody_engine.h"
+
+#include <vector>
+
+#include "multibody/simbody_model.h"
+
+namespace blocksim {
+
+namespace {
+struct ModelWorkspace final : SimbodyEngine::Workspace {
+  explicit ModelWorkspace(SimbodyModel::Workspace w) : w(std::move(w)) {}
+  SimbodyModel::Workspace w;
+};
+SimbodyModel::Workspace& Of(SimbodyEngine::Workspace& w) { return static_cast<ModelWorkspace&>(w).w; }
+}  // namespace
+
+SimbodyEngine::SimbodyEngine(const RobotDescription& robot)
+    : model_(std::make_unique<SimbodyModel>(robot)), num_joints_(model_->num_joints) {}
+
+SimbodyEngine::~SimbodyEngine() = default;
+
+std::unique_ptr<SimbodyEngine::Workspace> SimbodyEngine::MakeWorkspace() const {
+  return std::make_unique<ModelWorkspace>(model_->MakeWorkspace());
+}
+
+void SimbodyEngine::CalcAccelerations(Workspace& w, const double* q, const double* qdot, const double* tau,
+                                      double* qddot) const {
+  const SimTK::Vector& udot = model_->CalcAccelerations(Of(w), q, qdot, tau);
+  for (int j = 0; j < num_joints_; ++j) qddot[j] = udot[j];
+}
+
+void SimbodyEngine::CalcMassMatrix(Workspace& w, const double* q, double* m) const {
+  model_->CalcMassMatrix(Of(w), q, m);
+}
+
+void SimbodyEngine::CalcBias(Workspace& w, const double* q, const double* qdot, double* bias) const {
+  model_->CalcBias(Of(w), q, qdot, bias);
+}
+
+void SimbodyEngine::CalcGravity(Workspace& w, const double* q, double* g) const {
+  const std::vector<double> at_rest(num_joints_, 0.0);
+  model_->CalcBias(Of(w), q, at_rest.data(), g);
+}
+
+double SimbodyEngine::CalcEnergy(Workspace& w, const double* q, const double* qdot) const {
+  return model_->CalcEnergy(Of(w), q, qdot);
+}
+
+}  // namespace blocksim

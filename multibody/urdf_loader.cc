@@ -1,0 +1,183 @@
+#include "multibody/urdf_loader.h"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace blocksim {
+
+namespace {
+
+// urdfdom reports its errors through console_bridge, a process-wide logger: while one parse
+// runs, its messages are collected here instead of printed.
+class CollectMessages final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
+  }
+  std::string errors;
+};
+
+Mat3 RotationOf(const urdf::Rotation& r) {
+  const Eigen::Matrix3d m = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+  Mat3 a;
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a.data()) = m;
+  return a;
+}
+
+Vec3 Of(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+LinkDescription DescribeLink(const urdf::Link& link) {
+  LinkDescription d;
+  d.name = link.name;
+  if (link.inertial) {
+    const urdf::Inertial& in = *link.inertial;
+    d.mass_kg = in.mass;
+    d.com_m = Of(in.origin.position);
+    Eigen::Matrix3d inertia;
+    inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    // Given in the <inertial> frame; the description keeps it in the link frame's axes.
+    const Mat3 r = RotationOf(in.origin.rotation);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(r.data());
+    const Eigen::Matrix3d in_link = rot * inertia * rot.transpose();
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d.inertia_kg_m2.data()) = in_link;
+  }
+  return d;
+}
+
+JointDescription DescribeJoint(const urdf::Joint& joint, const std::string& where) {
+  JointDescription d;
+  d.name = joint.name;
+  d.parent = joint.parent_link_name;
+  d.child = joint.child_link_name;
+  const std::string who = where + ": joint '" + joint.name + "': ";
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE: d.type = JointType::kRevolute; break;
+    case urdf::Joint::CONTINUOUS: d.type = JointType::kContinuous; break;
+    case urdf::Joint::PRISMATIC: d.type = JointType::kPrismatic; break;
+    case urdf::Joint::FIXED: d.type = JointType::kFixed; break;
+    case urdf::Joint::FLOATING: throw std::invalid_argument(who + "type 'floating' is not supported");
+    case urdf::Joint::PLANAR: throw std::invalid_argument(who + "type 'planar' is not supported");
+    default: throw std::invalid_argument(who + "unknown joint type");
+  }
+  if (joint.mimic) throw std::invalid_argument(who + "mimic joints are not supported");
+  const urdf::Pose& origin = joint.parent_to_joint_origin_transform;
+  d.origin_xyz_m = Of(origin.position);
+  d.origin_rotation = RotationOf(origin.rotation);
+  if (d.is_movable()) {
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    const double norm = axis.norm();
+    if (!(norm > 0) || !std::isfinite(norm)) throw std::invalid_argument(who + "axis is zero or not finite");
+    const Eigen::Vector3d unit = norm == 1 ? axis : Eigen::Vector3d(axis / norm);
+    d.axis = {unit[0], unit[1], unit[2]};
+  }
+  if (joint.limits) {
+    d.limits.has_position_limits = d.type == JointType::kRevolute || d.type == JointType::kPrismatic;
+    d.limits.lower = joint.limits->lower;
+    d.limits.upper = joint.limits->upper;
+    d.limits.effort = joint.limits->effort;
+    d.limits.velocity = joint.limits->velocity;
+  }
+  return d;
+}
+
+}  // namespace
+
+RobotDescription ParseUrdf(const std::string& xml, const std::string& source, const UrdfOptions& options) {
+  // Well-formedness first, with TinyXML's line number (urdfdom would only say "error parsing XML").
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    std::ostringstream msg;
+    msg << source << ":" << doc.ErrorRow() << ": malformed XML: " << doc.ErrorDesc();
+    throw std::invalid_argument(msg.str());
+  }
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw std::invalid_argument(source + ": no <robot> element: not a URDF file");
+  // The file's order of joints, which urdfdom (a map by name) does not keep.
+  std::map<std::string, int> file_order;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    if (const char* name = j->Attribute("name")) file_order.emplace(name, static_cast<int>(file_order.size()));
+  }
+
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    static std::mutex console_mutex;  // console_bridge's handler is process-wide
+    std::lock_guard<std::mutex> lock(console_mutex);
+    CollectMessages collect;
+    console_bridge::useOutputHandler(&collect);
+    try {
+      model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      collect.errors += (collect.errors.empty() ? "" : "; ") + std::string(e.what());
+    }
+    console_bridge::restorePreviousOutputHandler();
+    if (!model) {
+      throw std::invalid_argument(source + ": invalid URDF: " +
+                                  (collect.errors.empty() ? std::string("urdfdom rejected it") : collect.errors));
+    }
+  }
+
+  RobotDescription d;
+  d.name = model->getName();
+  d.source = source;
+  d.gravity_m_s2 = options.gravity_m_s2;
+  const urdf::LinkConstSharedPtr root = model->getRoot();
+  if (!root) throw std::invalid_argument(source + ": no root link");
+  d.root_link = root->name;
+  d.links.push_back(DescribeLink(*root));
+  // Depth first from the root (each joint, then the subtree it moves), children in file order.
+  std::vector<std::pair<urdf::LinkConstSharedPtr, std::size_t>> path{{root, 0}};  // link, next child
+  std::map<std::string, std::vector<urdf::JointSharedPtr>> sorted_children;
+  while (!path.empty()) {
+    auto& [link, next] = path.back();
+    auto& children = sorted_children[link->name];
+    if (next == 0) {
+      children = link->child_joints;
+      std::sort(children.begin(), children.end(),
+                [&](const auto& a, const auto& b) { return file_order[a->name] < file_order[b->name]; });
+    }
+    if (next == children.size()) {
+      path.pop_back();
+      continue;
+    }
+    const urdf::JointSharedPtr& joint = children[next++];
+    d.joints.push_back(DescribeJoint(*joint, source));
+    const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
+    if (!child) {
+      throw std::invalid_argument(source + ": joint '" + joint->name + "': child link '" +
+                                  joint->child_link_name + "' is not defined");
+    }
+    if (d.FindLink(child->name)) {
+      throw std::invalid_argument(source + ": joint '" + joint->name + "': link '" + child->name +
+                                  "' already has a parent (a closed loop)");
+    }
+    d.links.push_back(DescribeLink(*child));
+    path.emplace_back(child, 0);
+  }
+  // Links urdfdom knows but the tree does not reach.
+  for (const auto& [name, link] : model->links_) {
+    if (!d.FindLink(name)) throw std::invalid_argument(source + ": link '" + name + "' is not connected to the root link '" + d.root_link + "'");
+  }
+  d.Validate();
+  return d;
+}
+
+RobotDescription LoadUrdf(const std::string& path, const UrdfOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open the URDF file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseUrdf(text.str(), path, options);
+}
+
+}  // namespace blocksim

@@ -1,0 +1,341 @@
+// URDF models: the loader against closed forms (the paper's arm, a pendulum with a full inertia
+// tensor about an oblique axis, a cart-pole with a prismatic joint), the Simbody nominal dynamics
+// against eq. 67, energy conservation of the 3-joint arm, and every error naming its culprit.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <thread>
+
+#include "framework/context.h"
+#include "framework/simulator.h"
+#include "multibody/analytic_two_link_arm.h"
+#include "multibody/nominal_dynamics.h"
+#include "multibody/simbody_arm.h"
+#include "multibody/simbody_engine.h"
+#include "multibody/two_link_model.h"
+#include "multibody/urdf_loader.h"
+
+namespace blocksim {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+const std::string kModels = BLOCKSIM_MODELS_DIR;
+
+Vector Derivatives(const System& arm, const Vector& x, const Vector& tau) {
+  auto ctx = arm.CreateDefaultContext();
+  ctx->upd_continuous_state() = x;
+  ctx->FixInputPort(0, tau);
+  Vector xdot;
+  arm.CalcTimeDerivatives(*ctx, &xdot);
+  return xdot;
+}
+
+// A URDF robot from a body of links and joints.
+std::string Robot(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<robot name=\"test\">\n<link name=\"world\"/>\n" + body + "</robot>\n";
+}
+std::string Link(const std::string& name, double mass, const std::string& xyz = "0 0 0",
+                 const std::string& inertia = "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"",
+                 const std::string& rpy = "0 0 0") {
+  std::ostringstream s;
+  s.precision(17);
+  s << "<link name=\"" << name << "\"><inertial><origin xyz=\"" << xyz << "\" rpy=\"" << rpy
+    << "\"/><mass value=\"" << mass << "\"/><inertia " << inertia << "/></inertial></link>\n";
+  return s.str();
+}
+std::string Joint(const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child, const std::string& axis = "0 0 1",
+                  const std::string& xyz = "0 0 0", const std::string& rpy = "0 0 0",
+                  const std::string& extra = "") {
+  return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent +
+         "\"/><child link=\"" + child + "\"/><origin xyz=\"" + xyz + "\" rpy=\"" + rpy +
+         "\"/><axis xyz=\"" + axis + "\"/>" + extra + "</joint>\n";
+}
+
+TEST(Urdf, PaperArmLoadsWithItsJointsAndMasses) {
+  const RobotDescription robot = LoadUrdf(kModels + "/scorbot_2link.urdf");
+  ASSERT_EQ(robot.num_joints(), 2);
+  EXPECT_EQ(robot.movable_joints()[0]->name, "shoulder");
+  EXPECT_EQ(robot.movable_joints()[1]->name, "elbow");
+  EXPECT_EQ(robot.root_link, "world");
+  EXPECT_DOUBLE_EQ(robot.FindLink("upper_arm")->mass_kg, 12.1);
+  EXPECT_DOUBLE_EQ(robot.FindLink("forearm")->com_m[0], 0.41);
+}
+
+TEST(Urdf, SimbodyNominalModelOfThePaperArmEqualsTheClosedForm) {
+  const SimbodyNominalDynamics simbody(LoadUrdf(kModels + "/scorbot_2link.urdf"));
+  const TwoLinkModel closed(ArmModel::ScorbotPaper());
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-3, 3);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Eigen::Vector2d q(angle(rng), angle(rng)), qdot(speed(rng), speed(rng));
+    EXPECT_LT((simbody.MassMatrix(q) - closed.MassMatrix(q)).cwiseAbs().maxCoeff(), 1e-10);
+    const Eigen::Vector2d bias = closed.CoriolisTimesVelocity(q, qdot) + closed.Gravity(q);
+    EXPECT_LT((simbody.Bias(q, qdot) - bias).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_LT((simbody.GravityVector(q) - closed.Gravity(q)).cwiseAbs().maxCoeff(), 1e-10);
+  }
+}
+
+TEST(Urdf, NominalInterfaceOfTheClosedFormAgreesWithItsFixedSizeForm) {
+  const TwoLinkModel closed(ArmModel::ScorbotPaper());
+  const NominalDynamics& nominal = closed;
+  const Eigen::Vector2d q(0.3, -1.2), qdot(0.5, 2.0);
+  EXPECT_EQ(nominal.num_joints(), 2);
+  EXPECT_EQ(nominal.MassMatrix(q), Eigen::MatrixXd(closed.MassMatrix(q)));
+  EXPECT_EQ(nominal.Bias(q, qdot), Eigen::VectorXd(closed.CoriolisTimesVelocity(q, qdot) + closed.Gravity(q)));
+}
+
+TEST(Urdf, SimbodyNominalModelGivesTheSameAnswerOnManyThreads) {
+  const SimbodyNominalDynamics simbody(LoadUrdf(kModels + "/three_link_arm.urdf"));
+  const Eigen::Vector3d q(0.2, -0.4, 0.9), qdot(0.1, 0.3, -0.2);
+  const Eigen::MatrixXd m0 = simbody.MassMatrix(q);
+  const Eigen::VectorXd b0 = simbody.Bias(q, qdot);
+  std::vector<std::thread> threads;
+  std::vector<int> mismatches(4, 0);
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < 2000; ++k) {
+        if (simbody.MassMatrix(q) != m0 || simbody.Bias(q, qdot) != b0) ++mismatches[t];
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(mismatches[t], 0) << "thread " << t;
+}
+
+TEST(Urdf, PlantFromTheFileMatchesTheClosedFormOnRandomStates) {
+  const SimbodyArm urdf(LoadUrdf(kModels + "/scorbot_2link.urdf"));
+  const AnalyticTwoLinkArm analytic(ArmModel::ScorbotPaper());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-3, 3), torque(-80, 80);
+  double worst = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    Vector x(4), tau(2);
+    x << angle(rng), angle(rng), speed(rng), speed(rng);
+    tau << torque(rng), torque(rng);
+    const Vector a = Derivatives(urdf, x, tau), b = Derivatives(analytic, x, tau);
+    worst = std::max(worst, (a - b).norm() / std::max(1.0, b.norm()));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+// Open loop, the same torques: the file's arm and today's ArmModel arm stay together.
+TEST(Urdf, PlantFromTheFileReproducesTheArmModelPlantOpenLoop) {
+  const SimbodyArm urdf(LoadUrdf(kModels + "/scorbot_2link.urdf"));
+  const SimbodyArm model(ArmModel::ScorbotPaper());
+  Vector final[2];
+  const System* arms[2] = {&urdf, &model};
+  for (int k = 0; k < 2; ++k) {
+    Simulator sim(*arms[k]);
+    sim.get_mutable_context().upd_continuous_state() << 0.1, 0.2, 0.0, 0.0;
+    sim.get_mutable_context().FixInputPort(0, (Vector(2) << 58.0, 14.0).finished());
+    sim.AdvanceTo(1.0);
+    final[k] = sim.get_context().continuous_state();
+  }
+  EXPECT_LT((final[0] - final[1]).head(2).cwiseAbs().maxCoeff(), 1e-9) << final[0].transpose();
+  EXPECT_GT((final[0].head(2) - Eigen::Vector2d(0.1, 0.2)).norm(), 0.01);  // it did move
+}
+
+TEST(Urdf, PayloadAddedToTheLastLinkMatchesTheClosedForm) {
+  RobotDescription robot = LoadUrdf(kModels + "/scorbot_2link.urdf");
+  robot.AddPointMass("forearm", {0.41, 0, 0}, 1.8);
+  const SimbodyNominalDynamics simbody(robot);
+  ArmModel arm = ArmModel::ScorbotPaper();
+  arm.payload_kg = 1.8;
+  const TwoLinkModel closed(arm);
+  const Eigen::Vector2d q(0.7, 2.1), qdot(-0.3, 0.8);
+  EXPECT_LT((simbody.MassMatrix(q) - closed.MassMatrix(q)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((simbody.Bias(q, qdot) - closed.CoriolisTimesVelocity(q, qdot) - closed.Gravity(q)).cwiseAbs().maxCoeff(),
+            1e-10);
+}
+
+// One revolute joint about an oblique axis, a body with a full inertia tensor given in a rotated
+// <inertial> frame, and a joint origin with xyz and rpy. Closed form: M = aᵀ I_O a (the inertia
+// about the joint's origin, along the axis, is the same at every q), C = 0, and
+// G(q) = −m g·(R0 (a × R_a(q) c)) from V = −m g·(p0 + R0 R_a(q) c).
+TEST(Urdf, PendulumWithFullInertiaAndObliqueAxisMatchesTheClosedForm) {
+  const double mass = 2.5;
+  const Eigen::Vector3d com(0.1, -0.05, 0.2);
+  const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, 2) / 3.0;
+  const Eigen::Vector3d rpy_inertial(0.3, -0.2, 0.5), rpy_origin(0.1, 0.4, -0.3);
+  Eigen::Matrix3d inertia;  // in the <inertial> frame; symmetric, positive, triangle inequality
+  inertia << 0.04, 0.005, -0.003, 0.005, 0.03, 0.002, -0.003, 0.002, 0.05;
+  auto rot = [](const Eigen::Vector3d& rpy) {  // URDF: R = Rz(yaw) Ry(pitch) Rx(roll)
+    return Eigen::Matrix3d(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
+  };
+  std::ostringstream inertia_attr, com_s, rpy_i, rpy_o;
+  inertia_attr.precision(17);
+  inertia_attr << "ixx=\"" << inertia(0, 0) << "\" ixy=\"" << inertia(0, 1) << "\" ixz=\"" << inertia(0, 2)
+               << "\" iyy=\"" << inertia(1, 1) << "\" iyz=\"" << inertia(1, 2) << "\" izz=\"" << inertia(2, 2) << "\"";
+  com_s << com.transpose();
+  rpy_i << rpy_inertial.transpose();
+  rpy_o << rpy_origin.transpose();
+  const std::string xml = Robot(Joint("pivot", "revolute", "world", "bob", "1 2 2", "0.3 0.1 -0.2", rpy_o.str(),
+                                      "<limit lower=\"-3\" upper=\"3\" effort=\"10\" velocity=\"2\"/>") +
+                                Link("bob", mass, com_s.str(), inertia_attr.str(), rpy_i.str()));
+  const RobotDescription robot = ParseUrdf(xml, "pendulum.urdf");
+  EXPECT_EQ(robot.movable_joints()[0]->limits.upper, 3.0);
+  const SimbodyNominalDynamics simbody(robot);
+
+  const Eigen::Matrix3d r_i = rot(rpy_inertial), r0 = rot(rpy_origin);
+  const Eigen::Matrix3d i_com = r_i * inertia * r_i.transpose();
+  const Eigen::Matrix3d i_origin = i_com + mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
+  const double m_expected = axis.dot(i_origin * axis);
+  const Eigen::Vector3d g(0, 0, -9.81);
+  for (double q = -3; q <= 3; q += 0.25) {
+    const Eigen::Vector3d rc = Eigen::AngleAxisd(q, axis) * com;
+    const double g_expected = -mass * g.dot(r0 * axis.cross(rc));
+    const Eigen::VectorXd qv = Eigen::VectorXd::Constant(1, q);
+    EXPECT_NEAR(simbody.MassMatrix(qv)(0, 0), m_expected, 1e-12) << "q = " << q;
+    EXPECT_NEAR(simbody.Bias(qv, Eigen::VectorXd::Constant(1, 1.7))[0], g_expected, 1e-12) << "q = " << q;
+  }
+}
+
+// A cart on a prismatic joint along x carrying a pole (point mass m at l) about −y:
+// M = [[mc + m, −m l s], [−m l s, m l²]], C q̇ = (−m l c θ̇², 0), G = (0, m g l c).
+TEST(Urdf, CartPoleWithAPrismaticJointMatchesTheClosedForm) {
+  const double mc = 1.5, m = 0.4, l = 0.6, g = 9.81;
+  const std::string xml =
+      Robot(Joint("rail", "prismatic", "world", "cart", "1 0 0", "0 0 0", "0 0 0",
+                  "<limit lower=\"-1\" upper=\"1\" effort=\"50\" velocity=\"1\"/>") +
+            Link("cart", mc) + Joint("hinge", "continuous", "cart", "pole", "0 -1 0") +
+            Link("pole", m, "0.6 0 0"));
+  const SimbodyNominalDynamics simbody(ParseUrdf(xml, "cart_pole.urdf"));
+  for (double theta = -3; theta <= 3; theta += 0.5) {
+    const double s = std::sin(theta), c = std::cos(theta), x = 0.2, xdot = -0.7, thetadot = 1.3;
+    Eigen::Matrix2d mm;
+    mm << mc + m, -m * l * s, -m * l * s, m * l * l;
+    const Eigen::Vector2d bias(-m * l * c * thetadot * thetadot, m * g * l * c);
+    const Eigen::Vector2d q(x, theta), qdot(xdot, thetadot);
+    EXPECT_LT((simbody.MassMatrix(q) - mm).cwiseAbs().maxCoeff(), 1e-12) << theta;
+    EXPECT_LT((simbody.Bias(q, qdot) - bias).cwiseAbs().maxCoeff(), 1e-12) << theta;
+  }
+}
+
+TEST(Urdf, ThreeLinkArmLoadsItsJointsLimitsAndToolFrame) {
+  const RobotDescription robot = LoadUrdf(kModels + "/three_link_arm.urdf");
+  ASSERT_EQ(robot.num_joints(), 3);
+  const auto joints = robot.movable_joints();
+  EXPECT_EQ(joints[0]->name, "shoulder");
+  EXPECT_EQ(joints[1]->name, "elbow");
+  EXPECT_EQ(joints[2]->name, "wrist_pitch");
+  EXPECT_TRUE(joints[2]->limits.has_position_limits);
+  EXPECT_DOUBLE_EQ(joints[0]->limits.lower, -0.6109);
+  EXPECT_EQ(robot.joints.back().type, JointType::kFixed);
+  EXPECT_EQ(robot.FindLink("tool_tip")->mass_kg, 0.0);
+}
+
+// Without friction or input, the free 3-joint arm keeps its energy (RK45, tight tolerances).
+TEST(Urdf, FreeThreeLinkArmConservesEnergy) {
+  const SimbodyArm arm(LoadUrdf(kModels + "/three_link_arm.urdf"));
+  SimulatorConfig config;
+  config.scheme = IntegrationScheme::kRk45;
+  config.rk45.rtol = 1e-10;
+  config.rk45.atol = 1e-12;
+  Simulator sim(arm, config);
+  auto& ctx = sim.get_mutable_context();
+  ctx.upd_continuous_state() << 0.3, 0.5, -0.4, 1.0, -1.0, 2.0;
+  ctx.FixInputPort(0, Vector::Zero(3));
+  auto workspace = arm.engine().MakeWorkspace();
+  auto energy = [&](const Vector& x) { return arm.engine().CalcEnergy(*workspace, x.data(), x.data() + 3); };
+  const double e0 = energy(ctx.continuous_state());
+  sim.AdvanceTo(5.0);
+  const Vector x1 = ctx.continuous_state();
+  EXPECT_GT((x1.head(3) - Eigen::Vector3d(0.3, 0.5, -0.4)).norm(), 0.1);  // it swung
+  EXPECT_LT(std::abs(energy(x1) - e0), 1e-8 * std::max(1.0, std::abs(e0)));
+}
+
+// --- errors, each naming the file and the culprit ----------------------------------------------
+
+void ExpectRejected(const std::string& xml, const std::vector<std::string>& fragments) {
+  try {
+    ParseUrdf(xml, "bad.urdf");
+    ADD_FAILURE() << "accepted:\n" << xml;
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_THAT(what, HasSubstr("bad.urdf")) << what;
+    for (const std::string& f : fragments) EXPECT_THAT(what, HasSubstr(f)) << what;
+  }
+}
+
+TEST(UrdfErrors, MissingFileIsNamed) {
+  EXPECT_THAT([] { LoadUrdf("/nonexistent/arm.urdf"); },
+              ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("/nonexistent/arm.urdf"), HasSubstr("cannot open"))));
+}
+
+TEST(UrdfErrors, MalformedXmlNamesTheLine) {
+  ExpectRejected("<?xml version=\"1.0\"?>\n<robot name=\"r\">\n<link name=\"a\">\n</robot>\n",
+                 {"malformed XML", "bad.urdf:"});
+  ExpectRejected("not xml at all", {"malformed XML"});
+  ExpectRejected("<?xml version=\"1.0\"?><notarobot/>", {"<robot>"});
+}
+
+TEST(UrdfErrors, FloatingAndPlanarJointsAreRefused) {
+  ExpectRejected(Robot(Joint("free", "floating", "world", "a") + Link("a", 1)), {"joint 'free'", "floating"});
+  ExpectRejected(Robot(Joint("flat", "planar", "world", "a") + Link("a", 1)), {"joint 'flat'", "planar"});
+}
+
+TEST(UrdfErrors, MissingParentLinkIsNamed) {
+  ExpectRejected(Robot(Joint("j", "continuous", "ghost", "a") + Link("a", 1)), {"ghost"});
+}
+
+TEST(UrdfErrors, ClosedLoopIsRefused) {
+  // Link c has two parents (a and b): the tree closes a loop.
+  ExpectRejected(Robot(Joint("j1", "continuous", "world", "a") + Link("a", 1, "0.1 0 0") +
+                       Joint("j2", "continuous", "a", "b") + Link("b", 1, "0.1 0 0") +
+                       Joint("j3", "continuous", "b", "c") + Joint("j4", "continuous", "a", "c") +
+                       Link("c", 1, "0.1 0 0")),
+                 {"c"});
+}
+
+TEST(UrdfErrors, NegativeMassIsNamed) {
+  ExpectRejected(Robot(Joint("j", "continuous", "world", "a", "0 0 1") + Link("a", -2, "0.1 0 0")),
+                 {"link 'a'", "mass -2"});
+}
+
+TEST(UrdfErrors, NonPhysicalInertiaIsNamed) {
+  ExpectRejected(Robot(Joint("j", "continuous", "world", "a") +
+                       Link("a", 1, "0.1 0 0", "ixx=\"-0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"")),
+                 {"link 'a'", "positive semi-definite"});
+  ExpectRejected(Robot(Joint("j", "continuous", "world", "a") +
+                       Link("a", 1, "0.1 0 0", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.5\"")),
+                 {"link 'a'", "triangle inequality"});
+}
+
+TEST(UrdfErrors, JointMovingOnlyMasslessLinksIsNamed) {
+  ExpectRejected(Robot(Joint("j1", "continuous", "world", "a") + Link("a", 1, "0.1 0 0") +
+                       Joint("j2", "continuous", "a", "tip", "0 0 1", "0.2 0 0") + "<link name=\"tip\"/>\n"),
+                 {"joint 'j2'", "massless", "singular"});
+}
+
+TEST(UrdfErrors, ZeroAxisIsNamed) {
+  ExpectRejected(Robot(Joint("j", "continuous", "world", "a", "0 0 0") + Link("a", 1, "0.1 0 0")),
+                 {"joint 'j'", "axis"});
+}
+
+TEST(UrdfErrors, MasslessFrameWeldedToABodyIsFine) {
+  const RobotDescription robot =
+      ParseUrdf(Robot(Joint("j", "continuous", "world", "a", "0 0 1") + Link("a", 1, "0.1 0 0") +
+                      Joint("flange", "fixed", "a", "frame", "0 0 1", "0.2 0 0") + "<link name=\"frame\"/>\n"),
+                "ok.urdf");
+  EXPECT_EQ(robot.num_joints(), 1);
+  const SimbodyNominalDynamics simbody(robot);
+  EXPECT_NEAR(simbody.MassMatrix(Eigen::VectorXd::Zero(1))(0, 0), 0.01, 1e-15);  // m r²
+}
+
+TEST(UrdfErrors, RobotWithoutMovableJointIsRefusedByThePlant) {
+  const RobotDescription robot = ParseUrdf(Robot(Joint("w", "fixed", "world", "a") + Link("a", 1)), "still.urdf");
+  EXPECT_THAT([&] { SimbodyArm arm(robot, "arm"); },
+              ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("arm"), HasSubstr("no movable joint"))));
+}
+
+}  // namespace
+}  // namespace blocksim
