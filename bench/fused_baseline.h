@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "diagrams/controller_params.h"
+#include "diagrams/scorbot_plant.h"
 
 namespace blocksim::fused {
 

@@ -3,7 +3,7 @@ blocksim_add_library(blocksim_blocks
           actuators/dc_motor.cc actuators/deadzone.cc actuators/elastoplastic_friction.cc
           control/dsc_filter.cc control/fuzzy_system.cc control/projection_adaptation.cc
           control/friction_observer.cc control/dsc_step1.cc control/dsc_step2.cc
-          control/deadzone_inverse.cc control/sliding_surface.cc control/dsc_control_law.cc
+          control/deadzone_inverse.cc control/sliding_surface.cc control/dsc_control_law.cc control/nominal_mass_matrix.cc
           trajectories/sine_trajectory.cc trajectories/circle_trajectory.cc
           trajectories/csv_joint_trajectory.cc
   PUBLIC_DEPS blocksim_multibody blocksim_framework)

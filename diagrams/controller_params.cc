@@ -1,63 +1,117 @@
 #include "diagrams/controller_params.h"
 
-#include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "blocks/actuators/per_joint.h"
+#include "multibody/two_link_model.h"
 
 namespace blocksim {
 
-ControllerParams ControllerParams::Paper() { return ControllerParams{}; }
+namespace {
+Vector Repeat(double value, Eigen::Index n) { return Vector::Constant(n, value); }
+}  // namespace
+
+EstimateLaws EstimateLaws::Paper(const FrictionParams& f, const DeadzoneParams& dz) {
+  const Eigen::Index n = f.sigma0.size();
+  auto law = [&](double gain, Vector lower, Vector upper, Vector initial) {
+    return EstimateLaw{Repeat(gain, n), std::move(lower), std::move(upper), std::move(initial)};
+  };
+  EstimateLaws l;
+  l.rho2 = law(1.0, Vector::Zero(n), Repeat(2.0, n), Repeat(0.2, n));
+  l.rho3 = law(2e4, Repeat(-1e5, n), Repeat(1e5, n), Vector::Zero(n));
+  l.sigma0 = law(-1e6, 0.5 * f.sigma0, 2.0 * f.sigma0, f.sigma0);
+  l.sigma1 = law(-1e3, 0.5 * f.sigma1, 2.0 * f.sigma1, f.sigma1);
+  l.sigma2 = law(-1e3, 0.5 * f.sigma2, 2.0 * f.sigma2, f.sigma2);
+  l.theta = law(0.1, 0.5 * f.theta, (2.0 * f.theta).cwiseMin(1.0), f.theta);
+  l.b_right = law(-10, Vector::Zero(n), Repeat(0.5, n), dz.slope_right.cwiseProduct(dz.break_right));
+  l.b_left = law(-10, Repeat(-0.5, n), Vector::Zero(n), dz.slope_left.cwiseProduct(dz.break_left));
+  l.m_right = law(1e-3, Repeat(0.8, n), Repeat(1.2, n), dz.slope_right);
+  l.m_left = law(1e-3, Repeat(0.8, n), Repeat(1.2, n), dz.slope_left);
+  return l;
+}
+
+ControllerParams ControllerParams::Paper() {
+  ControllerParams p;
+  p.c1 = (Vector(2) << 120, 80).finished();
+  p.c2 = (Vector(2) << 20, 10).finished();
+  p.gamma1 = Repeat(0.2, 2);
+  p.gamma2 = Repeat(0.2, 2);
+  p.tau2 = Repeat(2e-3, 2);
+  p.tau3 = Repeat(2e-3, 2);
+  p.k1 = Repeat(300, 2);
+  p.k2 = Repeat(20, 2);
+  p.kappa2 = Repeat(0.01, 2);
+  p.eta_w2 = (Vector(2) << 1000, 400).finished();
+  p.w2_initial = Vector::Zero(2);
+  p.fuzzy_spacing = (Vector(2) << 1.5e-3, 3e-4).finished();
+  p.model = std::make_shared<TwoLinkModel>(ArmModel::ScorbotPaper());
+  p.motor = DcMotorParams::Paper();
+  p.friction = FrictionParams::Paper();
+  p.deadzone = DeadzoneParams::Paper();
+  p.laws = EstimateLaws::Paper(p.friction, p.deadzone);
+  return p;
+}
 
 ControllerParams ControllerParams::Table2Literal() {
-  ControllerParams p;
-  p.tau2 = {0.5, 0.05};
-  p.tau3 = {0.5, 0.05};
-  p.k1 = {0.12, 0.12};
-  p.k2 = {0.12, 0.12};
+  ControllerParams p = Paper();
+  p.tau2 = (Vector(2) << 0.5, 0.05).finished();
+  p.tau3 = (Vector(2) << 0.5, 0.05).finished();
+  p.k1 = Repeat(0.12, 2);
+  p.k2 = Repeat(0.12, 2);
   return p;
 }
 
 void ControllerParams::Validate() const {
-  auto fail = [](const std::string& field, double value, const char* rule) {
-    std::ostringstream msg;
-    msg << "ControllerParams: " << field << " = " << value << ", must be " << rule;
-    throw std::invalid_argument(msg.str());
-  };
-  auto positive = [&](const char* field, const Eigen::Vector2d& v) {
-    for (int j = 0; j < 2; ++j)
-      if (!(v[j] > 0) || !std::isfinite(v[j])) fail(std::string(field) + "[" + std::to_string(j) + "]", v[j], "> 0");
-  };
-  auto non_negative = [&](const char* field, const Eigen::Vector2d& v) {
-    for (int j = 0; j < 2; ++j)
-      if (!(v[j] >= 0) || !std::isfinite(v[j])) fail(std::string(field) + "[" + std::to_string(j) + "]", v[j], ">= 0");
-  };
-  if (!(period_s > 0) || !std::isfinite(period_s)) fail("period_s", period_s, "> 0");
-  positive("c1", c1);
-  positive("c2", c2);
-  non_negative("gamma1", gamma1);
-  non_negative("gamma2", gamma2);
-  positive("tau2", tau2);
-  positive("tau3", tau3);
-  positive("k1", k1);
-  non_negative("k2", k2);
-  positive("kappa2", kappa2);
-  non_negative("eta_rho2", eta_rho2);
-  non_negative("eta_rho3", eta_rho3);
-  non_negative("eta_w2", eta_w2);
-  positive("fuzzy_spacing", fuzzy_spacing);
-  if (!(rho2_max > 0)) fail("rho2_max", rho2_max, "> 0");
-  for (int j = 0; j < 2; ++j) {
-    if (!(rho2_initial[j] >= 0 && rho2_initial[j] <= rho2_max)) {
-      fail("rho2_initial[" + std::to_string(j) + "]", rho2_initial[j], "within [0, rho2_max]");
+  const std::string who = "ControllerParams";
+  if (!model) throw std::invalid_argument(who + ": model (the nominal dynamics) is not set");
+  const int n = model->num_joints();
+  if (!(period_s > 0) || !std::isfinite(period_s)) {
+    throw std::invalid_argument(who + ": period_s = " + FormatNumber(period_s) + ", must be > 0");
+  }
+  auto any = [](double) { return true; };
+  CheckPerJoint(who, "c1", c1, n, Positive, "> 0");
+  CheckPerJoint(who, "c2", c2, n, Positive, "> 0");
+  CheckPerJoint(who, "gamma1", gamma1, n, NonNegative, ">= 0");
+  CheckPerJoint(who, "gamma2", gamma2, n, NonNegative, ">= 0");
+  CheckPerJoint(who, "tau2", tau2, n, Positive, "> 0");
+  CheckPerJoint(who, "tau3", tau3, n, Positive, "> 0");
+  CheckPerJoint(who, "k1", k1, n, Positive, "> 0");
+  CheckPerJoint(who, "k2", k2, n, NonNegative, ">= 0");
+  CheckPerJoint(who, "kappa2", kappa2, n, Positive, "> 0");
+  CheckPerJoint(who, "eta_w2", eta_w2, n, NonNegative, ">= 0");
+  CheckPerJoint(who, "w2_initial", w2_initial, n, any, "finite");
+  CheckPerJoint(who, "fuzzy_spacing", fuzzy_spacing, n, Positive, "> 0");
+  if (!(w2_box > 0) || !std::isfinite(w2_box)) {
+    throw std::invalid_argument(who + ": w2_box = " + FormatNumber(w2_box) + ", must be > 0");
+  }
+  const std::pair<const char*, const EstimateLaw*> rows[] = {
+      {"rho2", &laws.rho2},       {"rho3", &laws.rho3},         {"sigma0", &laws.sigma0}, {"sigma1", &laws.sigma1},
+      {"sigma2", &laws.sigma2},   {"theta", &laws.theta},       {"b_right", &laws.b_right},
+      {"b_left", &laws.b_left},   {"m_right", &laws.m_right},   {"m_left", &laws.m_left}};
+  for (const auto& [name, law] : rows) {
+    const std::string field = std::string("laws.") + name;
+    CheckPerJoint(who, (field + ".gain").c_str(), law->gain, n, any, "finite");
+    CheckPerJoint(who, (field + ".lower").c_str(), law->lower, n, any, "finite");
+    CheckPerJoint(who, (field + ".upper").c_str(), law->upper, n, any, "finite");
+    CheckPerJoint(who, (field + ".initial").c_str(), law->initial, n, any, "finite");
+    for (int j = 0; j < n; ++j) {
+      if (!(law->lower[j] <= law->initial[j] && law->initial[j] <= law->upper[j])) {
+        throw std::invalid_argument(who + ": " + field + ".initial[" + std::to_string(j) + "] = " +
+                                    FormatNumber(law->initial[j]) + ", must be within [lower, upper] = [" +
+                                    FormatNumber(law->lower[j]) + ", " + FormatNumber(law->upper[j]) + "]");
+      }
     }
   }
-  if (!(rho3_bound > 0)) fail("rho3_bound", rho3_bound, "> 0");
-  if (!(w2_box > 0)) fail("w2_box", w2_box, "> 0");
-  if (!w2_initial.allFinite()) fail("w2_initial", w2_initial[0], "finite");
-  for (double eta : {eta_sigma0, eta_sigma1, eta_sigma2, eta_theta, eta_b, eta_m}) {
-    if (!(eta >= 0) || !std::isfinite(eta)) fail("an adaptation gain (eta_sigma*, eta_theta, eta_b, eta_m)", eta, ">= 0");
+  motor.Validate(who + ".motor");
+  friction.Validate(who + ".friction");
+  deadzone.Validate(who + ".deadzone");
+  for (const auto& [name, joints] : {std::pair{"motor", motor.num_joints()}, std::pair{"friction", friction.num_joints()},
+                                     std::pair{"deadzone", deadzone.num_joints()}}) {
+    if (joints != n) {
+      throw std::invalid_argument(who + ": " + name + " has " + std::to_string(joints) + " joints, the model has " +
+                                  std::to_string(n));
+    }
   }
-  nominal.Validate();
 }
 
 }  // namespace blocksim

@@ -1,45 +1,73 @@
 #pragma once
-// The controller's parameters (CONTROL.md 4.10) as one plain struct: per-joint pairs
-// (joint 1, joint 2), the nominal plant model, and the W2 warm start that a scenario sets.
-#include <Eigen/Dense>
+// The controller's parameters (CONTROL.md 4.10) as one plain struct, for n joints: per-joint
+// vectors, the table of adaptive laws of CONTROL.md 4.9 as data, the nominal model the blocks
+// see (M_n, g_n) and the nominal actuator values (f3n, b3, the observer's h, the initial
+// estimates). The W2 warm start is set by the experiment.
+#include <memory>
 
-#include "diagrams/scorbot_plant.h"
+#include "blocks/actuators/dc_motor.h"
+#include "blocks/actuators/deadzone.h"
+#include "blocks/actuators/elastoplastic_friction.h"
+#include "framework/types.h"
+#include "multibody/nominal_dynamics.h"
 
 namespace blocksim {
 
-struct ControllerParams {
-  double period_s = 1e-3;                  // Ts, the 1 kHz sample
-  Eigen::Vector2d c1{120, 80};             // step-1 gains [1/s]
-  Eigen::Vector2d c2{20, 10};              // step-2 gains [1/s]
-  Eigen::Vector2d gamma1{0.2, 0.2};        // sliding surface weights (SMC variants)
-  Eigen::Vector2d gamma2{0.2, 0.2};
-  Eigen::Vector2d tau2{2e-3, 2e-3};        // ς2: ξ2 filter time constant [s] (I1)
-  Eigen::Vector2d tau3{2e-3, 2e-3};        // ς3: ξ3 filter time constant [s] (I1)
-  Eigen::Vector2d k1{300, 300};            // K1 [1/s] (I2)
-  Eigen::Vector2d k2{20, 20};              // K2 [rad/s³] (I2), SMC variants only
-  Eigen::Vector2d kappa2{0.01, 0.01};      // κ2 of the robust term
-  Eigen::Vector2d rho2_initial{0.2, 0.2};  // ρ̂2(0)
-  double rho2_max = 2.0;
-  Eigen::Vector2d eta_rho2{1, 1};
-  Eigen::Vector2d eta_rho3{2e4, 2e4};      // integral action on χ (I4)
-  double rho3_bound = 1e5;
-  Eigen::Vector2d eta_w2{1000, 400};
-  double w2_box = 10.0;                    // W2 stays within W2(0) ± w2_box [rad/s²] (I10)
-  Eigen::Vector2d w2_initial{0, 0};        // all 49 weights of joint j; the scenario's warm start
-  Eigen::Vector2d fuzzy_spacing{1.5e-3, 3e-4};  // d of joint 1, joint 2 (both inputs)
-  double eta_sigma0 = 1e6, eta_sigma1 = 1e3, eta_sigma2 = 1e3, eta_theta = 0.1;
-  double eta_b = 10;                       // η_br = η_bl
-  double eta_m = 1e-3;                     // η_mr = η_ml
-  /// The nominal model: M_n, g_n (nominal masses, no payload), the motor constants of f3n and
-  /// b3, and the initial σ̂, θ̂, m̂, B̂ (Table 1 values, I11).
-  ScorbotParams nominal = ScorbotParams::Paper();
+/// One row of CONTROL.md 4.9: at each sample θ̂ ← clip(θ̂ + Ts·gain·regressor·signal, lower,
+/// upper), starting from `initial`; one entry per joint. The gain's sign is the law's sign.
+struct EstimateLaw {
+  Vector gain, lower, upper, initial;
+};
 
-  /// CONTROL.md 4.10: the recommended, stable set.
+/// The ten laws besides W2 (4.9). Which regressor and signal each reads is the wiring's.
+struct EstimateLaws {
+  EstimateLaw rho2;     // ρ̂2: rate η_ρ2 |S2|
+  EstimateLaw rho3;     // ρ̂3: rate η_ρ3 χ (integral action on χ, I4)
+  EstimateLaw sigma0;   // σ̂0: rate −η0 φ ẑ
+  EstimateLaw sigma1;   // σ̂1: rate −η1 φ ż̂
+  EstimateLaw sigma2;   // σ̂2: rate −η2 φ q̇
+  EstimateLaw theta;    // θ̂:  rate +ηθ φ σ̂1 σ̂0 h ẑ
+  EstimateLaw b_right;  // B̂_mr: rate −η_br φ δ
+  EstimateLaw b_left;   // B̂_ml: rate −η_bl φ (1 − δ)
+  EstimateLaw m_right;  // m̂_r: rate +η_mr φ u_c δ
+  EstimateLaw m_left;   // m̂_l: rate +η_ml φ u_c (1 − δ)
+
+  /// CONTROL.md 4.9–4.10 for the given nominal friction and deadzone (n joints each): the
+  /// paper's gains on every joint, bounds [0.5, 2]·σ and [0.5·θ, min(2θ, 1)] around the nominal
+  /// values, which are also the initial estimates (I11).
+  static EstimateLaws Paper(const FrictionParams& friction, const DeadzoneParams& deadzone);
+};
+
+struct ControllerParams {
+  double period_s = 1e-3;  // Ts, the 1 kHz sample
+  // Per joint (CONTROL.md 4.10; Table 2's first index is the joint).
+  Vector c1;             // step-1 gains [1/s]
+  Vector c2;             // step-2 gains [1/s]
+  Vector gamma1, gamma2; // sliding surface weights (SMC variants)
+  Vector tau2, tau3;     // ς2, ς3: the ξ2 and ξ3 filters' time constants [s] (I1)
+  Vector k1;             // K1 [1/s] (I2)
+  Vector k2;             // K2 [rad/s³] (I2), SMC variants only
+  Vector kappa2;         // κ2 of the robust term
+  Vector eta_w2;         // W2's adaptation gain
+  Vector w2_initial;     // all weights of joint j start here: the scenario's warm start
+  Vector fuzzy_spacing;  // d of each joint's fuzzy sets (both inputs)
+  double w2_box = 10.0;  // W2 stays within W2(0) ± w2_box [rad/s²] (I10)
+  EstimateLaws laws;
+  /// The nominal model: M_n and g_n = M_n⁻¹ at the measured q (TwoLinkModel of Table 1 in the
+  /// paper; SimbodyNominalDynamics of a URDF file for any arm).
+  std::shared_ptr<const NominalDynamics> model;
+  DcMotorParams motor;        // nominal motor: f3n and b3
+  FrictionParams friction;    // nominal friction: the observer's h and the σ̂, θ̂ laws
+  DeadzoneParams deadzone;    // nominal deadzone: the m̂, B̂ laws
+
+  /// CONTROL.md 4.10: the recommended, stable set for the paper's 2-joint arm.
   static ControllerParams Paper();
   /// Table 2 read literally: ς2 = ς3 = 0.5 s (joint 1), 0.05 s (joint 2), K1 = K2 = 0.12.
   /// CONTROL.md I1–I2: diverges within two seconds in every scenario. For demonstration only.
   static ControllerParams Table2Literal();
-  /// Throws std::invalid_argument naming the field and its value.
+  int num_joints() const { return model ? model->num_joints() : 0; }
+  /// Throws std::invalid_argument naming the field, the joint and the value: a missing model,
+  /// a per-joint field or law without one entry per joint, a value out of range.
   void Validate() const;
 };
 

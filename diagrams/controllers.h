@@ -9,12 +9,12 @@
 //   AF_DSMC_DF   yes                       yes                       yes
 //   AF_DSC_DF    no                        yes                       yes
 //
-// Every variant has the same ports:
-//   inputs:  qd, qd_dot, q, qdot, i   [2 each]
-//   outputs: V [2] (terminal voltage, to a ZOH), chi [2], friction_hat [2] (T̂f), and the
+// Every variant has the same ports, for n = params.num_joints() joints:
+//   inputs:  qd, qd_dot, q, qdot, i   [n each]
+//   outputs: V [n] (terminal voltage, to a ZOH), chi [n], friction_hat [n] (T̂f), and the
 //            estimates rho2, rho3, sigma0, sigma1, sigma2, theta, B_right, B_left, m_right,
-//            m_left [2 each] and W2 [98] (joint 1's 49 weights, then joint 2's). Estimates a
-//            variant does not adapt are constant at their initial values.
+//            m_left [n each] and W2 [49 n] (joint 1's 49 weights, then joint 2's, …). Estimates
+//            a variant does not adapt are constant at their initial values.
 #include <memory>
 #include <string>
 #include <vector>

@@ -13,7 +13,7 @@
 #include "blocks/trajectories/circle_trajectory.h"
 #include "blocks/trajectories/csv_joint_trajectory.h"
 #include "framework/diagram_builder.h"
-#include "multibody/two_link_model.h"
+#include "blocks/control/joint_math.h"
 
 namespace blocksim {
 
@@ -61,10 +61,7 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   ExperimentDiagram e{scenario, variant, nullptr, {}, options.plant, {}, nullptr, nullptr, nullptr, nullptr};
   e.plant_params.arm.payload_kg += scenario.payload_kg;
   ControllerParams controller = options.controller;
-  if (!scenario.gravity) {
-    e.plant_params.arm.gravity_m_s2 = 0;
-    controller.nominal.arm.gravity_m_s2 = 0;
-  }
+  if (!scenario.gravity) e.plant_params.arm.gravity_m_s2 = 0;
   const ArmModel& arm = options.plant.arm;
   DiagramBuilder b(scenario.name + "_" + VariantName(variant));
 
@@ -90,10 +87,17 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
     e.reference = [&sine](double t) { return sine.Eval(t); };
     reference = &sine;
   }
-  // W2 warm start: −[M_n⁻¹ G_n(qd(0))]_j with the nominal model (CONTROL.md 6).
+  // W2 warm start: −[M_n⁻¹ G_n(qd(0))]_j with the nominal model (CONTROL.md 6); no gravity
+  // (sine_nograv), no warm start.
   const Eigen::Vector2d qd0 = e.reference(0.0).qd;
-  const TwoLinkModel nominal(controller.nominal.arm);
-  controller.w2_initial = -(nominal.MassMatrix(qd0).inverse() * nominal.Gravity(qd0));
+  if (scenario.gravity) {
+    JointMatrix m_n(2, 2), g_n;
+    controller.model->CalcMassMatrix(qd0, m_n);
+    InvertMassMatrix(m_n, g_n);
+    controller.w2_initial = -(g_n * controller.model->GravityVector(qd0));
+  } else {
+    controller.w2_initial = Vector::Zero(controller.num_joints());
+  }
 
   auto& ctrl = b.AddSystem(MakeController(variant, controller));
   e.controller = &ctrl;

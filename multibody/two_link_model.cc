@@ -64,7 +64,10 @@ double TwoLinkModel::Energy(const Eigen::Vector2d& q, const Eigen::Vector2d& qdo
 }
 
 void TwoLinkModel::CalcMassMatrix(const ConstVectorView& q, Eigen::Ref<Eigen::MatrixXd> m) const {
-  m = MassMatrix(q.head<2>());
+  const double c2 = std::cos(q[1]);  // as MassMatrix, written in place
+  m(0, 0) = (m1_ + m2_) * l1_ * l1_ + m2_ * l2_ * l2_ + 2 * m2_ * l1_ * l2_ * c2;
+  m(0, 1) = m(1, 0) = m2_ * l2_ * l2_ + m2_ * l1_ * l2_ * c2;
+  m(1, 1) = m2_ * l2_ * l2_;
 }
 
 void TwoLinkModel::CalcBias(const ConstVectorView& q, const ConstVectorView& qdot,

@@ -1,5 +1,6 @@
 #pragma once
 // Checks shared by the per-joint parameter structs of the actuator blocks.
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -7,6 +8,13 @@
 #include "framework/types.h"
 
 namespace blocksim {
+
+/// A number with the digits it needs to read back exactly ("1e-09", "0.28"), for messages.
+inline std::string FormatNumber(double v) {
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return std::string(buf, end);
+}
 
 /// Throws std::invalid_argument "<who>: <field>[j] = v, must be <rule>" on the first entry of
 /// `values` that fails `ok`, or when the size differs from `joints`.
@@ -20,7 +28,7 @@ void CheckPerJoint(const std::string& who, const char* field, const Vector& valu
   for (int j = 0; j < joints; ++j) {
     if (!std::isfinite(values[j]) || !ok(values[j])) {
       throw std::invalid_argument(who + ": " + field + "[" + std::to_string(j) +
-                                  "] = " + std::to_string(values[j]) + ", must be " + rule);
+                                  "] = " + FormatNumber(values[j]) + ", must be " + rule);
     }
   }
 }

@@ -7,17 +7,20 @@
 namespace blocksim {
 
 /// DscStep1   S1 = q − qd ;  Ṡ1 = q̇ − q̇d ;  α1 = −c1 S1 + q̇d        (eq. 27)
-///   inputs:  qd [2], qd_dot [2], q [2], qdot [2]
-///   outputs: S1 [2], S1_dot [2], alpha1 [2]   (direct feedthrough)
+///   inputs:  qd [n], qd_dot [n], q [n], qdot [n]
+///   outputs: S1 [n], S1_dot [n], alpha1 [n]   (direct feedthrough)
+/// n is the number of gains c1 (one per joint, each > 0).
 class DscStep1 final : public LeafSystem {
  public:
-  explicit DscStep1(const Eigen::Vector2d& c1, std::string name = "step1");
+  explicit DscStep1(const Vector& c1, std::string name = "step1");
 
  private:
-  void CalcS1(const LeafContext& c, VectorRef y) const { y = c.input(2) - c.input(0); }
-  void CalcS1Dot(const LeafContext& c, VectorRef y) const { y = c.input(3) - c.input(1); }
+  void CalcS1(const LeafContext& c, VectorRef y) const { y = c.input(q_) - c.input(qd_); }
+  void CalcS1Dot(const LeafContext& c, VectorRef y) const { y = c.input(qdot_) - c.input(qd_dot_); }
   void CalcAlpha1(const LeafContext& c, VectorRef y) const;
-  Eigen::Vector2d c1_;
+
+  Vector c1_;
+  int qd_, qd_dot_, q_, qdot_;  // input ports
 };
 
 }  // namespace blocksim

@@ -2,40 +2,46 @@
 
 #include <cmath>
 
+#include "blocks/actuators/per_joint.h"
+#include "blocks/control/joint_math.h"
+
 namespace blocksim {
 
-namespace {
-enum Input { kQ = 0, kQdot, kS1, kXi2, kXi2Dot, kF2, kRho2, kFriction };
-}
-
-DscStep2::DscStep2(const Eigen::Vector2d& c2, const Eigen::Vector2d& kappa2,
-                   const TwoLinkModel& nominal, std::string name)
-    : LeafSystem(std::move(name)), c2_(c2), kappa2_(kappa2), nominal_(nominal) {
-  if (!(c2.array() > 0).all() || !c2.allFinite()) ThrowInvalid("c2 must be > 0 on both joints");
-  if (!(kappa2.array() > 0).all() || !kappa2.allFinite()) ThrowInvalid("kappa2 must be > 0 on both joints");
-  for (const char* in : {"q", "qdot", "S1", "xi2", "xi2_dot", "f2", "rho2", "friction"}) {
-    DeclareInputPort(in, 2);
-  }
-  DeclareOutputPort("S2", 2, &DscStep2::CalcS2, DirectFeedthrough::On({"qdot", "xi2"}));
-  DeclareOutputPort("rob2", 2, &DscStep2::CalcRob2, DirectFeedthrough::On({"qdot", "xi2", "rho2"}));
-  DeclareOutputPort("alpha2", 2, &DscStep2::CalcAlpha2, DirectFeedthrough::All());
-  DeclareOutputPort("rho2_regressor", 2, &DscStep2::CalcAbsS2, DirectFeedthrough::On({"qdot", "xi2"}));
+DscStep2::DscStep2(const Vector& c2, const Vector& kappa2, std::string name)
+    : LeafSystem(std::move(name)), c2_(c2), kappa2_(kappa2) {
+  const int n = static_cast<int>(c2.size());
+  if (n == 0) ThrowInvalid("c2 is empty: one gain per joint");
+  CheckPerJoint(path(), "c2", c2_, n, Positive, "> 0");
+  CheckPerJoint(path(), "kappa2", kappa2_, n, Positive, "> 0");
+  g_n_ = DeclareInputPort("g_n", n * n).index();
+  qdot_ = DeclareInputPort("qdot", n).index();
+  s1_ = DeclareInputPort("S1", n).index();
+  xi2_ = DeclareInputPort("xi2", n).index();
+  xi2_dot_ = DeclareInputPort("xi2_dot", n).index();
+  f2_ = DeclareInputPort("f2", n).index();
+  rho2_ = DeclareInputPort("rho2", n).index();
+  friction_ = DeclareInputPort("friction", n).index();
+  DeclareOutputPort("S2", n, &DscStep2::CalcS2, DirectFeedthrough::On({"qdot", "xi2"}));
+  DeclareOutputPort("rob2", n, &DscStep2::CalcRob2, DirectFeedthrough::On({"qdot", "xi2", "rho2"}));
+  DeclareOutputPort("alpha2", n, &DscStep2::CalcAlpha2, DirectFeedthrough::All());
+  DeclareOutputPort("rho2_regressor", n, &DscStep2::CalcAbsS2, DirectFeedthrough::On({"qdot", "xi2"}));
 }
 
 void DscStep2::CalcRob2(const LeafContext& c, VectorRef y) const {
-  const Eigen::Vector2d s2 = c.input(kQdot) - c.input(kXi2);
-  const auto rho2 = c.input(kRho2);
-  for (int j = 0; j < 2; ++j) y[j] = rho2[j] * std::tanh(s2[j] * rho2[j] / kappa2_[j]);  // robust term
+  const auto qdot = c.input(qdot_), xi2 = c.input(xi2_), rho2 = c.input(rho2_);
+  for (Eigen::Index j = 0; j < y.size(); ++j) {
+    y[j] = rho2[j] * std::tanh((qdot[j] - xi2[j]) * rho2[j] / kappa2_[j]);  // robust term
+  }
 }
 
 void DscStep2::CalcAlpha2(const LeafContext& c, VectorRef y) const {
-  const Eigen::Vector2d s2 = c.input(kQdot) - c.input(kXi2);
-  Eigen::Vector2d rob2;
-  CalcRob2(c, VectorRef(rob2.data(), 2));
-  const Eigen::Matrix2d g_n = nominal_.MassMatrix(c.input(kQ)).inverse();
+  const JointVector s2 = c.input(qdot_) - c.input(xi2_);
+  JointVector rob2(s2.size());
+  CalcRob2(c, VectorRef(rob2.data(), rob2.size()));
+  const auto g_n = SquareMatrix(c.input(g_n_), s2.size());
   // eq. (42): α2 = −c2 S2 − S1 − f̂2 + ξ̇2 + g_n T̂f − rob2
-  y = -c2_.cwiseProduct(s2) - c.input(kS1) - c.input(kF2) + c.input(kXi2Dot) +
-      g_n * Eigen::Vector2d(c.input(kFriction)) - rob2;
+  y = -c2_.cwiseProduct(s2) - c.input(s1_) - c.input(f2_) + c.input(xi2_dot_) +
+      g_n.lazyProduct(c.input(friction_)) - rob2;
 }
 
 }  // namespace blocksim

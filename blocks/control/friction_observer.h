@@ -9,10 +9,10 @@ namespace blocksim {
 
 /// FrictionObserver   a = θ̂ σ̂0 h(q̇) ;  ż̂ = q̇ − a ẑ ;  T̂f = σ̂0 ẑ + σ̂1 ż̂ + σ̂2 q̇
 ///   at t_k: ẑ ← ẑ e^(−a Ts) + q̇ (1 − e^(−a Ts))/a   (ẑ ← ẑ + Ts q̇ when a Ts ≤ 1e-9)
-///   inputs:  qdot [2], sigma0 [2], sigma1 [2], sigma2 [2], theta [2]  (the estimates)
-///   outputs: friction [2] T̂f, zdot_hat [2] ż̂, theta_regressor [2] σ̂1 σ̂0 h ẑ (θ̂'s law),
-///            z_hat [2] ẑ (no feedthrough)
-/// h uses the nominal F_c, F_s, v_s, which are not adapted. The exact exponential step is
+///   inputs:  qdot [n], sigma0 [n], sigma1 [n], sigma2 [n], theta [n]  (the estimates)
+///   outputs: friction [n] T̂f, zdot_hat [n] ż̂, theta_regressor [n] σ̂1 σ̂0 h ẑ (θ̂'s law),
+///            z_hat [n] ẑ (no feedthrough)
+/// n is the number of joints of `nominal`. h uses the nominal F_c, F_s, v_s, which are not adapted. The exact exponential step is
 /// stable at any speed; explicit Euler at 1 kHz is not above |q̇| ≈ 0.015 rad/s.
 class FrictionObserver final : public LeafSystem {
  public:
@@ -30,6 +30,8 @@ class FrictionObserver final : public LeafSystem {
 
   FrictionParams nominal_;
   double period_s_;
+  int n_;
+  int qdot_, sigma0_, sigma1_, sigma2_, theta_;  // input ports
   int h_;  // cache entry
 };
 

@@ -14,11 +14,13 @@
 #include "blocks/control/dsc_step2.h"
 #include "blocks/control/friction_observer.h"
 #include "blocks/control/fuzzy_system.h"
+#include "blocks/control/nominal_mass_matrix.h"
 #include "blocks/control/projection_adaptation.h"
 #include "blocks/control/sliding_surface.h"
 #include "blocks/primitives/constant_source.h"
 #include "blocks/primitives/sine.h"
 #include "framework/context.h"
+#include "multibody/two_link_model.h"
 #include "framework/diagram_builder.h"
 #include "framework/simulator.h"
 
@@ -157,24 +159,28 @@ TEST(DscFilter, RejectsNonPositiveTimeConstantAndPeriod) {
 }
 
 TEST(DeadzoneInverse, ComposedWithTheTrueDeadzoneIsTheIdentity) {
-  const ArmModel arm = ArmModel::ScorbotPaper();
-  const TwoLinkModel nominal(arm);
+  const auto model = std::make_shared<TwoLinkModel>(ArmModel::ScorbotPaper());
+  const TwoLinkModel& nominal = *model;
+  NominalMassMatrix mass(model);
+  auto mass_ctx = mass.CreateDefaultContext();
   DeadzoneParams dz = DeadzoneParams::Paper();
   dz.slope_right = V2(1.1, 0.9);
   dz.slope_left = V2(0.95, 1.05);
   const Deadzone deadzone(dz);
-  DeadzoneInverse inverse(nominal);
+  DeadzoneInverse inverse(2);
   auto ctx = inverse.CreateDefaultContext();
-  ctx->FixInputPort(2, dz.slope_right.cwiseProduct(dz.break_right));  // B̂_mr = m_r B_r
-  ctx->FixInputPort(3, dz.slope_left.cwiseProduct(dz.break_left));
-  ctx->FixInputPort(4, dz.slope_right);
-  ctx->FixInputPort(5, dz.slope_left);
+  ctx->FixInputPort(inverse.get_input_port("B_right"), dz.slope_right.cwiseProduct(dz.break_right));  // B̂_mr = m_r B_r
+  ctx->FixInputPort(inverse.get_input_port("B_left"), dz.slope_left.cwiseProduct(dz.break_left));
+  ctx->FixInputPort(inverse.get_input_port("m_right"), dz.slope_right);
+  ctx->FixInputPort(inverse.get_input_port("m_left"), dz.slope_left);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> a(-30, 30), q(-3, 3);
   for (int trial = 0; trial < 200; ++trial) {
     const Eigen::Vector2d alpha2(a(rng), a(rng)), qq(q(rng), q(rng));
-    ctx->FixInputPort(0, alpha2);
-    ctx->FixInputPort(1, qq);
+    ctx->FixInputPort(inverse.get_input_port("alpha2"), alpha2);
+    mass_ctx->FixInputPort(mass.get_input_port("q"), qq);
+    ctx->FixInputPort(inverse.get_input_port("M_n"), mass.EvalOutput(*mass_ctx, "M_n"));
+    ctx->FixInputPort(inverse.get_input_port("g_n"), mass.EvalOutput(*mass_ctx, "g_n"));
     const Eigen::Vector2d tau_d = nominal.MassMatrix(qq) * alpha2;
     const Vector u_c = inverse.EvalOutput(*ctx, "u_c");
     for (int j = 0; j < 2; ++j) {
@@ -185,6 +191,42 @@ TEST(DeadzoneInverse, ComposedWithTheTrueDeadzoneIsTheIdentity) {
     const Vector alpha2_c = inverse.EvalOutput(*ctx, "alpha2_c");
     EXPECT_LT((nominal.MassMatrix(qq) * Eigen::Vector2d(alpha2_c) - Eigen::Vector2d(u_c)).norm(), 1e-9);
   }
+}
+
+TEST(NominalMassMatrix, GivesTheClosedFormMassMatrixAndItsInverse) {
+  // At q2 = π/2 eq. 67's M has no cos q2 terms: [[(m1+m2)L1² + m2L2², m2L2²], [m2L2², m2L2²]].
+  const double m1 = 12.1, m2 = 3.59, l1 = 0.30, l2 = 0.41;
+  Eigen::Matrix2d hand;
+  hand << (m1 + m2) * l1 * l1 + m2 * l2 * l2, m2 * l2 * l2, m2 * l2 * l2, m2 * l2 * l2;
+  NominalMassMatrix mass(std::make_shared<TwoLinkModel>(ArmModel::ScorbotPaper()));
+  auto ctx = mass.CreateDefaultContext();
+  ctx->FixInputPort(mass.get_input_port("q"), V2(0.3, M_PI / 2));
+  const Vector m = mass.EvalOutput(*ctx, "M_n"), g = mass.EvalOutput(*ctx, "g_n");
+  EXPECT_LT((Eigen::Map<const Eigen::Matrix2d>(m.data()) - hand).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((Eigen::Map<const Eigen::Matrix2d>(g.data()) * hand - Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff(),
+            1e-12);
+}
+
+// Three joints (not the 2×2 closed-form inverse): g_n M_n = I for a symmetric positive-definite M.
+TEST(NominalMassMatrix, InvertsAThreeJointMassMatrix) {
+  struct Fixed final : NominalDynamics {
+    int num_joints() const override { return 3; }
+    void CalcMassMatrix(const ConstVectorView& q, Eigen::Ref<Eigen::MatrixXd> m) const override {
+      m << 3 + q[0] * q[0], 0.5, 0.1, 0.5, 2, 0.2, 0.1, 0.2, 1;
+    }
+    void CalcBias(const ConstVectorView&, const ConstVectorView&, Eigen::Ref<Eigen::VectorXd> b) const override { b.setZero(); }
+    void CalcGravity(const ConstVectorView&, Eigen::Ref<Eigen::VectorXd> g) const override { g.setZero(); }
+  };
+  NominalMassMatrix mass(std::make_shared<Fixed>());
+  auto ctx = mass.CreateDefaultContext();
+  ctx->FixInputPort(mass.get_input_port("q"), (Vector(3) << 0.7, 0, 0).finished());
+  const Vector m = mass.EvalOutput(*ctx, "M_n"), g = mass.EvalOutput(*ctx, "g_n");
+  ASSERT_EQ(m.size(), 9);
+  EXPECT_DOUBLE_EQ(m[0], 3.49);
+  const Eigen::Map<const Eigen::Matrix3d> mm(m.data()), gg(g.data());
+  EXPECT_LT((gg * mm - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_THAT([] { NominalMassMatrix none(nullptr); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("no nominal model")));
 }
 
 TEST(FrictionObserver, WithTrueParametersFollowsTheFrictionModel) {

@@ -11,6 +11,7 @@
 #include "blocks/trajectories/circle_trajectory.h"
 #include "blocks/trajectories/sine_trajectory.h"
 #include "framework/context.h"
+#include "multibody/two_link_model.h"
 
 namespace blocksim {
 namespace {
@@ -26,15 +27,17 @@ Eigen::Matrix2d HandMassMatrix() {
   m << (m1 + m2) * l1 * l1 + m2 * l2 * l2, m2 * l2 * l2, m2 * l2 * l2, m2 * l2 * l2;
   return m;
 }
-const Vector kQ = V2(0.3, M_PI / 2);
+// The hand-computed M_n and g_n at kQ, as NominalMassMatrix would give them (column-major).
+Vector Flat(const Eigen::Matrix2d& m) { return Eigen::Map<const Vector>(m.data(), 4); }
+const Vector kMn = Flat(HandMassMatrix()), kGn = Flat(HandMassMatrix().inverse());
 
 TEST(DscStep1, ErrorsAndVirtualControl) {
-  DscStep1 step1(Eigen::Vector2d(120, 80));
+  DscStep1 step1(V2(120, 80));
   auto ctx = step1.CreateDefaultContext();
-  ctx->FixInputPort(0, V2(0.01, -0.02));  // qd
-  ctx->FixInputPort(1, V2(0.5, 0.25));    // qd_dot
-  ctx->FixInputPort(2, V2(0.011, -0.018));  // q
-  ctx->FixInputPort(3, V2(0.4, 0.3));     // qdot
+  ctx->FixInputPort(step1.get_input_port("qd"), V2(0.01, -0.02));
+  ctx->FixInputPort(step1.get_input_port("qd_dot"), V2(0.5, 0.25));
+  ctx->FixInputPort(step1.get_input_port("q"), V2(0.011, -0.018));
+  ctx->FixInputPort(step1.get_input_port("qdot"), V2(0.4, 0.3));
   EXPECT_NEAR(step1.EvalOutput(*ctx, "S1")[1], 0.002, 1e-15);
   EXPECT_NEAR(step1.EvalOutput(*ctx, "S1_dot")[0], -0.1, 1e-15);
   EXPECT_NEAR(step1.EvalOutput(*ctx, "alpha1")[0], -120 * 0.001 + 0.5, 1e-14);
@@ -42,13 +45,14 @@ TEST(DscStep1, ErrorsAndVirtualControl) {
 }
 
 TEST(DscStep2, VirtualControlWithFrictionCompensation) {
-  DscStep2 step2(Eigen::Vector2d(20, 10), Eigen::Vector2d(0.01, 0.01), TwoLinkModel(ArmModel::ScorbotPaper()));
+  DscStep2 step2(V2(20, 10), V2(0.01, 0.01));
   auto ctx = step2.CreateDefaultContext();
   const Vector qdot = V2(0.1, -0.2), xi2 = V2(0.09, -0.1), s1 = V2(1e-3, -2e-3);
   const Vector xi2_dot = V2(3, 4), f2 = V2(-30, 30), rho2 = V2(0.2, 0.5), tf = V2(0.07, -0.06);
-  for (auto [port, v] : std::vector<std::pair<int, Vector>>{
-           {0, kQ}, {1, qdot}, {2, s1}, {3, xi2}, {4, xi2_dot}, {5, f2}, {6, rho2}, {7, tf}}) {
-    ctx->FixInputPort(port, v);
+  for (const auto& [port, v] : std::vector<std::pair<std::string, Vector>>{
+           {"g_n", kGn}, {"qdot", qdot}, {"S1", s1}, {"xi2", xi2}, {"xi2_dot", xi2_dot}, {"f2", f2}, {"rho2", rho2},
+           {"friction", tf}}) {
+    ctx->FixInputPort(step2.get_input_port(port), v);
   }
   const Eigen::Vector2d s2 = qdot - xi2;  // (0.01, −0.1)
   const Eigen::Vector2d g_tf = HandMassMatrix().inverse() * Eigen::Vector2d(tf);
@@ -64,15 +68,14 @@ TEST(DscStep2, VirtualControlWithFrictionCompensation) {
 
 TEST(SlidingSurface, CurrentGivesAccelerationAndChiWeighsTheErrors) {
   const auto motor = DcMotorParams::Paper();
-  SlidingSurface surface(Eigen::Vector2d(0.2, 0.3), Eigen::Vector2d(0.4, 0.5), motor,
-                         TwoLinkModel(ArmModel::ScorbotPaper()));
+  SlidingSurface surface(V2(0.2, 0.3), V2(0.4, 0.5), motor);
   auto ctx = surface.CreateDefaultContext();
   const Vector i = V2(50, 12), xi3 = V2(-30, 40), s1 = V2(1e-3, 2e-3), s2 = V2(0.01, -0.02);
-  ctx->FixInputPort(0, kQ);
-  ctx->FixInputPort(1, i);
-  ctx->FixInputPort(2, xi3);
-  ctx->FixInputPort(3, s1);
-  ctx->FixInputPort(4, s2);
+  ctx->FixInputPort(surface.get_input_port("g_n"), kGn);
+  ctx->FixInputPort(surface.get_input_port("i"), i);
+  ctx->FixInputPort(surface.get_input_port("xi3"), xi3);
+  ctx->FixInputPort(surface.get_input_port("S1"), s1);
+  ctx->FixInputPort(surface.get_input_port("S2"), s2);
   const Eigen::Matrix2d g_n = HandMassMatrix().inverse();
   const Eigen::Vector2d s3 = g_n * (65.5 * 0.0182 * Eigen::Vector2d(i)) - Eigen::Vector2d(xi3);
   const Eigen::Vector2d chi(0.2 * s1[0] + 0.4 * s2[0] + s3[0], 0.3 * s1[1] + 0.5 * s2[1] + s3[1]);
@@ -83,15 +86,16 @@ TEST(SlidingSurface, CurrentGivesAccelerationAndChiWeighsTheErrors) {
 }
 
 DscControlLaw MakeLaw() {
-  return DscControlLaw({Eigen::Vector2d(20, 10), Eigen::Vector2d(0.2, 0.2), Eigen::Vector2d(0.2, 0.2),
-                        Eigen::Vector2d(300, 300), Eigen::Vector2d(20, 20)},
-                       DcMotorParams::Paper(), TwoLinkModel(ArmModel::ScorbotPaper()));
+  return DscControlLaw({V2(20, 10), V2(0.2, 0.2), V2(0.2, 0.2), V2(300, 300), V2(20, 20)}, DcMotorParams::Paper());
 }
 
 std::unique_ptr<Context> LawContext(const DscControlLaw& law) {
   auto ctx = law.CreateDefaultContext();
-  for (int port = 0; port < law.num_input_ports(); ++port) ctx->FixInputPort(port, Vector::Zero(2));
-  ctx->FixInputPort(0, kQ);
+  for (int port = 0; port < law.num_input_ports(); ++port) {
+    ctx->FixInputPort(port, Vector::Zero(law.get_input_port(port).size()));
+  }
+  ctx->FixInputPort(law.get_input_port("M_n"), kMn);
+  ctx->FixInputPort(law.get_input_port("g_n"), kGn);
   return ctx;
 }
 
@@ -99,8 +103,8 @@ TEST(DscControlLaw, CancellingTheElectricalTermGivesTheSteadyStateVoltage) {
   // With every error zero, u_v = b3⁻¹(−f3n) = R i + k_b n q̇: the voltage that holds the current.
   const auto law = MakeLaw();
   auto ctx = LawContext(law);
-  ctx->FixInputPort(1, V2(0.1, -0.3));  // qdot
-  ctx->FixInputPort(2, V2(50, -12));    // i
+  ctx->FixInputPort(law.get_input_port("qdot"), V2(0.1, -0.3));
+  ctx->FixInputPort(law.get_input_port("i"), V2(50, -12));
   const Vector v = law.EvalOutput(*ctx, "V");
   EXPECT_NEAR(v[0], 0.8294 * 50 + 0.0182 * 65.5 * 0.1, 1e-9);
   EXPECT_NEAR(v[1], 0.8294 * -12 + 0.0182 * 65.5 * -0.3, 1e-9);
@@ -110,11 +114,11 @@ TEST(DscControlLaw, SlidingTermsPushAgainstChi) {
   // Only χ ≠ 0: u_v = (L/(n k_t)) M_n (−K1 χ − K2 sgn χ), and χ = 0 gives no switching.
   const auto law = MakeLaw();
   auto ctx = LawContext(law);
-  ctx->FixInputPort(11, V2(0.5, -0.25));  // chi
+  ctx->FixInputPort(law.get_input_port("chi"), V2(0.5, -0.25));
   const Eigen::Vector2d v3(-300 * 0.5 - 20, -300 * -0.25 + 20);
   const Eigen::Vector2d expected = (0.6292e-3 / (65.5 * 0.0182)) * (HandMassMatrix() * v3);
   EXPECT_LT((Vector(law.EvalOutput(*ctx, "V")) - Vector(expected)).norm(), 1e-12);
-  ctx->FixInputPort(11, V2(0, 0));
+  ctx->FixInputPort(law.get_input_port("chi"), V2(0, 0));
   EXPECT_EQ(Vector(law.EvalOutput(*ctx, "V")), V2(0, 0));
 }
 
