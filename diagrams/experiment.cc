@@ -11,9 +11,10 @@
 #include "blocks/primitives/pulse.h"
 #include "blocks/primitives/zero_order_hold.h"
 #include "blocks/trajectories/circle_trajectory.h"
-#include "blocks/trajectories/csv_joint_trajectory.h"
-#include "framework/diagram_builder.h"
 #include "blocks/control/joint_math.h"
+#include "blocks/trajectories/csv_joint_trajectory.h"
+#include "blocks/trajectories/sine_trajectory.h"
+#include "framework/diagram_builder.h"
 
 namespace blocksim {
 
@@ -58,7 +59,7 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
                                   ", must be >= 0 (0: not logged)");
     }
   }
-  ExperimentDiagram e{scenario, variant, nullptr, {}, options.plant, {}, nullptr, nullptr, nullptr, nullptr};
+  ExperimentDiagram e{scenario, variant, nullptr, {}, options.plant, nullptr, nullptr, nullptr, nullptr, nullptr};
   e.plant_params.arm.payload_kg += scenario.payload_kg;
   ControllerParams controller = options.controller;
   if (!scenario.gravity) e.plant_params.arm.gravity_m_s2 = 0;
@@ -66,30 +67,30 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   DiagramBuilder b(scenario.name + "_" + VariantName(variant));
 
   // The reference, holding qd(0) before t = 0.
-  const LeafSystem* reference;
   if (!options.reference_csv.empty()) {
     const auto& csv = b.AddSystem<CsvJointTrajectory>(options.reference_csv);
     if (!(csv.end_time() > 0)) {
       throw std::invalid_argument("'" + options.reference_csv + "': the reference ends at t = " +
                                   std::to_string(csv.end_time()) + " s; it must extend past t = 0");
     }
+    if (csv.num_joints() != 2) {
+      throw std::invalid_argument("'" + options.reference_csv + "': the reference has " +
+                                  std::to_string(csv.num_joints()) + " joints (q1 ...), the paper's arm 2");
+    }
     e.scenario.duration_s = csv.end_time();
-    e.reference = [&csv](double t) { return csv.Eval(t); };
-    reference = &csv;
+    e.reference = &csv;
   } else if (scenario.circle) {
     const auto& circle = b.AddSystem<CircleTrajectory>(
         Eigen::Vector2d(-0.1, -0.1), 2.5e-3, 0.45,
         TwoLinkKinematics(arm.links[0].length_m, arm.links[1].length_m));
-    e.reference = [&circle](double t) { return circle.Eval(t); };
-    reference = &circle;
+    e.reference = &circle;
   } else {
     const auto& sine = b.AddSystem<SineTrajectory>(Eigen::Vector2d(0.005, 0.005), 1.2566);
-    e.reference = [&sine](double t) { return sine.Eval(t); };
-    reference = &sine;
+    e.reference = &sine;
   }
   // W2 warm start: −[M_n⁻¹ G_n(qd(0))]_j with the nominal model (CONTROL.md 6); no gravity
   // (sine_nograv), no warm start.
-  const Eigen::Vector2d qd0 = e.reference(0.0).qd;
+  const Eigen::Vector2d qd0 = e.reference->Eval(0.0).qd;
   if (scenario.gravity) {
     JointMatrix m_n(2, 2), g_n;
     controller.model->CalcMassMatrix(qd0, m_n);
@@ -112,8 +113,8 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   } else {
     disturbance = &b.AddSystem<ConstantSource>(Vector::Zero(2), "no_pulses").get_output_port("y");
   }
-  b.Connect(reference->get_output_port("qd"), ctrl.get_input_port("qd"));
-  b.Connect(reference->get_output_port("qd_dot"), ctrl.get_input_port("qd_dot"));
+  b.Connect(e.reference->get_output_port("qd"), ctrl.get_input_port("qd"));
+  b.Connect(e.reference->get_output_port("qd_dot"), ctrl.get_input_port("qd_dot"));
   b.Connect(plant.get_output_port("q"), ctrl.get_input_port("q"));
   b.Connect(plant.get_output_port("qdot"), ctrl.get_input_port("qdot"));
   b.Connect(plant.get_output_port("i"), ctrl.get_input_port("i"));
@@ -129,7 +130,7 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   // Loggers at every controller sample.
   auto& tracking = b.AddSystem<Multiplexer>(std::vector<int>(7, 2), "tracking_signals");
   b.Connect(plant.get_output_port("q"), tracking.get_input_port("u0"));
-  b.Connect(reference->get_output_port("qd"), tracking.get_input_port("u1"));
+  b.Connect(e.reference->get_output_port("qd"), tracking.get_input_port("u1"));
   b.Connect(plant.get_output_port("qdot"), tracking.get_input_port("u2"));
   b.Connect(ctrl.get_output_port("V"), tracking.get_input_port("u3"));
   b.Connect(plant.get_output_port("i"), tracking.get_input_port("u4"));
@@ -170,16 +171,17 @@ RunResult RunExperiment(const Scenario& preset, Variant variant, const Experimen
   const double t0 = -options.preroll_s;
   context->set_time(t0);
   // At rest at qd(0), held by the current that balances gravity through the deadzone.
-  const Eigen::Vector2d qd0 = e.reference(0.0).qd;
+  const Eigen::Vector2d qd0 = e.reference->Eval(0.0).qd;
   e.plant.SetState(*context, qd0, Eigen::Vector2d::Zero(), e.plant_params.HoldingCurrent(qd0));
 
   Simulator sim(*e.diagram, std::move(context), options.simulator);
   const LeafSystem& arm = *e.plant.arm;
+  Eigen::Vector2d qd, qd_dot;  // the reference at each event, without allocating
   sim.set_monitor([&](const Context& c) {
     const auto x = c.continuous_state(arm);
-    const JointReference ref = e.reference(c.time());
+    e.reference->Eval(c.time(), VectorRef(qd.data(), 2), VectorRef(qd_dot.data(), 2));
     for (int j = 0; j < 2; ++j) {
-      const double error = std::abs(x[j] - ref.qd[j]), speed = std::abs(x[2 + j]);
+      const double error = std::abs(x[j] - qd[j]), speed = std::abs(x[2 + j]);
       const bool far = c.time() >= 0 && error > options.divergence_error_rad;
       if (!far && !(speed > options.divergence_speed_rad_s)) continue;  // the every-sample path
       std::ostringstream why;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "blocks/primitives/log_sink.h"
-#include "blocks/trajectories/sine_trajectory.h"
+#include "blocks/trajectories/joint_trajectory.h"
 #include "diagrams/controllers.h"
 #include "diagrams/scorbot_plant.h"
 #include "framework/simulator.h"
@@ -59,7 +59,7 @@ struct ExperimentDiagram {
   std::unique_ptr<Diagram> diagram;
   ScorbotPlant plant;                                 // leaves inside `diagram`
   ScorbotParams plant_params;                         // with the scenario's payload and gravity
-  std::function<JointReference(double)> reference;    // qd(t), q̇d(t)
+  const JointTrajectory* reference = nullptr;         // qd(t), q̇d(t); inside `diagram`
   const Diagram* controller = nullptr;
   const LogSink* tracking_log = nullptr;   // q1 q2 qd1 qd2 dq1 dq2 V1 V2 i1 i2 chi1 chi2 Tf1 Tf2
   const LogSink* estimates_log = nullptr;  // rho2, rho3, sigma0..2, theta, B_*, m_* (2 each)

@@ -30,7 +30,7 @@ target_compile_definitions(multibody_tests PRIVATE BLOCKSIM_MODELS_DIR="${PROJEC
 blocksim_add_test(actuators_tests SOURCES actuators/actuators_test.cc LIBS blocksim LABELS unit)
 blocksim_add_test(diagrams_tests SOURCES diagrams/plant_test.cc LIBS blocksim LABELS unit)
 blocksim_add_test(control_tests SOURCES control/control_blocks_test.cc LIBS blocksim LABELS unit)
-target_sources(control_tests PRIVATE control/dsc_laws_test.cc)
+target_sources(control_tests PRIVATE control/dsc_laws_test.cc control/trajectory_test.cc)
 target_sources(diagrams_tests PRIVATE diagrams/controllers_test.cc)
 
 # The paper reproduction's physics: one process, so the 35 runs are made once.

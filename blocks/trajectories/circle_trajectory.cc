@@ -8,7 +8,7 @@ namespace blocksim {
 CircleTrajectory::CircleTrajectory(const Eigen::Vector2d& center_m, double radius_m,
                                    double frequency_rad_s, const TwoLinkKinematics& kinematics,
                                    double start_s, std::string name)
-    : JointTrajectory(std::move(name)),
+    : JointTrajectory(2, std::move(name)),
       center_(center_m),
       radius_(radius_m),
       omega_(frequency_rad_s),
@@ -37,12 +37,16 @@ Eigen::Vector2d CircleTrajectory::CartesianTarget(double t) const {
   return center_ + radius_ * Eigen::Vector2d(std::cos(phase), std::sin(phase));
 }
 
-JointReference CircleTrajectory::Eval(double t) const {
+void CircleTrajectory::DoEval(double t, VectorRef qd_out, VectorRef qd_dot_out) const {
   const Eigen::Vector2d qd = kinematics_.Inverse(CartesianTarget(t));
-  if (t < start_) return {qd, Eigen::Vector2d::Zero()};
+  qd_out = qd;
+  if (t < start_) {
+    qd_dot_out.setZero();
+    return;
+  }
   const double phase = omega_ * (t - start_);
   const Eigen::Vector2d xd_dot = radius_ * omega_ * Eigen::Vector2d(-std::sin(phase), std::cos(phase));
-  return {qd, kinematics_.Jacobian(qd).inverse() * xd_dot};  // q̇d = J⁻¹ ẋ_d
+  qd_dot_out = kinematics_.Jacobian(qd).inverse() * xd_dot;  // q̇d = J⁻¹ ẋ_d
 }
 
 }  // namespace blocksim

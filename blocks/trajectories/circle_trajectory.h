@@ -8,7 +8,8 @@
 
 namespace blocksim {
 
-/// CircleTrajectory   x_d = x_c + R cos ω(t − t0), y_d = y_c + R sin ω(t − t0);
+/// CircleTrajectory   (planar 2-link arms only: TwoLinkKinematics)
+///                    x_d = x_c + R cos ω(t − t0), y_d = y_c + R sin ω(t − t0);
 ///                    qd = IK(x_d), q̇d = J(qd)⁻¹ ẋ_d for t ≥ t0; held at qd(t0), q̇d = 0 before
 ///   outputs: qd [2] [rad], qd_dot [2] [rad/s]   (no direct feedthrough)
 class CircleTrajectory final : public JointTrajectory {
@@ -16,10 +17,11 @@ class CircleTrajectory final : public JointTrajectory {
   CircleTrajectory(const Eigen::Vector2d& center_m, double radius_m, double frequency_rad_s,
                    const TwoLinkKinematics& kinematics, double start_s = 0.0,
                    std::string name = "reference");
-  JointReference Eval(double t) const override;
   Eigen::Vector2d CartesianTarget(double t) const;
 
  private:
+  void DoEval(double t, VectorRef qd, VectorRef qd_dot) const override;
+
   Eigen::Vector2d center_;
   double radius_, omega_, start_;
   TwoLinkKinematics kinematics_;

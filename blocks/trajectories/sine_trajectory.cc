@@ -2,22 +2,40 @@
 
 #include <cmath>
 
+#include "blocks/actuators/per_joint.h"
+
 namespace blocksim {
 
-SineTrajectory::SineTrajectory(const Eigen::Vector2d& amplitude_rad, double frequency_rad_s,
-                               double start_s, std::string name)
-    : JointTrajectory(std::move(name)), amplitude_(amplitude_rad), omega_(frequency_rad_s), start_(start_s) {
-  if (!amplitude_rad.allFinite()) ThrowInvalid("amplitude_rad must be finite");
-  if (!(frequency_rad_s > 0) || !std::isfinite(frequency_rad_s)) {
-    ThrowInvalid("frequency_rad_s = " + std::to_string(frequency_rad_s) + ", must be > 0");
-  }
+SineTrajectory::SineTrajectory(const Vector& amplitude_rad, double frequency_rad_s, double start_s,
+                               std::string name)
+    : SineTrajectory(amplitude_rad, Vector::Constant(amplitude_rad.size(), frequency_rad_s),
+                     Vector::Zero(amplitude_rad.size()), Vector::Zero(amplitude_rad.size()), start_s,
+                     std::move(name)) {}
+
+SineTrajectory::SineTrajectory(const Vector& amplitude_rad, const Vector& frequency_rad_s, const Vector& phase_rad,
+                               const Vector& offset_rad, double start_s, std::string name)
+    : JointTrajectory(static_cast<int>(amplitude_rad.size()), std::move(name)),
+      amplitude_(amplitude_rad),
+      omega_(frequency_rad_s),
+      phase_(phase_rad),
+      offset_(offset_rad),
+      start_(start_s) {
+  const int n = num_joints();
+  auto finite = [](double) { return true; };  // CheckPerJoint rejects non-finite values itself
+  CheckPerJoint(path(), "amplitude_rad", amplitude_, n, finite, "finite");
+  CheckPerJoint(path(), "frequency_rad_s", omega_, n, Positive, "> 0");
+  CheckPerJoint(path(), "phase_rad", phase_, n, finite, "finite");
+  CheckPerJoint(path(), "offset_rad", offset_, n, finite, "finite");
   if (!std::isfinite(start_s)) ThrowInvalid("start_s must be finite");
 }
 
-JointReference SineTrajectory::Eval(double t) const {
-  if (t < start_) return {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-  const double phase = omega_ * (t - start_);
-  return {amplitude_ * std::sin(phase), amplitude_ * omega_ * std::cos(phase)};
+void SineTrajectory::DoEval(double t, VectorRef qd, VectorRef qd_dot) const {
+  const double elapsed = t < start_ ? 0.0 : t - start_;  // held at qd(t0) before t0
+  for (int j = 0; j < num_joints(); ++j) {
+    const double phase = omega_[j] * elapsed + phase_[j];
+    qd[j] = offset_[j] + amplitude_[j] * std::sin(phase);
+    qd_dot[j] = t < start_ ? 0.0 : amplitude_[j] * omega_[j] * std::cos(phase);
+  }
 }
 
 }  // namespace blocksim

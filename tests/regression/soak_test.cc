@@ -36,7 +36,7 @@ TEST(Soak, SixHundredSecondsOfDisturbanceRejectionStaySound) {
 
   auto context = e.diagram->CreateDefaultContext();
   context->set_time(-options.preroll_s);
-  const Eigen::Vector2d qd0 = e.reference(0.0).qd;
+  const Eigen::Vector2d qd0 = e.reference->Eval(0.0).qd;
   e.plant.SetState(*context, qd0, Eigen::Vector2d::Zero(), e.plant_params.HoldingCurrent(qd0));
   Simulator sim(*e.diagram, std::move(context), options.simulator);
   double worst_error = 0;
@@ -45,7 +45,7 @@ TEST(Soak, SixHundredSecondsOfDisturbanceRejectionStaySound) {
     ++samples;
     const auto x = c.continuous_state(*e.plant.arm);
     if (c.time() >= 0) {
-      const Eigen::Vector2d error = x.head<2>() - e.reference(c.time()).qd;
+      const Eigen::Vector2d error = x.head<2>() - e.reference->Eval(c.time()).qd;
       worst_error = std::max(worst_error, error.cwiseAbs().maxCoeff());
     }
     for (const ProjectionAdaptation* law : laws) {
