@@ -62,7 +62,7 @@ void BM_BareSimbodyLoop(benchmark::State& state) {
 
 // The whole Scorbot plant diagram (motor, deadzone, friction, adder, arm): one derivative.
 void BM_PlantDiagramAnalytic(benchmark::State& state) {
-  const ScorbotPlant plant = MakeScorbotPlant(ScorbotParams::Paper(), ArmBackend::kAnalytic);
+  const ArmPlant plant = MakeScorbotPlant(ScorbotParams::Paper(), ArmBackend::kAnalytic);
   auto ctx = plant.diagram->CreateDefaultContext();
   plant.SetState(*ctx, Eigen::Vector2d(0.1, -0.2), Eigen::Vector2d(0.01, -0.02), Eigen::Vector2d(50, 12));
   ctx->FixInputPort(0, (Vector(2) << 43.0, 10.0).finished());

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "blocks/actuators/per_joint.h"
+#include "blocks/control/joint_math.h"
 #include "multibody/two_link_model.h"
 
 namespace blocksim {
@@ -112,6 +113,14 @@ void ControllerParams::Validate() const {
                                   std::to_string(n));
     }
   }
+}
+
+Vector GravityWarmStart(const NominalDynamics& model, const Vector& q) {
+  const int n = model.num_joints();
+  JointMatrix m_n(n, n), g_n;
+  model.CalcMassMatrix(q, m_n);
+  InvertMassMatrix(m_n, g_n);
+  return -(g_n * model.GravityVector(q));
 }
 
 }  // namespace blocksim

@@ -71,4 +71,8 @@ struct ControllerParams {
   void Validate() const;
 };
 
+/// The W2 warm start of CONTROL.md 6: −M_n(q)⁻¹ G_n(q) at the start pose, one value per joint
+/// (all its weights start there).
+Vector GravityWarmStart(const NominalDynamics& model, const Vector& q);
+
 }  // namespace blocksim

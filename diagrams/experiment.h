@@ -8,13 +8,11 @@
 // with loggers at every sample, the scenario presets (sine, circle, circle_dist, sine_nograv),
 // the initialisation of section 6 (pre-roll, holding current, W2 warm start), the divergence
 // stop and the RMS metric.
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "blocks/primitives/log_sink.h"
-#include "blocks/trajectories/joint_trajectory.h"
+#include "diagrams/closed_loop.h"
 #include "diagrams/controllers.h"
 #include "diagrams/scorbot_plant.h"
 #include "framework/simulator.h"
@@ -52,18 +50,12 @@ struct ExperimentOptions {
                                                  // 1 kHz); 0: not logged
 };
 
-/// The experiment's diagram and the handles a run needs.
+/// The experiment's closed loop (closed_loop.h) and what a run needs besides.
 struct ExperimentDiagram {
-  Scenario scenario;
+  Scenario scenario;            // with a reference file's duration
   Variant variant;
-  std::unique_ptr<Diagram> diagram;
-  ScorbotPlant plant;                                 // leaves inside `diagram`
-  ScorbotParams plant_params;                         // with the scenario's payload and gravity
-  const JointTrajectory* reference = nullptr;         // qd(t), q̇d(t); inside `diagram`
-  const Diagram* controller = nullptr;
-  const LogSink* tracking_log = nullptr;   // q1 q2 qd1 qd2 dq1 dq2 V1 V2 i1 i2 chi1 chi2 Tf1 Tf2
-  const LogSink* estimates_log = nullptr;  // rho2, rho3, sigma0..2, theta, B_*, m_* (2 each)
-  const LogSink* w2_log = nullptr;         // the 98 fuzzy weights (if logged)
+  ClosedLoop loop;
+  ScorbotParams plant_params;   // with the scenario's payload and gravity
 };
 
 ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
@@ -72,7 +64,7 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
 struct RunResult {
   std::string scenario;
   std::string variant;
-  Eigen::Vector2d rms_rad = Eigen::Vector2d::Zero();  // over the samples in [0, min(T, stop))
+  Vector rms_rad = Vector::Zero(2);  // per joint, over the samples in [0, min(T, stop))
   bool diverged = false;
   double stop_time_s = 0;   // the end time, or when the run was stopped
   std::string stop_reason;  // empty unless diverged

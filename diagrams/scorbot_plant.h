@@ -15,6 +15,7 @@
 #include "blocks/actuators/elastoplastic_friction.h"
 #include "framework/diagram.h"
 #include "multibody/arm_model.h"
+#include "multibody/robot_description.h"
 
 namespace blocksim {
 
@@ -37,10 +38,10 @@ enum class ArmBackend { kSimbody, kAnalytic };
 /// "simbody" or "analytic"; anything else throws listing the valid names.
 ArmBackend ParseArmBackend(const std::string& name);
 
-/// The plant as a diagram with input V [2] and outputs q [2], qdot [2], i [2], plus its leaves
-/// for setting state and reading internals. The leaf pointers stay valid when the diagram is
-/// added to a bigger one.
-struct ScorbotPlant {
+/// An actuated arm as a diagram with input V [n] and outputs q [n], qdot [n], i [n], plus its
+/// leaves for setting state and reading internals. The leaf pointers stay valid when the diagram
+/// is added to a bigger one.
+struct ArmPlant {
   std::unique_ptr<Diagram> diagram;
   const LeafSystem* arm = nullptr;
   const DcMotor* motor = nullptr;
@@ -48,11 +49,30 @@ struct ScorbotPlant {
 
   /// Sets (q, q̇), the motor currents and z = 0 in `context` (of this plant or of a diagram
   /// containing it).
-  void SetState(Context& context, const Eigen::Vector2d& q, const Eigen::Vector2d& qdot,
-                const Eigen::Vector2d& current) const;
+  void SetState(Context& context, const Vector& q, const Vector& qdot, const Vector& current) const;
 };
 
-ScorbotPlant MakeScorbotPlant(const ScorbotParams& params, ArmBackend backend,
-                              std::string name = "plant");
+/// The paper's Scorbot plant (n = 2), its arm from `params.arm` by Simbody or in closed form.
+ArmPlant MakeScorbotPlant(const ScorbotParams& params, ArmBackend backend, std::string name = "plant");
+
+/// Any robot (for example LoadUrdf's) with one geared DC motor, deadzone and elastoplastic
+/// friction per movable joint: CONTROL.md 2 for n joints.
+struct RobotPlantParams {
+  RobotDescription robot;
+  DcMotorParams motor;
+  DeadzoneParams deadzone;
+  FrictionParams friction;
+
+  int num_joints() const { return robot.num_joints(); }
+  /// The robot and every actuator part validated; each must have one entry per movable joint.
+  /// Throws naming the part and both joint counts.
+  void Validate() const;
+  /// The current that holds the robot at rest at q with z = 0 (CONTROL.md 6 for n joints), from
+  /// the robot's own gravity G(q) (Simbody).
+  Vector HoldingCurrent(const Vector& q) const;
+};
+
+/// The plant of RobotPlantParams: V → motors → deadzones → SimbodyArm, friction subtracted.
+ArmPlant MakeRobotPlant(const RobotPlantParams& params, std::string name = "plant");
 
 }  // namespace blocksim

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     config.scheme = ParseIntegrationScheme(integrator);
 
     DiagramBuilder b("open_loop");
-    ScorbotPlant scorbot = MakeScorbotPlant(params, ParseArmBackend(plant_name));
+    ArmPlant scorbot = MakeScorbotPlant(params, ParseArmBackend(plant_name));
     auto& plant = b.AddSystem(std::move(scorbot.diagram));
     auto& source = b.AddSystem<ConstantSource>(v_const, "voltage");
     auto& bump = b.AddSystem<Pulse>(Eigen::Vector2d(pulse[0], pulse[1]), 0.5, 0.2, 1e9, 1, "pulse");

@@ -18,7 +18,7 @@ const Eigen::Vector2d kSinePose(0, 0), kCirclePose(1.59455, 2.89559);
 
 TEST(ScorbotPlant, BuildsAndItsPictureNamesEveryBlock) {
   for (auto backend : {ArmBackend::kSimbody, ArmBackend::kAnalytic}) {
-    const ScorbotPlant plant = MakeScorbotPlant(ScorbotParams::Paper(), backend);
+    const ArmPlant plant = MakeScorbotPlant(ScorbotParams::Paper(), backend);
     EXPECT_EQ(plant.diagram->num_input_ports(), 1);
     EXPECT_EQ(plant.diagram->num_output_ports(), 3);
     const std::string dot = plant.diagram->GetGraphvizString();
@@ -32,7 +32,7 @@ TEST(ScorbotPlant, HoldingCurrentIsAnEquilibrium) {
   // At rest with the holding current, V = R i: every derivative vanishes.
   const ScorbotParams params = ScorbotParams::Paper();
   for (const Eigen::Vector2d& q : {kSinePose, kCirclePose}) {
-    const ScorbotPlant plant = MakeScorbotPlant(params, ArmBackend::kSimbody);
+    const ArmPlant plant = MakeScorbotPlant(params, ArmBackend::kSimbody);
     auto ctx = plant.diagram->CreateDefaultContext();
     const Eigen::Vector2d i0 = params.HoldingCurrent(q);
     plant.SetState(*ctx, q, Eigen::Vector2d::Zero(), i0);
@@ -50,7 +50,7 @@ TEST(ScorbotPlant, HoldingCurrentIsAnEquilibrium) {
 Vector OpenLoopRun(ArmBackend backend) {
   const ScorbotParams params = ScorbotParams::Paper();
   DiagramBuilder b("open_loop");
-  ScorbotPlant scorbot = MakeScorbotPlant(params, backend);
+  ArmPlant scorbot = MakeScorbotPlant(params, backend);
   auto& plant = b.AddSystem(std::move(scorbot.diagram));
   auto& volts = b.AddSystem<ConstantSource>((Vector(2) << 43.0, 10.0).finished(), "volts");
   b.Connect(volts.get_output_port("y"), plant.get_input_port("V"));

@@ -31,21 +31,21 @@ TEST(Soak, SixHundredSecondsOfDisturbanceRejectionStaySound) {
   options.record_logs = false;  // logs grow with time by design; the soak checks everything else
   ExperimentDiagram e = BuildExperiment(scenario, Variant::kAfDsmcDf, options);
   std::vector<const ProjectionAdaptation*> laws;
-  CollectLaws(*e.diagram, laws);
+  CollectLaws(*e.loop.diagram, laws);
   ASSERT_EQ(laws.size(), 12u);  // W2 ×2, ρ̂2, ρ̂3, σ̂0, σ̂1, σ̂2, θ̂, B̂_r, B̂_l, m̂_r, m̂_l
 
-  auto context = e.diagram->CreateDefaultContext();
+  auto context = e.loop.diagram->CreateDefaultContext();
   context->set_time(-options.preroll_s);
-  const Eigen::Vector2d qd0 = e.reference->Eval(0.0).qd;
-  e.plant.SetState(*context, qd0, Eigen::Vector2d::Zero(), e.plant_params.HoldingCurrent(qd0));
-  Simulator sim(*e.diagram, std::move(context), options.simulator);
+  const Eigen::Vector2d qd0 = e.loop.reference->Eval(0.0).qd;
+  e.loop.plant.SetState(*context, qd0, Eigen::Vector2d::Zero(), e.plant_params.HoldingCurrent(qd0));
+  Simulator sim(*e.loop.diagram, std::move(context), options.simulator);
   double worst_error = 0;
   long samples = 0, out_of_bounds = 0;
   sim.set_monitor([&](const Context& c) {
     ++samples;
-    const auto x = c.continuous_state(*e.plant.arm);
+    const auto x = c.continuous_state(*e.loop.plant.arm);
     if (c.time() >= 0) {
-      const Eigen::Vector2d error = x.head<2>() - e.reference->Eval(c.time()).qd;
+      const Eigen::Vector2d error = x.head<2>() - Eigen::Vector2d(e.loop.reference->Eval(c.time()).qd);
       worst_error = std::max(worst_error, error.cwiseAbs().maxCoeff());
     }
     for (const ProjectionAdaptation* law : laws) {

@@ -1,0 +1,74 @@
+#pragma once
+// The closed loop of CONTROL.md 6 for any arm of n joints, shared by the paper's experiment and
+// by robots loaded from URDF:
+//
+//   reference ──qd, q̇d──► controller ──V──► ZOH ──►(+)──► plant ──q, q̇, i──┐
+//                              ▲          disturbance ┘                    │
+//                              └────────────────────────────────────────────┘
+//
+// with loggers at every controller sample, the divergence stop and the RMS metric.
+#include <memory>
+#include <string>
+
+#include "blocks/primitives/log_sink.h"
+#include "blocks/trajectories/joint_trajectory.h"
+#include "diagrams/scorbot_plant.h"
+#include "framework/diagram.h"
+#include "framework/simulator.h"
+
+namespace blocksim {
+
+struct ClosedLoopLogging {
+  bool record = true;                 // false: no loggers at all (long runs; no RMS)
+  double estimates_period_s = 1e-3;   // ρ̂, σ̂, θ̂, B̂, m̂; 0: not logged
+  double w2_period_s = 1e-3;          // the fuzzy weights; 0: not logged
+};
+
+struct ClosedLoop {
+  std::unique_ptr<Diagram> diagram;
+  int num_joints = 0;
+  ArmPlant plant;                          // leaves inside `diagram`
+  const JointTrajectory* reference = nullptr;
+  const Diagram* controller = nullptr;
+  const LogSink* tracking_log = nullptr;   // q, qd, dq, V, i, chi, Tf_hat (n each)
+  const LogSink* estimates_log = nullptr;  // rho2, rho3, sigma0..2, theta, B_*, m_* (n each)
+  const LogSink* w2_log = nullptr;         // every fuzzy weight, joint by joint
+};
+
+/// Wires the loop. `disturbance` (a source with output "y" [n], e.g. voltage pulses) is added to
+/// the held voltage; null means none. The controller must be one of MakeController's variants
+/// (its ports) for the plant's number of joints: Build() names both ports when sizes differ.
+ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant, std::unique_ptr<Diagram> controller,
+                           std::unique_ptr<JointTrajectory> reference, std::unique_ptr<LeafSystem> disturbance,
+                           double period_s, const ClosedLoopLogging& logging);
+
+struct ClosedLoopStart {
+  double time_s = -2.0;   // the pre-roll starts here; the RMS counts from t = 0
+  Vector q, qdot, current;
+};
+
+struct Divergence {
+  double error_rad = 0.5;     // |q − qd| at t ≥ 0
+  double speed_rad_s = 2.0;   // |q̇|
+};
+
+struct ClosedLoopRun {
+  Vector rms_rad;                 // per joint, over the samples in [0, min(T, stop))
+  Vector max_abs_error_rad;       // per joint, over the same samples
+  bool diverged = false;
+  double stop_time_s = 0;         // the end time, or when the run was stopped
+  std::string stop_reason;        // empty unless diverged
+  IntegratorStats integrator;
+  Log tracking, estimates, w2;    // pre-roll included (empty when not logged)
+};
+
+/// Runs the loop from `start` to `duration_s` and measures it. A run that diverges (a non-finite
+/// state, or beyond `divergence`) stops with diverged = true and the reason; it never throws
+/// for that.
+ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start, double duration_s,
+                            const Divergence& divergence, const SimulatorConfig& simulator);
+
+/// "stem1", "stem2", … "stemN" for each stem: the per-joint column names of the logs.
+std::vector<std::string> JointColumns(const std::vector<std::string>& stems, int num_joints);
+
+}  // namespace blocksim
