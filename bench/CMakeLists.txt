@@ -2,14 +2,17 @@ find_package(benchmark REQUIRED)
 add_executable(framework_bench framework_bench.cc)
 target_link_libraries(framework_bench PRIVATE blocksim benchmark::benchmark blocksim_warnings)
 
-# Includes simbody_model.h for the bare Simbody loop: C++17 and no NDEBUG, as in
-# multibody/CMakeLists.txt.
+# The bare Simbody loop includes simbody_model.h: compiled as multibody/CMakeLists.txt compiles
+# Simbody's users (C++17, no NDEBUG), in its own source that includes no framework header.
 find_package(Simbody REQUIRED)
-add_executable(arm_bench arm_bench.cc)
+add_library(blocksim_bare_simbody_bench OBJECT bare_simbody_bench.cc)
+set_target_properties(blocksim_bare_simbody_bench PROPERTIES CXX_STANDARD 17)
+target_compile_options(blocksim_bare_simbody_bench PRIVATE -UNDEBUG)
+target_include_directories(blocksim_bare_simbody_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(blocksim_bare_simbody_bench SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_link_libraries(blocksim_bare_simbody_bench PRIVATE benchmark::benchmark blocksim_warnings)
+add_executable(arm_bench arm_bench.cc serial_chain.cc $<TARGET_OBJECTS:blocksim_bare_simbody_bench>)
 target_link_libraries(arm_bench PRIVATE blocksim SimTKsimbody benchmark::benchmark blocksim_warnings)
-set_target_properties(arm_bench PROPERTIES CXX_STANDARD 17)
-target_compile_options(arm_bench PRIVATE -UNDEBUG)
-target_include_directories(arm_bench SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 
 # The hand-fused sine scenario: the speed yardstick and, in tests/, an independent
 # implementation of the equations.

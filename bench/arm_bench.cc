@@ -1,6 +1,8 @@
-// Arm derivative evaluation: the SimbodyArm block through the framework, the same Simbody model
-// driven by a bare loop (no framework), and the closed-form AnalyticTwoLinkArm.
-//   build/bench/arm_bench
+// Arm derivative evaluation: the SimbodyArm block through the framework, on the paper's arm and on
+// spatial chains of 2, 3, 6 and 7 joints, the closed-form AnalyticTwoLinkArm, and the plant
+// diagram. The same Simbody models driven by a bare loop (no framework) are in
+// bare_simbody_bench.cc, in the same program:
+//   taskset -c 0 build/bench/arm_bench
 #include <benchmark/benchmark.h>
 
 #include "diagrams/scorbot_plant.h"
@@ -8,22 +10,11 @@
 #include "framework/program.h"
 #include "multibody/analytic_two_link_arm.h"
 #include "multibody/simbody_arm.h"
-#include "multibody/simbody_model.h"
+#include "bench/serial_chain.h"
 
 using namespace blocksim;
 
 namespace {
-
-// A state that changes every call, so that no stage of Simbody's cache survives.
-// A new state every evaluation, positions and velocities both, so no block can reuse a value;
-// bounded (phase wraps at 1), like a trajectory.
-void Perturb(double* x, double& phase) {
-  phase = phase < 1 ? phase + 1e-3 : 0;
-  x[0] = 0.1 + phase;
-  x[1] = -0.2 + 0.5 * phase;
-  x[2] = 0.3 + 0.1 * phase;
-  x[3] = -0.4 + 0.2 * phase;
-}
 
 template <class Arm>
 void BM_ArmBlock(benchmark::State& state) {
@@ -35,7 +26,7 @@ void BM_ArmBlock(benchmark::State& state) {
   Vector xdot(4);
   double phase = 0;
   for (auto _ : state) {
-    Perturb(ctx->upd_continuous_state().data(), phase);
+    bench::PerturbState(ctx->upd_continuous_state().data(), 2, phase);
     program.CalcDerivatives(*ctx, xdot.data());
     benchmark::DoNotOptimize(xdot.data());
   }
@@ -44,19 +35,19 @@ void BM_ArmBlock(benchmark::State& state) {
 void BM_SimbodyArm(benchmark::State& state) { BM_ArmBlock<SimbodyArm>(state); }
 void BM_AnalyticTwoLinkArm(benchmark::State& state) { BM_ArmBlock<AnalyticTwoLinkArm>(state); }
 
-void BM_BareSimbodyLoop(benchmark::State& state) {
-  SimbodyModel model(PlanarArmDescription(ArmModel::ScorbotPaper()));
-  SimbodyModel::Workspace w = model.MakeWorkspace();
-  double x[4] = {0.1, -0.2, 0.3, -0.4}, tau[2] = {60.0, 14.0}, xdot[4];
+void BM_SimbodyArmChain(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const SimbodyArm arm(bench::SerialChain(n));
+  auto ctx = arm.CreateDefaultContext();
+  ctx->FixInputPort(0, Vector::Ones(n));
+  const Program& program = arm.program();
+  Vector xdot(2 * n);
+  double* x = ctx->upd_continuous_state().data();
   double phase = 0;
   for (auto _ : state) {
-    Perturb(x, phase);
-    const SimTK::Vector& udot = model.CalcAccelerations(w, x, x + 2, tau);
-    xdot[0] = x[2];
-    xdot[1] = x[3];
-    xdot[2] = udot[0];
-    xdot[3] = udot[1];
-    benchmark::DoNotOptimize(xdot);
+    bench::PerturbState(x, n, phase);
+    program.CalcDerivatives(*ctx, xdot.data());
+    benchmark::DoNotOptimize(xdot.data());
   }
 }
 
@@ -70,16 +61,16 @@ void BM_PlantDiagramAnalytic(benchmark::State& state) {
   Vector xdot(program.num_continuous);
   double phase = 0;
   for (auto _ : state) {
-    Perturb(ctx->upd_continuous_state().data(), phase);
+    bench::PerturbState(ctx->upd_continuous_state().data(), 2, phase);
     program.CalcDerivatives(*ctx, xdot.data());
     benchmark::DoNotOptimize(xdot.data());
   }
 }
 
 BENCHMARK(BM_PlantDiagramAnalytic);
-BENCHMARK(BM_BareSimbodyLoop);
 BENCHMARK(BM_SimbodyArm);
 BENCHMARK(BM_AnalyticTwoLinkArm);
+BENCHMARK(BM_SimbodyArmChain)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
 
 }  // namespace
 
