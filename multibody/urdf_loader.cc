@@ -90,9 +90,78 @@ JointDescription DescribeJoint(const urdf::Joint& joint, const std::string& wher
   return d;
 }
 
+// XML is text: UTF-8 without NUL bytes. Checked first, because TinyXML 2.6 steps over a UTF-8
+// lead byte's whole sequence without looking, and so reads past the end of a truncated one.
+void CheckText(const std::string& xml, const std::string& source) {
+  int line = 1;
+  for (std::size_t i = 0; i < xml.size();) {
+    const auto byte = static_cast<unsigned char>(xml[i]);
+    const int length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xE ? 3 : (byte >> 3) == 0x1E ? 4 : 0;
+    bool ok = length > 0 && byte != 0 && i + length <= xml.size();
+    for (int k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(xml[i + k]) >> 6) == 0x2;
+    if (!ok) {
+      throw std::invalid_argument(source + ":" + std::to_string(line) + ": not UTF-8 text (byte " +
+                                  std::to_string(byte) + " at offset " + std::to_string(i) + ")");
+    }
+    if (byte == '\n') ++line;
+    i += static_cast<std::size_t>(length);
+  }
+}
+
+// The tree as the file states it (link and joint names, each joint's parent and child), checked
+// before urdfdom sees it: urdfdom's model holds its links through shared pointers both ways, so
+// a file whose joints close a loop leaks the partial model when urdfdom rejects it. The messages
+// name the line.
+void CheckTree(const TiXmlElement& robot, const std::string& source) {
+  auto where = [&](const TiXmlElement& e) { return source + ":" + std::to_string(e.Row()) + ": "; };
+  std::map<std::string, int> links;  // name → line
+  for (const TiXmlElement* l = robot.FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const char* name = l->Attribute("name");
+    if (!name) throw std::invalid_argument(where(*l) + "a <link> without a name");
+    if (!links.emplace(name, l->Row()).second) {
+      throw std::invalid_argument(where(*l) + "link '" + name + "' is defined twice (first on line " +
+                                  std::to_string(links[name]) + ")");
+    }
+  }
+  std::map<std::string, std::string> parent_of;  // child link → parent link
+  for (const TiXmlElement* j = robot.FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* name = j->Attribute("name");
+    const std::string joint = std::string("joint '") + (name ? name : "") + "': ";
+    if (!name) throw std::invalid_argument(where(*j) + "a <joint> without a name");
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (!parent_link) throw std::invalid_argument(where(*j) + joint + "no <parent link=...>");
+    if (!child_link) throw std::invalid_argument(where(*j) + joint + "no <child link=...>");
+    if (!links.count(parent_link)) {
+      throw std::invalid_argument(where(*j) + joint + "parent link '" + parent_link + "' is not defined");
+    }
+    if (!links.count(child_link)) {
+      throw std::invalid_argument(where(*j) + joint + "child link '" + child_link + "' is not defined");
+    }
+    if (!parent_of.emplace(child_link, parent_link).second) {
+      throw std::invalid_argument(where(*j) + joint + "link '" + child_link + "' already has a parent, '" +
+                                  parent_of[child_link] + "' (a closed loop)");
+    }
+  }
+  // Every link's chain of parents must end at a root, not come back to itself.
+  for (const auto& [link, line] : links) {
+    std::string at = link;
+    for (std::size_t steps = 0; parent_of.count(at); ++steps) {
+      at = parent_of[at];
+      if (steps > links.size()) {
+        throw std::invalid_argument(source + ":" + std::to_string(line) + ": link '" + link +
+                                    "' is its own ancestor (a closed loop)");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 RobotDescription ParseUrdf(const std::string& xml, const std::string& source, const UrdfOptions& options) {
+  CheckText(xml, source);
   // Well-formedness first, with TinyXML's line number (urdfdom would only say "error parsing XML").
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
@@ -103,6 +172,7 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source, co
   }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw std::invalid_argument(source + ": no <robot> element: not a URDF file");
+  CheckTree(*robot, source);
   // The file's order of joints, which urdfdom (a map by name) does not keep.
   std::map<std::string, int> file_order;
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {

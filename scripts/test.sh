@@ -5,8 +5,9 @@
 #               (build-asan/); any report fails the run
 #   thread    — ThreadSanitizer (build-tsan/) on what runs threads: the determinism tests (runs in
 #               parallel threads) and reproduce_paper's run threads and figure pipe; any report fails
-#   fuzz      — the CSV reader's libFuzzer target (clang, build-fuzz/) for 60 s from the
-#               committed seeds in tests/fuzz/corpus; any crash fails the run
+#   fuzz      — the libFuzzer targets (clang, build-fuzz/), 60 s each: the CSV reader from the
+#               committed seeds in tests/fuzz/corpus, the URDF loader from models/*.urdf; any
+#               crash fails the run
 # Name stages to run only those: scripts/test.sh release, scripts/test.sh sanitize fuzz.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -50,13 +51,16 @@ run_fuzz() {
   BLOCKSIM_EXTRA_PACKAGES="clang libclang-rt-14-dev" BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
   CXX=clang++ cmake -S tests/fuzz -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
   cmake --build build-fuzz -j "$jobs"
-  local corpus
-  corpus=$(mktemp -d)
-  cp tests/fuzz/corpus/* "$corpus"/
-  # New inputs go to the scratch copy; seeds stay as committed. Crash artifacts land in build-fuzz/.
-  (cd build-fuzz && ./csv_fuzzer -max_total_time=60 -print_final_stats=1 "$corpus")
-  rm -rf "$corpus"
-  echo "fuzz: 1 passed, 0 failed"
+  local target seeds corpus
+  for target in csv urdf; do
+    case "$target" in csv) seeds=(tests/fuzz/corpus/*) ;; urdf) seeds=(models/*.urdf) ;; esac
+    corpus=$(mktemp -d)
+    cp "${seeds[@]}" "$corpus"/
+    # New inputs go to the scratch copy; seeds stay as committed. Crash artifacts land in build-fuzz/.
+    (cd build-fuzz && "./${target}_fuzzer" -max_total_time=60 -print_final_stats=1 "$corpus")
+    rm -rf "$corpus"
+  done
+  echo "fuzz: 2 passed, 0 failed"
 }
 
 for s in "${stages[@]}"; do

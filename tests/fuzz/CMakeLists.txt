@@ -1,12 +1,25 @@
-# The CSV reader's libFuzzer target, built on its own with clang (scripts/test.sh fuzz):
+# The libFuzzer targets, built on their own with clang (scripts/test.sh fuzz):
 #   CXX=clang++ cmake -S tests/fuzz -B build-fuzz && cmake --build build-fuzz
+#   csv_fuzzer   the CSV reader (seeds: tests/fuzz/corpus)
+#   urdf_fuzzer  the URDF loader (seeds: models/*.urdf)
 cmake_minimum_required(VERSION 3.22)
 project(blocksim_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+find_package(Threads REQUIRED)
+set(fuzz_flags -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+
 add_executable(csv_fuzzer csv_fuzzer.cc ${root}/blocks/primitives/csv_table.cc)
 target_include_directories(csv_fuzzer PRIVATE ${root})
-target_compile_options(csv_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+target_compile_options(csv_fuzzer PRIVATE ${fuzz_flags})
 target_link_options(csv_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-find_package(Threads REQUIRED)
 target_link_libraries(csv_fuzzer PRIVATE Threads::Threads)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+add_executable(urdf_fuzzer urdf_fuzzer.cc ${root}/multibody/urdf_loader.cc ${root}/multibody/robot_description.cc)
+target_include_directories(urdf_fuzzer PRIVATE ${root})
+target_compile_options(urdf_fuzzer PRIVATE ${fuzz_flags})
+target_link_options(urdf_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(urdf_fuzzer PRIVATE Eigen3::Eigen urdfdom::urdfdom_model console_bridge::console_bridge tinyxml
+                      Threads::Threads)

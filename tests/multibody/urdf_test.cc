@@ -278,6 +278,18 @@ TEST(UrdfErrors, MalformedXmlNamesTheLine) {
   ExpectRejected("<?xml version=\"1.0\"?><notarobot/>", {"<robot>"});
 }
 
+TEST(UrdfErrors, BytesThatAreNotUtf8TextAreNamedWithTheirLine) {
+  ExpectRejected(std::string("<?xml version=\"1.0\"?>\n<robot name=\"r\">\n<link name=\"a\xE2\"/>\n</robot>"),
+                 {"bad.urdf:3:", "not UTF-8"});
+  ExpectRejected(std::string("<robot name=\"r\">\n<link name=\"a\"/>") + '\0' + "</robot>", {"bad.urdf:2:", "not UTF-8"});
+}
+
+TEST(UrdfErrors, TreeErrorsNameTheLine) {
+  ExpectRejected("<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"a\"/>\n</robot>", {"bad.urdf:3:", "defined twice"});
+  ExpectRejected("<robot name=\"r\">\n<link name=\"a\"/>\n<joint name=\"j\" type=\"fixed\"><child link=\"a\"/></joint>\n</robot>",
+                 {"bad.urdf:3:", "joint 'j'", "no <parent"});
+}
+
 TEST(UrdfErrors, FloatingAndPlanarJointsAreRefused) {
   ExpectRejected(Robot(Joint("free", "floating", "world", "a") + Link("a", 1)), {"joint 'free'", "floating"});
   ExpectRejected(Robot(Joint("flat", "planar", "world", "a") + Link("a", 1)), {"joint 'flat'", "planar"});
