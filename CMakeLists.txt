@@ -13,6 +13,12 @@ option(BLOCKSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BLOCKSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(BLOCKSIM_BUILD_EXAMPLES "Build the examples" ON)
 set(BLOCKSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+# Internal invariants are assert()s; ON keeps them in an optimised build (no NDEBUG), as the
+# sanitizer stage of scripts/test.sh does.
+option(BLOCKSIM_ASSERTS "Check internal invariants (assert) in any build type" OFF)
+if(BLOCKSIM_ASSERTS)
+  add_compile_options(-UNDEBUG)
+endif()
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

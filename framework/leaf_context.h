@@ -1,6 +1,7 @@
 #pragma once
 // LeafContext: a leaf's window onto the Context during a hook — its time, inputs and states.
 // Two pointers; creating one costs nothing.
+#include <cassert>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,7 @@ class LeafContext {
 
   double time() const { return context_->time_; }
   ConstVectorRef input(int port) const {
+    assert(port >= 0 && port < static_cast<int>(slot_->inputs.size()) && "input port index out of range");
     const Segment& s = slot_->inputs[port];
     return ConstVectorRef(context_->signals_.data() + s.begin, s.size);
   }
@@ -33,6 +35,12 @@ class LeafContext {
   /// This leaf's per-context records (nullptr if it keeps none): logs, or scratch space such as
   /// a multibody engine's state. Mutable, because they belong to the context, not the block.
   LeafRecords* records() const { return context_->records_[slot_->index].get(); }
+  /// records() as the leaf's own record type (checked in debug builds).
+  template <class Records>
+  Records& records_as() const {
+    assert(dynamic_cast<Records*>(records()) != nullptr && "records of another type");
+    return *static_cast<Records*>(records());
+  }
   /// The value of cache entry `entry` of this leaf (see LeafSystem::DeclareCacheEntry), computed
   /// now if this evaluation has not computed it yet.
   inline ConstVectorRef cache(int entry) const;

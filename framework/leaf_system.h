@@ -11,7 +11,11 @@
 //    private:
 //     void CalcY(const LeafContext& c, VectorRef y) const { y = 2 * c.input(0); }
 //   };
+#include <cassert>
 #include <cstddef>
+#include <string>
+#include <type_traits>
+#include <typeinfo>
 #include <functional>
 #include <memory>
 #include <string>
@@ -104,7 +108,7 @@ class LeafSystem : public System {
                                       void (Derived::*calc)(const LeafContext&, VectorRef) const,
                                       DirectFeedthrough feedthrough,
                                       ReadsTimeOrState reads = ReadsTimeOrState::kYes) {
-    // Called on this object (a Derived), so the cast to a LeafSystem member is safe.
+    CheckOwnMethod<Derived>("output port '" + name + "'");
     return AddOutput(std::move(name), size, {static_cast<OutputMethod>(calc), nullptr},
                      std::move(feedthrough), reads);
   }
@@ -121,6 +125,7 @@ class LeafSystem : public System {
   template <class Derived>
   int DeclareCacheEntry(int size, void (Derived::*calc)(const LeafContext&, VectorRef) const) {
     if (size <= 0) ThrowInvalid("cache entry size " + std::to_string(size) + ", must be > 0");
+    CheckOwnMethod<Derived>("a cache entry");
     cache_calcs_.push_back(static_cast<OutputMethod>(calc));
     cache_sizes_.push_back(size);
     return num_cache_entries() - 1;
@@ -137,18 +142,20 @@ class LeafSystem : public System {
   template <class Derived>
   void DeclarePeriodicDiscreteUpdate(double period_s, double offset_s,
                                      void (Derived::*update)(const LeafContext&, VectorRef) const) {
-    // Called on this object (a Derived), so the casts to LeafSystem members are safe.
+    CheckOwnMethod<Derived>("a periodic discrete update");
     AddPeriodicEvent(period_s, offset_s, static_cast<UpdateMethod>(update), nullptr);
   }
   /// Once, when the simulator initializes, at the start time (pre-event semantics as above).
   template <class Derived>
   void DeclareInitializationUpdate(void (Derived::*update)(const LeafContext&, VectorRef) const) {
+    CheckOwnMethod<Derived>("the initialization update");
     initialization_update_ = static_cast<UpdateMethod>(update);
   }
   /// At t = k·period + offset `publish` may write this leaf's records (logs), nothing else.
   template <class Derived>
   void DeclarePeriodicPublish(double period_s, double offset_s,
                               void (Derived::*publish)(const LeafContext&, LeafRecords&) const) {
+    CheckOwnMethod<Derived>("a periodic publish");
     AddPeriodicEvent(period_s, offset_s, nullptr, static_cast<PublishMethod>(publish));
   }
 
@@ -158,6 +165,19 @@ class LeafSystem : public System {
   virtual std::unique_ptr<LeafRecords> DoAllocateRecords() const { return nullptr; }
   /// Called before a run that will publish about `samples` times, to reserve memory ahead.
   virtual void DoReserveRecords(LeafRecords& /*records*/, std::size_t /*samples*/) const {}
+
+  /// A method of `Derived` is called on this block through a LeafSystem member pointer, which is
+  /// defined only if this block is a Derived: a method of an unrelated class does not compile, one
+  /// of another block class is refused here, when it is declared (a check per declaration, not
+  /// per call). In a constructor, `this` is already of the constructor's class.
+  template <class Derived>
+  void CheckOwnMethod(const std::string& what) const {
+    static_assert(std::is_base_of_v<LeafSystem, Derived>, "a block's hooks must be methods of the block (a LeafSystem)");
+    if (dynamic_cast<const Derived*>(this) == nullptr) {
+      ThrowInvalid(what + ": the method belongs to another class (" + typeid(Derived).name() +
+                   ") than this block's");
+    }
+  }
 
  private:
   const OutputPort& AddOutput(std::string name, int size, OutputCalcs calc,
@@ -177,6 +197,7 @@ class LeafSystem : public System {
 };
 
 ConstVectorRef LeafContext::cache(int entry) const {
+  assert(entry >= 0 && entry < static_cast<int>(slot_->caches.size()) && "cache entry index out of range");
   const int k = slot_->first_cache + entry;
   const Segment& s = slot_->caches[entry];
   double* value = context_->cache_values_.data() + s.begin;

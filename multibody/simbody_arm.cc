@@ -40,7 +40,7 @@ std::unique_ptr<LeafRecords> SimbodyArm::DoAllocateRecords() const {
 
 // Hot path: one Simbody evaluation per integrator stage.
 void SimbodyArm::DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const {
-  auto& workspace = *static_cast<SimbodyScratch*>(c.records())->workspace;
+  auto& workspace = *c.records_as<SimbodyScratch>().workspace;
   const auto x = c.continuous_state();
   xdot.head(num_joints_) = x.tail(num_joints_);
   engine_->CalcAccelerations(workspace, x.data(), x.data() + num_joints_, c.input(0).data(),

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole suite, as CI runs it: installs and builds what it needs, then
 #   release   — every test (unit, regression, soak, examples, install) on the Release build
-#   sanitize  — the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer
-#               (build-asan/); any report fails the run
+#   sanitize  — the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer and with
+#               the internal asserts on (build-asan/, BLOCKSIM_ASSERTS); any report fails the run
 #   thread    — ThreadSanitizer (build-tsan/) on what runs threads: the determinism tests (runs in
 #               parallel threads) and reproduce_paper's run threads and figure pipe; any report fails
 #   fuzz      — the libFuzzer targets (clang, build-fuzz/), 60 s each: the CSV reader from the
@@ -25,7 +25,7 @@ run_release() {
 
 run_sanitize() {
   BLOCKSIM_BUILD_DIR=build-asan \
-  BLOCKSIM_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=address,undefined" \
+  BLOCKSIM_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=address,undefined -DBLOCKSIM_ASSERTS=ON" \
     source scripts/setup.sh
   # The install test builds an uninstrumented outside project: it stays in the release stage.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \

@@ -1,4 +1,5 @@
 #pragma once
+#include <cassert>
 #include <string>
 #include <vector>
 
@@ -22,29 +23,35 @@ class LogSink final : public LeafSystem {
   }
 
   const Log& GetLog(const Context& context) const {
-    return static_cast<const Log&>(*context.records(*this));
+    return AsLog(*context.records(*this));
   }
   /// Moves the log out of the context (leaving it empty), instead of copying a long one.
   Log TakeLog(Context& context) const {
-    Log& log = static_cast<Log&>(*context.upd_records(*this));
+    Log& log = AsLog(*context.upd_records(*this));
     Log taken = std::move(log);
     log.column_names = column_names_;
     return taken;
   }
 
  private:
+  // This leaf's records are always a Log (DoAllocateRecords); checked in debug builds.
+  static Log& AsLog(LeafRecords& records) {
+    assert(dynamic_cast<Log*>(&records) != nullptr && "LogSink records of another type");
+    return static_cast<Log&>(records);
+  }
+  static const Log& AsLog(const LeafRecords& records) { return AsLog(const_cast<LeafRecords&>(records)); }
   std::unique_ptr<LeafRecords> DoAllocateRecords() const override {
     auto log = std::make_unique<Log>();
     log->column_names = column_names_;
     return log;
   }
   void DoReserveRecords(LeafRecords& records, std::size_t samples) const override {
-    auto& log = static_cast<Log&>(records);
+    auto& log = AsLog(records);
     log.times.reserve(log.times.size() + samples);
     log.values.reserve(log.values.size() + samples * column_names_.size());
   }
   void Record(const LeafContext& c, LeafRecords& records) const {
-    auto& log = static_cast<Log&>(records);
+    auto& log = AsLog(records);
     log.times.push_back(c.time());
     const auto u = c.input(0);
     log.values.insert(log.values.end(), u.data(), u.data() + u.size());

@@ -1,8 +1,8 @@
 // A controller variant tracking a joint reference on any robot from a URDF file: the robot with
 // the paper's actuators per joint (PaperActuatorsAndGains), the closed loop of CONTROL.md 6,
 // then the log, a figure of the tracking errors, the controller's diagram and the RMS per joint.
-//   build/examples/urdf_tracking --urdf models/three_link_arm.urdf --variant AF_DSMC_DF \
-//       --trajectory sine --duration 10 --out out/three_link
+//   build/examples/urdf_tracking --urdf models/three_link_arm.urdf --variant AF_DSMC_DF
+//                                --trajectory sine --duration 10 --out out/three_link
 // --nominal-urdf gives the controller another model than the plant's (a robustness test).
 // Exit code: 0 tracked, 1 diverged, 2 bad input (one line naming the culprit).
 #include <CLI/CLI.hpp>

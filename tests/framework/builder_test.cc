@@ -151,5 +151,36 @@ TEST(Diagram, GraphvizNamesEveryBlockAndDrawsClusters) {
   EXPECT_EQ(edges, 3u);
 }
 
+// A hook must be a method of the block itself: one of another block class is refused when it is
+// declared, naming the block and what was declared (calling it would be undefined behaviour).
+class Lender final : public LeafSystem {
+ public:
+  Lender() : LeafSystem("lender") {}
+  void Calc(const LeafContext&, VectorRef y) const { y.setZero(); }
+};
+class Borrower final : public LeafSystem {
+ public:
+  enum class What { kOutput, kCache, kUpdate };
+  explicit Borrower(What what) : LeafSystem("borrower") {
+    if (what == What::kOutput) DeclareOutputPort("y", 1, &Lender::Calc, DirectFeedthrough::None());
+    if (what == What::kCache) DeclareCacheEntry(1, &Lender::Calc);
+    if (what == What::kUpdate) {
+      DeclareDiscreteState(Vector::Zero(1));
+      DeclarePeriodicDiscreteUpdate(1e-3, 0.0, &Lender::Calc);
+    }
+  }
+};
+
+TEST(LeafSystem, HooksOfAnotherBlockClassAreRefusedWhenDeclared) {
+  EXPECT_THAT([] { Borrower b(Borrower::What::kOutput); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  AllOf(HasSubstr("borrower: output port 'y'"), HasSubstr("belongs to another class"))));
+  EXPECT_THAT([] { Borrower b(Borrower::What::kCache); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("borrower: a cache entry")));
+  EXPECT_THAT([] { Borrower b(Borrower::What::kUpdate); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("borrower: a periodic discrete update")));
+  EXPECT_NO_THROW(Lender{});
+}
+
 }  // namespace
 }  // namespace blocksim
