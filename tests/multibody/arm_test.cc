@@ -11,6 +11,7 @@
 #include "multibody/analytic_two_link_arm.h"
 #include "multibody/kinematics.h"
 #include "multibody/simbody_arm.h"
+#include "tests/multibody/arm_checks.h"
 
 namespace blocksim {
 namespace {
@@ -18,29 +19,8 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-Vector Derivatives(const System& arm, const Vector& x, const Vector& tau) {
-  auto ctx = arm.CreateDefaultContext();
-  ctx->upd_continuous_state() = x;
-  ctx->FixInputPort(0, tau);
-  Vector xdot;
-  arm.CalcTimeDerivatives(*ctx, &xdot);
-  return xdot;
-}
-
 void ExpectArmsAgree(const ArmModel& model) {
-  SimbodyArm simbody(model);
-  AnalyticTwoLinkArm analytic(model);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-3, 3), torque(-80, 80);
-  double worst = 0;
-  for (int trial = 0; trial < 1000; ++trial) {
-    Vector x(4), tau(2);
-    x << angle(rng), angle(rng), speed(rng), speed(rng);
-    tau << torque(rng), torque(rng);
-    const Vector a = Derivatives(simbody, x, tau), b = Derivatives(analytic, x, tau);
-    worst = std::max(worst, (a - b).norm() / std::max(1.0, b.norm()));
-  }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(WorstRelativeDifference(SimbodyArm(model), AnalyticTwoLinkArm(model), 7, 1000), 1e-9);
 }
 
 TEST(Arms, SimbodyMatchesClosedFormOnRandomStates) { ExpectArmsAgree(ArmModel::ScorbotPaper()); }

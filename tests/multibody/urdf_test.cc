@@ -17,6 +17,7 @@
 #include "multibody/simbody_engine.h"
 #include "multibody/two_link_model.h"
 #include "multibody/urdf_loader.h"
+#include "tests/multibody/arm_checks.h"
 
 namespace blocksim {
 namespace {
@@ -26,15 +27,6 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
 const std::string kModels = BLOCKSIM_MODELS_DIR;
-
-Vector Derivatives(const System& arm, const Vector& x, const Vector& tau) {
-  auto ctx = arm.CreateDefaultContext();
-  ctx->upd_continuous_state() = x;
-  ctx->FixInputPort(0, tau);
-  Vector xdot;
-  arm.CalcTimeDerivatives(*ctx, &xdot);
-  return xdot;
-}
 
 // A URDF robot from a body of links and joints.
 std::string Robot(const std::string& body) {
@@ -111,18 +103,7 @@ TEST(Urdf, SimbodyNominalModelGivesTheSameAnswerOnManyThreads) {
 
 TEST(Urdf, PlantFromTheFileMatchesTheClosedFormOnRandomStates) {
   const SimbodyArm urdf(LoadUrdf(kModels + "/scorbot_2link.urdf"));
-  const AnalyticTwoLinkArm analytic(ArmModel::ScorbotPaper());
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-3, 3), torque(-80, 80);
-  double worst = 0;
-  for (int trial = 0; trial < 500; ++trial) {
-    Vector x(4), tau(2);
-    x << angle(rng), angle(rng), speed(rng), speed(rng);
-    tau << torque(rng), torque(rng);
-    const Vector a = Derivatives(urdf, x, tau), b = Derivatives(analytic, x, tau);
-    worst = std::max(worst, (a - b).norm() / std::max(1.0, b.norm()));
-  }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(WorstRelativeDifference(urdf, AnalyticTwoLinkArm(ArmModel::ScorbotPaper()), 3, 500), 1e-9);
 }
 
 // Open loop, the same torques: the file's arm and today's ArmModel arm stay together.
