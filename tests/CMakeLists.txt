@@ -52,3 +52,6 @@ add_executable(soak_tests regression/soak_test.cc)
 target_link_libraries(soak_tests PRIVATE blocksim GTest::gtest GTest::gtest_main blocksim_warnings)
 add_test(NAME soak COMMAND soak_tests)
 set_tests_properties(soak PROPERTIES LABELS "soak" TIMEOUT 1800)
+add_test(NAME urdf_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/urdf_cli.sh $<TARGET_FILE:urdf_info>
+                                   $<TARGET_FILE:urdf_tracking> ${PROJECT_SOURCE_DIR}/models)
+set_tests_properties(urdf_cli PROPERTIES LABELS "examples" TIMEOUT 300)

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# urdf_info and urdf_tracking from the command line: urdf_info's M(q) and C(q, q̇)q̇ + G(q) for the
+# paper's arm against eq. 67 computed here independently (awk), its listing of the 3-joint arm,
+# a short tracking run's files and lines, and bad input (exit 2, one line naming the culprit,
+# nothing written).
+#   urdf_cli.sh URDF_INFO URDF_TRACKING MODELS_DIR
+set -u
+info=$1 tracking=$2 models=$3
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# --- urdf_info against eq. 67 (m1 = 12.1, m2 = 3.59, L1 = 0.30, L2 = 0.41, g = 9.81) ----------
+out=$("$info" "$models/scorbot_2link.urdf" --q 0.3,-1.2 --qdot 0.5,2) || fail "urdf_info exited $?"
+printf '%s\n' "$out" | grep -q "1 shoulder continuous parent world child upper_arm axis (0, -1, 0)" || fail "joint 1 line: $out"
+printf '%s\n' "$out" | grep -q "2 elbow continuous" || fail "joint 2 line"
+printf '%s\n' "$out" | grep -q "upper_arm mass 12.1 kg" || fail "link mass line"
+rows=$(printf '%s\n' "$out" | awk '/^M\(q\):/{m=1; next} /^C\(q, qdot\)/{m=0; b=1; next} /^G\(q\):/{b=0} m||b {print $1, $2}')
+printf '%s\n' "$rows" | awk -v q1=0.3 -v q2=-1.2 -v d1=0.5 -v d2=2 '
+  BEGIN { m1 = 12.1; m2 = 3.59; l1 = 0.30; l2 = 0.41; g = 9.81
+          c2 = cos(q2); s2 = sin(q2); c1 = cos(q1); c12 = cos(q1 + q2)
+          e[1] = (m1 + m2) * l1 * l1 + m2 * l2 * l2 + 2 * m2 * l1 * l2 * c2; e[2] = m2 * l2 * l2 + m2 * l1 * l2 * c2
+          e[3] = e[2]; e[4] = m2 * l2 * l2
+          e[5] = -m2 * l1 * l2 * s2 * (d2 * d2 + 2 * d1 * d2) + (m1 + m2) * g * l1 * c1 + m2 * g * l2 * c12
+          e[6] = m2 * l1 * l2 * s2 * d1 * d1 + m2 * g * l2 * c12 }
+  { v[++k] = $1; v[++k] = $2 }
+  END { if (k != 6) { print "expected 6 numbers, got " k; exit 1 }
+        for (i = 1; i <= 6; ++i) { d = v[i] - e[i]; if (d < 0) d = -d
+          if (d > 1e-12 * (1 + (e[i] < 0 ? -e[i] : e[i]))) { print "entry " i ": " v[i] " != " e[i]; exit 1 } } }' \
+  || fail "urdf_info's M and bias differ from eq. 67"
+
+out=$("$info" "$models/three_link_arm.urdf") || fail "urdf_info on the 3-joint arm exited $?"
+printf '%s\n' "$out" | grep -q "3 joints" || fail "3 joints"
+printf '%s\n' "$out" | grep -q "3 wrist_pitch revolute parent forearm child wrist axis (0, -1, 0) limits \[-2.2688999999999999, 2.2688999999999999\]" \
+  || fail "wrist line: $out"
+printf '%s\n' "$out" | grep -q -- "- tool fixed parent wrist child tool_tip" || fail "fixed joint line"
+
+expect_error() {  # expect_error BIN PATTERN ARGS...
+  local bin=$1 pattern=$2; shift 2
+  local err rc
+  err=$("$bin" "$@" 2>&1 >/dev/null); rc=$?
+  [ "$rc" -eq 2 ] || fail "$* exited $rc, expected 2 ($err)"
+  [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || fail "$*: expected one line, got: $err"
+  printf '%s\n' "$err" | grep -q -- "$pattern" || fail "$*: '$err' does not name '$pattern'"
+}
+expect_error "$info" "$scratch/none.urdf: cannot open" "$scratch/none.urdf"
+expect_error "$info" "\-\-q has 2 values, the robot has 3 joints" "$models/three_link_arm.urdf" --q 1,2
+printf '<robot name="r">\n<link name="world"/>\n<joint name="j" type="floating"><parent link="world"/><child link="a"/></joint>\n<link name="a"/>\n</robot>\n' > "$scratch/floating.urdf"
+expect_error "$info" "joint 'j': type 'floating' is not supported" "$scratch/floating.urdf"
+
+# --- urdf_tracking ---------------------------------------------------------------------------
+run=$("$tracking" --urdf "$models/three_link_arm.urdf" --trajectory waypoints --amplitude 0.02 --duration 2 \
+      --out "$scratch/run") || fail "urdf_tracking exited $?: $run"
+for joint in shoulder elbow wrist_pitch; do
+  printf '%s\n' "$run" | grep -q "$joint *RMS error" || fail "no RMS line for $joint: $run"
+done
+for f in log.csv controller.dot; do [ -s "$scratch/run/$f" ] || fail "missing $f"; done
+head -1 "$scratch/run/log.csv" | grep -q "^t,q1,q2,q3,qd1,qd2,qd3," || fail "log header: $(head -1 "$scratch/run/log.csv")"
+if command -v gnuplot >/dev/null; then [ -s "$scratch/run/errors.png" ] || fail "missing errors.png"; fi
+
+expect_error "$tracking" "unknown variant 'AF_PID'" --urdf "$models/three_link_arm.urdf" --variant AF_PID --out "$scratch/a"
+expect_error "$tracking" "the circle is for the paper's planar 2-link arm" --urdf "$models/three_link_arm.urdf" \
+  --trajectory circle --out "$scratch/b"
+expect_error "$tracking" "$scratch/none.urdf: cannot open" --urdf "$scratch/none.urdf" --out "$scratch/c"
+expect_error "$tracking" "has 3 joints, the nominal model" --urdf "$models/three_link_arm.urdf" \
+  --nominal-urdf "$models/scorbot_2link.urdf" --out "$scratch/d"
+for d in a b c d; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
+echo "urdf_cli: all checks passed"
