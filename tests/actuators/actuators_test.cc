@@ -28,8 +28,8 @@ Vector MotorCurrent(const Vector& volts, const Vector& qdot, double t) {
   SimulatorConfig config;
   config.rk4_step_s = 1e-6;  // 760 steps per time constant: RK4 error far below the tolerance
   Simulator sim(motor, config);
-  sim.get_mutable_context().FixInputPort(0, volts);
-  sim.get_mutable_context().FixInputPort(1, qdot);
+  sim.get_mutable_context().FixInputPort(motor.get_input_port("V"), volts);
+  sim.get_mutable_context().FixInputPort(motor.get_input_port("qdot"), qdot);
   sim.AdvanceTo(t);
   return sim.get_context().continuous_state();
 }
@@ -57,8 +57,8 @@ TEST(DcMotor, BackEmfOpposesMotionThroughTheGear) {
   DcMotor motor(p);
   auto ctx = motor.CreateDefaultContext();
   ctx->upd_continuous_state() = V2(2, -3);
-  ctx->FixInputPort(0, V2(0, 0));
-  ctx->FixInputPort(1, V2(0, 0));
+  ctx->FixInputPort(motor.get_input_port("V"), V2(0, 0));
+  ctx->FixInputPort(motor.get_input_port("qdot"), V2(0, 0));
   EXPECT_NEAR(motor.EvalOutput(*ctx, "torque")[0], 65.5 * 0.0182 * 2, 1e-12);
   EXPECT_NEAR(motor.EvalOutput(*ctx, "torque")[1], -65.5 * 0.0182 * 3, 1e-12);
 }
@@ -76,7 +76,7 @@ TEST(DcMotor, RejectsNonPositiveInductanceAndResistance) {
 
 double DeadzoneOut(const Deadzone& dz, double u0) {
   auto ctx = dz.CreateDefaultContext();
-  ctx->FixInputPort(0, V2(u0, 0));
+  ctx->FixInputPort(dz.get_input_port("u"), V2(u0, 0));
   return dz.EvalOutput(*ctx, "tau")[0];
 }
 
@@ -115,7 +115,7 @@ TEST(ElastoplasticFriction, SteadySlidingFrictionMatchesClosedForm) {
     config.rk45.atol = 1e-15;  // z is ~1e-5 rad and σ0 ~ 1e4: T needs z to 1e-14
     Simulator sim(friction, config);
     auto& ctx = sim.get_mutable_context();
-    ctx.FixInputPort(0, V2(v, v));
+    ctx.FixInputPort(friction.get_input_port("qdot"), V2(v, v));
     sim.AdvanceTo(2.0);
     const Vector t = friction.EvalOutput(ctx, "torque");
     for (int j = 0; j < 2; ++j) {

@@ -35,10 +35,10 @@ Vector V2(double a, double b) { return (Vector(2) << a, b).finished(); }
 TEST(FuzzySystem, BasisIsPositiveAndSumsToOneEverywhere) {
   FuzzySystem fls(V2(1.5e-3, 3e-4));
   auto ctx = fls.CreateDefaultContext();
-  ctx->FixInputPort(1, Vector::Zero(49));
+  ctx->FixInputPort(fls.get_input_port("weights"), Vector::Zero(49));
   for (double x1 : {-1e3, -0.1, -4.5e-3, -1e-3, 0.0, 7e-4, 4.5e-3, 1.0, 1e6}) {
     for (double x2 : {-1e3, -1e-3, -2e-4, 0.0, 1e-4, 9e-4, 50.0}) {
-      ctx->FixInputPort(0, V2(x1, x2));
+      ctx->FixInputPort(fls.get_input_port("x"), V2(x1, x2));
       const Vector basis = fls.EvalOutput(*ctx, "basis");
       EXPECT_GE(basis.minCoeff(), 0.0);
       EXPECT_NEAR(basis.sum(), 1.0, 1e-12) << x1 << " " << x2;
@@ -54,8 +54,8 @@ TEST(FuzzySystem, OutputIsTheWeightedAverageOfTheRules) {
   auto ctx = fls.CreateDefaultContext();
   Vector w(7);
   w << 1, 2, 3, 4, 5, 6, 7;
-  ctx->FixInputPort(0, Vector::Constant(1, 0.5));
-  ctx->FixInputPort(1, w);
+  ctx->FixInputPort(fls.get_input_port("x"), Vector::Constant(1, 0.5));
+  ctx->FixInputPort(fls.get_input_port("weights"), w);
   auto sigmoid = [](double z) { return 1 / (1 + std::exp(-z)); };
   const double mu[7] = {sigmoid(-5), std::exp(-2.25), std::exp(-0.25), std::exp(-0.25),
                         std::exp(-2.25), std::exp(-6.25), sigmoid(-7)};
@@ -67,10 +67,10 @@ TEST(FuzzySystem, OutputIsTheWeightedAverageOfTheRules) {
 TEST(FuzzySystem, TwoInputsAreRowMajorProducts) {
   FuzzySystem fls(V2(1.0, 2.0));
   auto ctx = fls.CreateDefaultContext();
-  ctx->FixInputPort(0, V2(0.3, -1.1));
+  ctx->FixInputPort(fls.get_input_port("x"), V2(0.3, -1.1));
   Vector w = Vector::Zero(49);
   w[2 * 7 + 5] = 1.0;  // rule (F³ on x1, F⁶ on x2)
-  ctx->FixInputPort(1, w);
+  ctx->FixInputPort(fls.get_input_port("weights"), w);
   double m1[7], m2[7];
   FuzzySystem::Memberships(0.3, 1.0, m1);
   FuzzySystem::Memberships(-1.1, 2.0, m2);
@@ -84,7 +84,7 @@ TEST(ProjectionAdaptation, NeverLeavesItsBoundsAndMovesFreelyAgain) {
   ProjectionAdaptation law({V2(1.0, -2.0), V2(-1, -1), V2(1, 1), V2(0, 0.5), 1e-3, 0}, "law");
   Simulator sim(law);
   auto& ctx = sim.get_mutable_context();
-  ctx.FixInputPort(0, V2(5.0, 5.0));  // pushes element 0 up, element 1 down
+  ctx.FixInputPort(law.get_input_port("regressor"), V2(5.0, 5.0));  // pushes element 0 up, element 1 down
   double worst_excess = 0;
   sim.set_monitor([&](const Context& c) {
     const auto x = c.discrete_state();
@@ -94,7 +94,7 @@ TEST(ProjectionAdaptation, NeverLeavesItsBoundsAndMovesFreelyAgain) {
   EXPECT_EQ(worst_excess, 0.0);
   EXPECT_EQ(ctx.discrete_state()[0], 1.0);
   EXPECT_EQ(ctx.discrete_state()[1], -1.0);
-  ctx.FixInputPort(0, V2(-5.0, -5.0));
+  ctx.FixInputPort(law.get_input_port("regressor"), V2(-5.0, -5.0));
   sim.AdvanceTo(10.1);  // 100 samples of rate ∓5·η: −0.5 and +1.0
   EXPECT_NEAR(ctx.discrete_state()[0], 0.5, 1e-12);
   EXPECT_NEAR(ctx.discrete_state()[1], 0.0, 1e-12);
@@ -103,8 +103,8 @@ TEST(ProjectionAdaptation, NeverLeavesItsBoundsAndMovesFreelyAgain) {
 TEST(ProjectionAdaptation, SignalScalesTheRate) {
   ProjectionAdaptation law({V2(2.0, 3.0), V2(-10, -10), V2(10, 10), V2(0, 0), 0.1, 1});
   Simulator sim(law);
-  sim.get_mutable_context().FixInputPort(0, V2(1.0, -1.0));
-  sim.get_mutable_context().FixInputPort(1, Vector::Constant(1, 0.5));
+  sim.get_mutable_context().FixInputPort(law.get_input_port("regressor"), V2(1.0, -1.0));
+  sim.get_mutable_context().FixInputPort(law.get_input_port("signal"), Vector::Constant(1, 0.5));
   sim.AdvanceTo(0.05);  // one sample: Ts η r s
   EXPECT_NEAR(sim.get_context().discrete_state()[0], 0.1 * 2.0 * 0.5, 1e-15);
   EXPECT_NEAR(sim.get_context().discrete_state()[1], -0.1 * 3.0 * 0.5, 1e-15);
@@ -132,7 +132,7 @@ TEST(DscFilter, StepResponseIsOneMinusExponentialAtSamples) {
   Simulator sim(filter);
   auto& ctx = sim.get_mutable_context();
   ctx.upd_discrete_state() << 0.0, 1.0;  // started at ξ = 0
-  ctx.FixInputPort(0, Vector::Ones(1));
+  ctx.FixInputPort(filter.get_input_port("u"), Vector::Ones(1));
   for (int k = 1; k <= 20; ++k) {
     sim.AdvanceTo(k * ts);  // ξ(t_k), before the sample at t_k is taken
     EXPECT_NEAR(ctx.discrete_state()[0], 1 - std::exp(-k * ts / tau), 1e-15) << "k " << k;
@@ -144,7 +144,7 @@ TEST(DscFilter, FirstSampleStartsAtTheInput) {
   DscFilter filter(V2(2e-3, 5e-3), 1e-3);
   Simulator sim(filter);
   auto& ctx = sim.get_mutable_context();
-  ctx.FixInputPort(0, V2(0.3, -0.7));
+  ctx.FixInputPort(filter.get_input_port("u"), V2(0.3, -0.7));
   EXPECT_EQ(Vector(filter.EvalOutput(ctx, "xi")), V2(0.3, -0.7));  // eq. (32): ξ(first) = α
   EXPECT_EQ(Vector(filter.EvalOutput(ctx, "xi_dot")), V2(0, 0));
   sim.AdvanceTo(0.0105);

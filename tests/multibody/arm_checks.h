@@ -13,7 +13,7 @@ namespace blocksim {
 inline Vector Derivatives(const System& arm, const Vector& x, const Vector& tau) {
   auto ctx = arm.CreateDefaultContext();
   ctx->upd_continuous_state() = x;
-  ctx->FixInputPort(0, tau);
+  ctx->FixInputPort(arm.get_input_port("tau"), tau);
   Vector xdot;
   arm.CalcTimeDerivatives(*ctx, &xdot);
   return xdot;

@@ -73,7 +73,7 @@ double EnergyDrift() {
   Simulator sim(arm, config);
   auto& ctx = sim.get_mutable_context();
   ctx.upd_continuous_state() << 0.3, 0.5, 1.0, -1.0;
-  ctx.FixInputPort(0, Vector::Zero(2));
+  ctx.FixInputPort(arm.get_input_port("tau"), Vector::Zero(2));
   const Vector x0 = ctx.continuous_state();
   const double e0 = model.Energy(x0.head<2>(), x0.tail<2>());
   sim.AdvanceTo(10.0);

@@ -115,7 +115,7 @@ TEST(Urdf, PlantFromTheFileReproducesTheArmModelPlantOpenLoop) {
   for (int k = 0; k < 2; ++k) {
     Simulator sim(*arms[k]);
     sim.get_mutable_context().upd_continuous_state() << 0.1, 0.2, 0.0, 0.0;
-    sim.get_mutable_context().FixInputPort(0, (Vector(2) << 58.0, 14.0).finished());
+    sim.get_mutable_context().FixInputPort(arms[k]->get_input_port("tau"), (Vector(2) << 58.0, 14.0).finished());
     sim.AdvanceTo(1.0);
     final[k] = sim.get_context().continuous_state();
   }
@@ -224,7 +224,7 @@ TEST(Urdf, FreeThreeLinkArmConservesEnergy) {
   Simulator sim(arm, config);
   auto& ctx = sim.get_mutable_context();
   ctx.upd_continuous_state() << 0.3, 0.5, -0.4, 1.0, -1.0, 2.0;
-  ctx.FixInputPort(0, Vector::Zero(3));
+  ctx.FixInputPort(arm.get_input_port("tau"), Vector::Zero(3));
   auto workspace = arm.engine().MakeWorkspace();
   auto energy = [&](const Vector& x) { return arm.engine().CalcEnergy(*workspace, x.data(), x.data() + 3); };
   const double e0 = energy(ctx.continuous_state());
