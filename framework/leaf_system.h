@@ -13,12 +13,11 @@
 //   };
 #include <cassert>
 #include <cstddef>
-#include <string>
-#include <type_traits>
-#include <typeinfo>
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <typeinfo>
 #include <vector>
 
 #include "framework/leaf_context.h"
