@@ -5,12 +5,12 @@
 //   taskset -c 0 build/bench/arm_bench
 #include <benchmark/benchmark.h>
 
+#include "bench/serial_chain.h"
 #include "diagrams/scorbot_plant.h"
 #include "framework/context.h"
 #include "framework/program.h"
 #include "multibody/analytic_two_link_arm.h"
 #include "multibody/simbody_arm.h"
-#include "bench/serial_chain.h"
 
 using namespace blocksim;
 

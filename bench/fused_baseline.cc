@@ -47,8 +47,8 @@ FusedResult RunSine(FusedVariant variant, const ScorbotParams& p, const Controll
                 p.arm.links[1].length_m, p.arm.gravity_m_s2};
   // The controller's nominal arm is Table 1's (ControllerParams::Paper's TwoLinkModel).
   const ArmModel nom = ArmModel::ScorbotPaper();
-  const Arm nominal{nom.links[0].mass_kg, nom.links[1].mass_kg, nom.links[0].length_m, nom.links[1].length_m,
-                    nom.gravity_m_s2};
+  const Arm nominal{nom.links[0].mass_kg, nom.links[1].mass_kg, nom.links[0].length_m,
+                    nom.links[1].length_m, nom.gravity_m_s2};
   const V2 n = p.motor.gear_ratio, kt = p.motor.torque_constant, kb = p.motor.back_emf_constant;
   const V2 lm = p.motor.inductance_h, rm = p.motor.resistance_ohm;
   const V2 nkt = n.cwiseProduct(kt);
@@ -94,7 +94,8 @@ FusedResult RunSine(FusedVariant variant, const ScorbotParams& p, const Controll
   const V2 w0 = -(nominal.Mass(V2::Zero()).inverse() * nominal.Bias(V2::Zero(), V2::Zero()));
   Eigen::Matrix<double, 49, 2> w2;
   for (int j = 0; j < 2; ++j) w2.col(j).setConstant(w0[j]);
-  V2 xi2 = V2::Zero(), xi3 = V2::Zero(), rho2 = c.laws.rho2.initial, rho3 = V2::Zero(), zhat = V2::Zero();
+  V2 xi2 = V2::Zero(), xi3 = V2::Zero(), rho2 = c.laws.rho2.initial, rho3 = V2::Zero(),
+     zhat = V2::Zero();
   V2 s0 = fr.sigma0, s1 = fr.sigma1, s2 = fr.sigma2, th = fr.theta;
   V2 br = dz.slope_right.cwiseProduct(dz.break_right), bl = dz.slope_left.cwiseProduct(dz.break_left);
   V2 mr = dz.slope_right, ml = dz.slope_left;
@@ -176,22 +177,32 @@ FusedResult RunSine(FusedVariant variant, const ScorbotParams& p, const Controll
       for (int r = 0; r < 49; ++r) {
         w2(r, j) = std::clamp(w2(r, j) + ts * c.eta_w2[j] * s[j] * basis(r, j), w0[j] - c.w2_box, w0[j] + c.w2_box);
       }
-      rho2[j] = std::clamp(rho2[j] + ts * L.rho2.gain[j] * std::abs(e2[j]), L.rho2.lower[j], L.rho2.upper[j]);
-      rho3[j] = std::clamp(rho3[j] + ts * L.rho3.gain[j] * chi[j], L.rho3.lower[j], L.rho3.upper[j]);
+      rho2[j] = std::clamp(rho2[j] + ts * L.rho2.gain[j] * std::abs(e2[j]), L.rho2.lower[j],
+                           L.rho2.upper[j]);
+      rho3[j] =
+          std::clamp(rho3[j] + ts * L.rho3.gain[j] * chi[j], L.rho3.lower[j], L.rho3.upper[j]);
       if (df) {
         const double h = std::abs(qdot[j]) / Stribeck(qdot[j], fr.coulomb_nm[j], fr.static_nm[j], fr.stribeck_rad_s[j]);
         const double theta_reg = s1[j] * s0[j] * h * zhat[j];
-        const double s0_new = std::clamp(s0[j] + ts * L.sigma0.gain[j] * phi[j] * zhat[j], L.sigma0.lower[j], L.sigma0.upper[j]);
-        const double s1_new = std::clamp(s1[j] + ts * L.sigma1.gain[j] * phi[j] * zhat_dot[j], L.sigma1.lower[j], L.sigma1.upper[j]);
-        const double s2_new = std::clamp(s2[j] + ts * L.sigma2.gain[j] * phi[j] * qdot[j], L.sigma2.lower[j], L.sigma2.upper[j]);
-        th[j] = std::clamp(th[j] + ts * L.theta.gain[j] * phi[j] * theta_reg, L.theta.lower[j], L.theta.upper[j]);
+        const double s0_new = std::clamp(s0[j] + ts * L.sigma0.gain[j] * phi[j] * zhat[j],
+                                         L.sigma0.lower[j], L.sigma0.upper[j]);
+        const double s1_new = std::clamp(s1[j] + ts * L.sigma1.gain[j] * phi[j] * zhat_dot[j],
+                                         L.sigma1.lower[j], L.sigma1.upper[j]);
+        const double s2_new = std::clamp(s2[j] + ts * L.sigma2.gain[j] * phi[j] * qdot[j],
+                                         L.sigma2.lower[j], L.sigma2.upper[j]);
+        th[j] = std::clamp(th[j] + ts * L.theta.gain[j] * phi[j] * theta_reg, L.theta.lower[j],
+                           L.theta.upper[j]);
         zhat[j] = a_obs[j] * ts <= 1e-9 ? zhat[j] + ts * qdot[j]
                                         : zhat[j] * std::exp(-a_obs[j] * ts) + qdot[j] * (1 - std::exp(-a_obs[j] * ts)) / a_obs[j];
         s0[j] = s0_new, s1[j] = s1_new, s2[j] = s2_new;
-        br[j] = std::clamp(br[j] + ts * L.b_right.gain[j] * phi[j] * delta[j], L.b_right.lower[j], L.b_right.upper[j]);
-        bl[j] = std::clamp(bl[j] + ts * L.b_left.gain[j] * phi[j] * (1 - delta[j]), L.b_left.lower[j], L.b_left.upper[j]);
-        mr[j] = std::clamp(mr[j] + ts * L.m_right.gain[j] * phi[j] * uc[j] * delta[j], L.m_right.lower[j], L.m_right.upper[j]);
-        ml[j] = std::clamp(ml[j] + ts * L.m_left.gain[j] * phi[j] * uc[j] * (1 - delta[j]), L.m_left.lower[j], L.m_left.upper[j]);
+        br[j] = std::clamp(br[j] + ts * L.b_right.gain[j] * phi[j] * delta[j], L.b_right.lower[j],
+                           L.b_right.upper[j]);
+        bl[j] = std::clamp(bl[j] + ts * L.b_left.gain[j] * phi[j] * (1 - delta[j]),
+                           L.b_left.lower[j], L.b_left.upper[j]);
+        mr[j] = std::clamp(mr[j] + ts * L.m_right.gain[j] * phi[j] * uc[j] * delta[j],
+                           L.m_right.lower[j], L.m_right.upper[j]);
+        ml[j] = std::clamp(ml[j] + ts * L.m_left.gain[j] * phi[j] * uc[j] * (1 - delta[j]),
+                           L.m_left.lower[j], L.m_left.upper[j]);
       }
     }
     started = true;

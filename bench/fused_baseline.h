@@ -4,10 +4,9 @@
 // framework at all. It is the yardstick for blocksim's speed, and a second, independent
 // implementation of the equations for the tests. Only parameter values come from blocksim's
 // structs; none of its code is called.
+#include <Eigen/Dense>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "diagrams/controller_params.h"
 #include "diagrams/scorbot_plant.h"

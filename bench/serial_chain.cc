@@ -15,7 +15,8 @@ RobotDescription SerialChain(int num_joints) {
     const std::string link = "link" + std::to_string(j + 1);
     const double mass = 4.0 - 0.4 * j;
     // A rod along x with an off-diagonal product of inertia: a full tensor.
-    robot.links.push_back({link, mass, {0.15, 0.01, 0}, {0.002, 0.0005, 0, 0.0005, 0.03, 0, 0, 0, 0.03}});
+    robot.links.push_back(
+        {link, mass, {0.15, 0.01, 0}, {0.002, 0.0005, 0, 0.0005, 0.03, 0, 0, 0, 0.03}});
     JointDescription joint;
     joint.name = "joint" + std::to_string(j + 1);
     joint.type = JointType::kRevolute;

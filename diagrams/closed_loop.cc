@@ -21,11 +21,14 @@ std::vector<std::string> JointColumns(const std::vector<std::string>& stems, int
   return names;
 }
 
-ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts, std::unique_ptr<Diagram> controller,
-                           std::unique_ptr<JointTrajectory> reference, std::unique_ptr<LeafSystem> disturbance,
-                           double period_s, const ClosedLoopLogging& logging) {
-  for (const auto& [field, period] : {std::pair{"estimates_log_period_s", logging.estimates_period_s},
-                                      std::pair{"w2_log_period_s", logging.w2_period_s}}) {
+ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
+                           std::unique_ptr<Diagram> controller,
+                           std::unique_ptr<JointTrajectory> reference,
+                           std::unique_ptr<LeafSystem> disturbance, double period_s,
+                           const ClosedLoopLogging& logging) {
+  for (const auto& [field, period] :
+       {std::pair{"estimates_log_period_s", logging.estimates_period_s},
+        std::pair{"w2_log_period_s", logging.w2_period_s}}) {
     if (!(period >= 0)) {
       std::ostringstream msg;
       msg << "ExperimentOptions: " << field << " = " << period << ", must be >= 0 (0: not logged)";
@@ -43,8 +46,9 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts, std::u
   loop.plant = std::move(plant_parts);
   auto& zoh = b.AddSystem<ZeroOrderHold>(period_s, n, "zoh");
   auto& volts = b.AddSystem<Adder>(std::vector<double>{1, 1}, n, "V_applied");
-  const OutputPort& extra = disturbance ? b.AddSystem(std::move(disturbance)).get_output_port("y")
-                                        : b.AddSystem<ConstantSource>(Vector::Zero(n), "no_pulses").get_output_port("y");
+  const OutputPort& extra =
+      disturbance ? b.AddSystem(std::move(disturbance)).get_output_port("y")
+                  : b.AddSystem<ConstantSource>(Vector::Zero(n), "no_pulses").get_output_port("y");
   b.Connect(loop.reference->get_output_port("qd"), ctrl.get_input_port("qd"));
   b.Connect(loop.reference->get_output_port("qd_dot"), ctrl.get_input_port("qd_dot"));
   b.Connect(plant.get_output_port("q"), ctrl.get_input_port("q"));
@@ -68,25 +72,29 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts, std::u
   b.Connect(plant.get_output_port("i"), tracking.get_input_port("u4"));
   b.Connect(ctrl.get_output_port("chi"), tracking.get_input_port("u5"));
   b.Connect(ctrl.get_output_port("friction_hat"), tracking.get_input_port("u6"));
-  loop.tracking_log = &b.AddSystem<LogSink>(JointColumns({"q", "qd", "dq", "V", "i", "chi", "Tf_hat"}, n), period_s,
-                                            "tracking_log");
+  loop.tracking_log = &b.AddSystem<LogSink>(
+      JointColumns({"q", "qd", "dq", "V", "i", "chi", "Tf_hat"}, n), period_s, "tracking_log");
   b.Connect(tracking.get_output_port("y"), loop.tracking_log->get_input_port("u"));
 
   if (logging.estimates_period_s > 0) {
     const std::vector<std::string>& names = EstimateOutputNames();
     const std::vector<std::string> per_joint(names.begin(), names.end() - 1);  // all but W2
-    auto& estimates = b.AddSystem<Multiplexer>(std::vector<int>(per_joint.size(), n), "estimate_signals");
+    auto& estimates =
+        b.AddSystem<Multiplexer>(std::vector<int>(per_joint.size(), n), "estimate_signals");
     for (std::size_t k = 0; k < per_joint.size(); ++k) {
-      b.Connect(ctrl.get_output_port(per_joint[k]), estimates.get_input_port("u" + std::to_string(k)));
+      b.Connect(ctrl.get_output_port(per_joint[k]),
+                estimates.get_input_port("u" + std::to_string(k)));
     }
-    loop.estimates_log = &b.AddSystem<LogSink>(JointColumns(per_joint, n), logging.estimates_period_s, "estimates_log");
+    loop.estimates_log = &b.AddSystem<LogSink>(JointColumns(per_joint, n),
+                                               logging.estimates_period_s, "estimates_log");
     b.Connect(estimates.get_output_port("y"), loop.estimates_log->get_input_port("u"));
   }
   if (logging.w2_period_s > 0) {
     const int rules = ctrl.get_output_port("W2").size() / n;
     std::vector<std::string> w2_names;
     for (int j = 1; j <= n; ++j)
-      for (int r = 0; r < rules; ++r) w2_names.push_back("W2_" + std::to_string(j) + "_" + std::to_string(r));
+      for (int r = 0; r < rules; ++r)
+        w2_names.push_back("W2_" + std::to_string(j) + "_" + std::to_string(r));
     loop.w2_log = &b.AddSystem<LogSink>(w2_names, logging.w2_period_s, "w2_log");
     b.Connect(ctrl.get_output_port("W2"), loop.w2_log->get_input_port("u"));
   }
@@ -115,7 +123,8 @@ ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start
       why.precision(6);
       why << "diverged at t = " << c.time() << " s: ";
       if (far) {
-        why << "|q" << j + 1 << " - qd" << j + 1 << "| = " << error << " rad > " << divergence.error_rad;
+        why << "|q" << j + 1 << " - qd" << j + 1 << "| = " << error << " rad > "
+            << divergence.error_rad;
       } else {
         why << "|dq" << j + 1 << "| = " << speed << " rad/s > " << divergence.speed_rad_s;
       }
@@ -150,7 +159,8 @@ ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start
     }
     ++count;
   }
-  r.rms_rad = count > 0 ? Vector((sum / static_cast<double>(count)).cwiseSqrt()) : Vector(Vector::Zero(n));
+  r.rms_rad =
+      count > 0 ? Vector((sum / static_cast<double>(count)).cwiseSqrt()) : Vector(Vector::Zero(n));
   r.integrator = sim.integrator_stats();
   return r;
 }

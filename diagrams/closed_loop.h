@@ -19,15 +19,15 @@
 namespace blocksim {
 
 struct ClosedLoopLogging {
-  bool record = true;                 // false: no loggers at all (long runs; no RMS)
-  double estimates_period_s = 1e-3;   // ρ̂, σ̂, θ̂, B̂, m̂; 0: not logged
-  double w2_period_s = 1e-3;          // the fuzzy weights; 0: not logged
+  bool record = true;                // false: no loggers at all (long runs; no RMS)
+  double estimates_period_s = 1e-3;  // ρ̂, σ̂, θ̂, B̂, m̂; 0: not logged
+  double w2_period_s = 1e-3;         // the fuzzy weights; 0: not logged
 };
 
 struct ClosedLoop {
   std::unique_ptr<Diagram> diagram;
   int num_joints = 0;
-  ArmPlant plant;                          // leaves inside `diagram`
+  ArmPlant plant;  // leaves inside `diagram`
   const JointTrajectory* reference = nullptr;
   const Diagram* controller = nullptr;
   const LogSink* tracking_log = nullptr;   // q, qd, dq, V, i, chi, Tf_hat (n each)
@@ -38,28 +38,30 @@ struct ClosedLoop {
 /// Wires the loop. `disturbance` (a source with output "y" [n], e.g. voltage pulses) is added to
 /// the held voltage; null means none. The controller must be one of MakeController's variants
 /// (its ports) for the plant's number of joints: Build() names both ports when sizes differ.
-ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant, std::unique_ptr<Diagram> controller,
-                           std::unique_ptr<JointTrajectory> reference, std::unique_ptr<LeafSystem> disturbance,
-                           double period_s, const ClosedLoopLogging& logging);
+ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant,
+                           std::unique_ptr<Diagram> controller,
+                           std::unique_ptr<JointTrajectory> reference,
+                           std::unique_ptr<LeafSystem> disturbance, double period_s,
+                           const ClosedLoopLogging& logging);
 
 struct ClosedLoopStart {
-  double time_s = -2.0;   // the pre-roll starts here; the RMS counts from t = 0
+  double time_s = -2.0;  // the pre-roll starts here; the RMS counts from t = 0
   Vector q, qdot, current;
 };
 
 struct Divergence {
-  double error_rad = 0.5;     // |q − qd| at t ≥ 0
-  double speed_rad_s = 2.0;   // |q̇|
+  double error_rad = 0.5;    // |q − qd| at t ≥ 0
+  double speed_rad_s = 2.0;  // |q̇|
 };
 
 struct ClosedLoopRun {
-  Vector rms_rad;                 // per joint, over the samples in [0, min(T, stop))
-  Vector max_abs_error_rad;       // per joint, over the same samples
+  Vector rms_rad;            // per joint, over the samples in [0, min(T, stop))
+  Vector max_abs_error_rad;  // per joint, over the same samples
   bool diverged = false;
-  double stop_time_s = 0;         // the end time, or when the run was stopped
-  std::string stop_reason;        // empty unless diverged
+  double stop_time_s = 0;   // the end time, or when the run was stopped
+  std::string stop_reason;  // empty unless diverged
   IntegratorStats integrator;
-  Log tracking, estimates, w2;    // pre-roll included (empty when not logged)
+  Log tracking, estimates, w2;  // pre-roll included (empty when not logged)
 };
 
 /// Runs the loop from `start` to `duration_s` and measures it. A run that diverges (a non-finite

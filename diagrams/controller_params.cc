@@ -24,7 +24,8 @@ EstimateLaws EstimateLaws::Paper(const FrictionParams& f, const DeadzoneParams& 
   l.sigma1 = law(-1e3, 0.5 * f.sigma1, 2.0 * f.sigma1, f.sigma1);
   l.sigma2 = law(-1e3, 0.5 * f.sigma2, 2.0 * f.sigma2, f.sigma2);
   l.theta = law(0.1, 0.5 * f.theta, (2.0 * f.theta).cwiseMin(1.0), f.theta);
-  l.b_right = law(-10, Vector::Zero(n), Repeat(0.5, n), dz.slope_right.cwiseProduct(dz.break_right));
+  l.b_right =
+      law(-10, Vector::Zero(n), Repeat(0.5, n), dz.slope_right.cwiseProduct(dz.break_right));
   l.b_left = law(-10, Repeat(-0.5, n), Vector::Zero(n), dz.slope_left.cwiseProduct(dz.break_left));
   l.m_right = law(1e-3, Repeat(0.8, n), Repeat(1.2, n), dz.slope_right);
   l.m_left = law(1e-3, Repeat(0.8, n), Repeat(1.2, n), dz.slope_left);
@@ -86,9 +87,10 @@ void ControllerParams::Validate() const {
     throw std::invalid_argument(who + ": w2_box = " + FormatNumber(w2_box) + ", must be > 0");
   }
   const std::pair<const char*, const EstimateLaw*> rows[] = {
-      {"rho2", &laws.rho2},       {"rho3", &laws.rho3},         {"sigma0", &laws.sigma0}, {"sigma1", &laws.sigma1},
-      {"sigma2", &laws.sigma2},   {"theta", &laws.theta},       {"b_right", &laws.b_right},
-      {"b_left", &laws.b_left},   {"m_right", &laws.m_right},   {"m_left", &laws.m_left}};
+      {"rho2", &laws.rho2},       {"rho3", &laws.rho3},     {"sigma0", &laws.sigma0},
+      {"sigma1", &laws.sigma1},   {"sigma2", &laws.sigma2}, {"theta", &laws.theta},
+      {"b_right", &laws.b_right}, {"b_left", &laws.b_left}, {"m_right", &laws.m_right},
+      {"m_left", &laws.m_left}};
   for (const auto& [name, law] : rows) {
     const std::string field = std::string("laws.") + name;
     CheckPerJoint(who, (field + ".gain").c_str(), law->gain, n, any, "finite");
@@ -97,20 +99,22 @@ void ControllerParams::Validate() const {
     CheckPerJoint(who, (field + ".initial").c_str(), law->initial, n, any, "finite");
     for (int j = 0; j < n; ++j) {
       if (!(law->lower[j] <= law->initial[j] && law->initial[j] <= law->upper[j])) {
-        throw std::invalid_argument(who + ": " + field + ".initial[" + std::to_string(j) + "] = " +
-                                    FormatNumber(law->initial[j]) + ", must be within [lower, upper] = [" +
-                                    FormatNumber(law->lower[j]) + ", " + FormatNumber(law->upper[j]) + "]");
+        throw std::invalid_argument(
+            who + ": " + field + ".initial[" + std::to_string(j) +
+            "] = " + FormatNumber(law->initial[j]) + ", must be within [lower, upper] = [" +
+            FormatNumber(law->lower[j]) + ", " + FormatNumber(law->upper[j]) + "]");
       }
     }
   }
   motor.Validate(who + ".motor");
   friction.Validate(who + ".friction");
   deadzone.Validate(who + ".deadzone");
-  for (const auto& [name, joints] : {std::pair{"motor", motor.num_joints()}, std::pair{"friction", friction.num_joints()},
-                                     std::pair{"deadzone", deadzone.num_joints()}}) {
+  for (const auto& [name, joints] :
+       {std::pair{"motor", motor.num_joints()}, std::pair{"friction", friction.num_joints()},
+        std::pair{"deadzone", deadzone.num_joints()}}) {
     if (joints != n) {
-      throw std::invalid_argument(who + ": " + name + " has " + std::to_string(joints) + " joints, the model has " +
-                                  std::to_string(n));
+      throw std::invalid_argument(who + ": " + name + " has " + std::to_string(joints) +
+                                  " joints, the model has " + std::to_string(n));
     }
   }
 }

@@ -41,24 +41,24 @@ struct EstimateLaws {
 struct ControllerParams {
   double period_s = 1e-3;  // Ts, the 1 kHz sample
   // Per joint (CONTROL.md 4.10; Table 2's first index is the joint).
-  Vector c1;             // step-1 gains [1/s]
-  Vector c2;             // step-2 gains [1/s]
-  Vector gamma1, gamma2; // sliding surface weights (SMC variants)
-  Vector tau2, tau3;     // ς2, ς3: the ξ2 and ξ3 filters' time constants [s] (I1)
-  Vector k1;             // K1 [1/s] (I2)
-  Vector k2;             // K2 [rad/s³] (I2), SMC variants only
-  Vector kappa2;         // κ2 of the robust term
-  Vector eta_w2;         // W2's adaptation gain
-  Vector w2_initial;     // all weights of joint j start here: the scenario's warm start
-  Vector fuzzy_spacing;  // d of each joint's fuzzy sets (both inputs)
-  double w2_box = 10.0;  // W2 stays within W2(0) ± w2_box [rad/s²] (I10)
+  Vector c1;              // step-1 gains [1/s]
+  Vector c2;              // step-2 gains [1/s]
+  Vector gamma1, gamma2;  // sliding surface weights (SMC variants)
+  Vector tau2, tau3;      // ς2, ς3: the ξ2 and ξ3 filters' time constants [s] (I1)
+  Vector k1;              // K1 [1/s] (I2)
+  Vector k2;              // K2 [rad/s³] (I2), SMC variants only
+  Vector kappa2;          // κ2 of the robust term
+  Vector eta_w2;          // W2's adaptation gain
+  Vector w2_initial;      // all weights of joint j start here: the scenario's warm start
+  Vector fuzzy_spacing;   // d of each joint's fuzzy sets (both inputs)
+  double w2_box = 10.0;   // W2 stays within W2(0) ± w2_box [rad/s²] (I10)
   EstimateLaws laws;
   /// The nominal model: M_n and g_n = M_n⁻¹ at the measured q (TwoLinkModel of Table 1 in the
   /// paper; SimbodyNominalDynamics of a URDF file for any arm).
   std::shared_ptr<const NominalDynamics> model;
-  DcMotorParams motor;        // nominal motor: f3n and b3
-  FrictionParams friction;    // nominal friction: the observer's h and the σ̂, θ̂ laws
-  DeadzoneParams deadzone;    // nominal deadzone: the m̂, B̂ laws
+  DcMotorParams motor;      // nominal motor: f3n and b3
+  FrictionParams friction;  // nominal friction: the observer's h and the σ̂, θ̂ laws
+  DeadzoneParams deadzone;  // nominal deadzone: the m̂, B̂ laws
 
   /// CONTROL.md 4.10: the recommended, stable set for the paper's 2-joint arm.
   static ControllerParams Paper();

@@ -83,7 +83,9 @@ class ControllerWiring {
   // A law of CONTROL.md 4.9 as a block; signal_size as ProjectionAdaptationParams'.
   ProjectionAdaptation& AddLaw(const EstimateLaw& law, int signal_size, const std::string& name) {
     return b_.AddSystem<ProjectionAdaptation>(
-        ProjectionAdaptationParams{law.gain, law.lower, law.upper, law.initial, p_.period_s, signal_size}, name);
+        ProjectionAdaptationParams{law.gain, law.lower, law.upper, law.initial, p_.period_s,
+                                   signal_size},
+        name);
   }
   const OutputPort& Constant(const Vector& value, const std::string& name) {
     return b_.AddSystem<ConstantSource>(value, name).get_output_port("y");
@@ -118,12 +120,15 @@ class ControllerWiring {
     b_.Connect(step1_->get_output_port("S1_dot"), s1_dot_parts.get_input_port("u"));
     std::vector<ProjectionAdaptation*> weights;
     for (int j = 0; j < n_; ++j) {
-      const std::string joint = std::to_string(j + 1), y = "y" + std::to_string(j), u = "u" + std::to_string(j);
+      const std::string joint = std::to_string(j + 1), y = "y" + std::to_string(j),
+                        u = "u" + std::to_string(j);
       auto& x = b_.AddSystem<Multiplexer>(std::vector<int>{1, 1}, "fuzzy_input_" + joint);
-      auto& fls = b_.AddSystem<FuzzySystem>(Vector::Constant(2, p_.fuzzy_spacing[j]), "fuzzy_" + joint);
+      auto& fls =
+          b_.AddSystem<FuzzySystem>(Vector::Constant(2, p_.fuzzy_spacing[j]), "fuzzy_" + joint);
       const int rules = fls.num_rules();
       const double w0 = p_.w2_initial[j];
-      const EstimateLaw law{Vector::Constant(rules, p_.eta_w2[j]), Vector::Constant(rules, w0 - p_.w2_box),
+      const EstimateLaw law{Vector::Constant(rules, p_.eta_w2[j]),
+                            Vector::Constant(rules, w0 - p_.w2_box),
                             Vector::Constant(rules, w0 + p_.w2_box), Vector::Constant(rules, w0)};
       auto& w = AddLaw(law, 1, "W2_" + joint);
       b_.Connect(s1_parts.get_output_port(y), x.get_input_port("u0"));
@@ -136,10 +141,12 @@ class ControllerWiring {
       weights.push_back(&w);
     }
     std::vector<int> sizes;
-    for (const ProjectionAdaptation* w : weights) sizes.push_back(w->get_output_port("estimate").size());
+    for (const ProjectionAdaptation* w : weights)
+      sizes.push_back(w->get_output_port("estimate").size());
     auto& w2 = b_.AddSystem<Multiplexer>(sizes, "W2");
     for (int j = 0; j < n_; ++j) {
-      b_.Connect(weights[j]->get_output_port("estimate"), w2.get_input_port("u" + std::to_string(j)));
+      b_.Connect(weights[j]->get_output_port("estimate"),
+                 w2.get_input_port("u" + std::to_string(j)));
     }
     w2_out_ = &w2.get_output_port("y");
     rho2_ = &AddLaw(p_.laws.rho2, 0, "rho2");
@@ -153,7 +160,8 @@ class ControllerWiring {
 
   // The sliding surface (4.7) gives the adaptation signals s and φ = g_nᵀ s.
   void AddSlidingSurface() {
-    surface_ = &b_.AddSystem<SlidingSurface>(Gains(p_.gamma1), Gains(p_.gamma2), p_.motor, "sliding_surface");
+    surface_ = &b_.AddSystem<SlidingSurface>(Gains(p_.gamma1), Gains(p_.gamma2), p_.motor,
+                                             "sliding_surface");
     b_.Connect(*g_n_, surface_->get_input_port("g_n"));
     b_.Connect(surface_->get_output_port("s"), s_parts_->get_input_port("u"));
   }
@@ -168,7 +176,8 @@ class ControllerWiring {
       sigma2_ = &Constant(l.sigma2.initial, "sigma2");
       theta_ = &Constant(l.theta.initial, "theta");
     } else {
-      auto& observer = b_.AddSystem<FrictionObserver>(p_.friction, p_.period_s, "friction_observer");
+      auto& observer =
+          b_.AddSystem<FrictionObserver>(p_.friction, p_.period_s, "friction_observer");
       auto& sigma0 = AddLaw(l.sigma0, n_, "sigma0");
       auto& sigma1 = AddLaw(l.sigma1, n_, "sigma1");
       auto& sigma2 = AddLaw(l.sigma2, n_, "sigma2");
@@ -240,7 +249,8 @@ class ControllerWiring {
     b_.Connect(step2_->get_output_port("S2"), surface_->get_input_port("S2"));
     rho3_ = &AddLaw(p_.laws.rho3, 0, "rho3");
     b_.Connect(surface_->get_output_port("chi"), rho3_->get_input_port("regressor"));
-    const DscControlLawParams law_params{p_.c2, Gains(p_.gamma1), Gains(p_.gamma2), p_.k1, Gains(p_.k2)};
+    const DscControlLawParams law_params{p_.c2, Gains(p_.gamma1), Gains(p_.gamma2), p_.k1,
+                                         Gains(p_.k2)};
     law_ = &b_.AddSystem<DscControlLaw>(law_params, p_.motor, "control_law");
     b_.Connect(*m_n_, law_->get_input_port("M_n"));
     b_.Connect(*g_n_, law_->get_input_port("g_n"));
@@ -301,7 +311,8 @@ class ControllerWiring {
   const OutputPort *b_right_ = nullptr, *b_left_ = nullptr, *m_right_ = nullptr, *m_left_ = nullptr;
 };
 
-std::unique_ptr<Diagram> MakeVariant(const std::string& name, const ControllerParams& params, Features features) {
+std::unique_ptr<Diagram> MakeVariant(const std::string& name, const ControllerParams& params,
+                                     Features features) {
   params.Validate();
   return ControllerWiring(name, params, features).Wire();
 }

@@ -3,13 +3,13 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "blocks/control/joint_math.h"
 #include "blocks/primitives/adder.h"
 #include "blocks/primitives/constant_source.h"
 #include "blocks/primitives/multiplexer.h"
 #include "blocks/primitives/pulse.h"
 #include "blocks/primitives/zero_order_hold.h"
 #include "blocks/trajectories/circle_trajectory.h"
-#include "blocks/control/joint_math.h"
 #include "blocks/trajectories/csv_joint_trajectory.h"
 #include "blocks/trajectories/sine_trajectory.h"
 #include "framework/diagram_builder.h"
@@ -35,7 +35,8 @@ const Scenario& ScenarioByName(const std::string& name) {
   throw std::invalid_argument("unknown scenario '" + name + "' (valid: " + valid + ")");
 }
 
-ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant, const ExperimentOptions& options) {
+ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
+                                  const ExperimentOptions& options) {
   ExperimentDiagram e{scenario, variant, {}, options.plant};
   e.plant_params.arm.payload_kg += scenario.payload_kg;
   if (!scenario.gravity) e.plant_params.arm.gravity_m_s2 = 0;
@@ -48,31 +49,38 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant, con
     auto csv = std::make_unique<CsvJointTrajectory>(options.reference_csv);
     if (!(csv->end_time() > 0)) {
       throw std::invalid_argument("'" + options.reference_csv + "': the reference ends at t = " +
-                                  std::to_string(csv->end_time()) + " s; it must extend past t = 0");
+                                  std::to_string(csv->end_time()) +
+                                  " s; it must extend past t = 0");
     }
     if (csv->num_joints() != 2) {
       throw std::invalid_argument("'" + options.reference_csv + "': the reference has " +
-                                  std::to_string(csv->num_joints()) + " joints (q1 ...), the paper's arm 2");
+                                  std::to_string(csv->num_joints()) +
+                                  " joints (q1 ...), the paper's arm 2");
     }
     e.scenario.duration_s = csv->end_time();
     reference = std::move(csv);
   } else if (scenario.circle) {
-    reference = std::make_unique<CircleTrajectory>(Eigen::Vector2d(-0.1, -0.1), 2.5e-3, 0.45,
-                                                   TwoLinkKinematics(arm.links[0].length_m, arm.links[1].length_m));
+    reference = std::make_unique<CircleTrajectory>(
+        Eigen::Vector2d(-0.1, -0.1), 2.5e-3, 0.45,
+        TwoLinkKinematics(arm.links[0].length_m, arm.links[1].length_m));
   } else {
     reference = std::make_unique<SineTrajectory>(Eigen::Vector2d(0.005, 0.005), 1.2566);
   }
   // W2 warm start: −[M_n⁻¹ G_n(qd(0))]_j with the nominal model (CONTROL.md 6); no gravity
   // (sine_nograv), no warm start.
   const Eigen::Vector2d qd0 = reference->Eval(0.0).qd;
-  controller.w2_initial = scenario.gravity ? GravityWarmStart(*controller.model, qd0) : Vector(Vector::Zero(2));
+  controller.w2_initial =
+      scenario.gravity ? GravityWarmStart(*controller.model, qd0) : Vector(Vector::Zero(2));
 
   std::unique_ptr<LeafSystem> pulses;
-  if (scenario.pulses) pulses = std::make_unique<Pulse>(Eigen::Vector2d(2.0, 0.2), 5.0, 0.5, 5.0, 4, "pulses");
-  const ClosedLoopLogging logging{options.record_logs, options.estimates_log_period_s, options.w2_log_period_s};
-  e.loop = BuildClosedLoop(scenario.name + "_" + VariantName(variant), MakeScorbotPlant(e.plant_params, options.backend),
-                           MakeController(variant, controller), std::move(reference), std::move(pulses),
-                           controller.period_s, logging);
+  if (scenario.pulses)
+    pulses = std::make_unique<Pulse>(Eigen::Vector2d(2.0, 0.2), 5.0, 0.5, 5.0, 4, "pulses");
+  const ClosedLoopLogging logging{options.record_logs, options.estimates_log_period_s,
+                                  options.w2_log_period_s};
+  e.loop = BuildClosedLoop(scenario.name + "_" + VariantName(variant),
+                           MakeScorbotPlant(e.plant_params, options.backend),
+                           MakeController(variant, controller), std::move(reference),
+                           std::move(pulses), controller.period_s, logging);
   return e;
 }
 
@@ -81,9 +89,11 @@ RunResult RunExperiment(const Scenario& preset, Variant variant, const Experimen
   const ExperimentDiagram e = BuildExperiment(preset, variant, options);
   // At rest at qd(0), held by the current that balances gravity through the deadzone.
   const Eigen::Vector2d qd0 = e.loop.reference->Eval(0.0).qd;
-  const ClosedLoopStart at_rest{-options.preroll_s, qd0, Vector::Zero(2), e.plant_params.HoldingCurrent(qd0)};
+  const ClosedLoopStart at_rest{-options.preroll_s, qd0, Vector::Zero(2),
+                                e.plant_params.HoldingCurrent(qd0)};
   ClosedLoopRun run = RunClosedLoop(e.loop, at_rest, e.scenario.duration_s,
-                                    {options.divergence_error_rad, options.divergence_speed_rad_s}, options.simulator);
+                                    {options.divergence_error_rad, options.divergence_speed_rad_s},
+                                    options.simulator);
   RunResult r;
   r.scenario = e.scenario.name;
   r.variant = VariantName(variant);

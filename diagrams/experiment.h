@@ -52,10 +52,10 @@ struct ExperimentOptions {
 
 /// The experiment's closed loop (closed_loop.h) and what a run needs besides.
 struct ExperimentDiagram {
-  Scenario scenario;            // with a reference file's duration
+  Scenario scenario;  // with a reference file's duration
   Variant variant;
   ClosedLoop loop;
-  ScorbotParams plant_params;   // with the scenario's payload and gravity
+  ScorbotParams plant_params;  // with the scenario's payload and gravity
 };
 
 ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,

@@ -33,15 +33,16 @@ RobotSetup PaperActuatorsAndGains(const RobotDescription& plant, const RobotDesc
 RobotSetup ThreeLinkArmSetup(const RobotDescription& plant, const RobotDescription& nominal);
 
 struct RobotRunOptions {
-  SimulatorConfig simulator;   // RK4 at 10 kHz by default
-  double preroll_s = 2.0;      // at rest at qd(0), held by the current that balances gravity
+  SimulatorConfig simulator;  // RK4 at 10 kHz by default
+  double preroll_s = 2.0;     // at rest at qd(0), held by the current that balances gravity
   Divergence divergence;
   ClosedLoopLogging logging;
 };
 
 /// Builds the loop for `variant` (W2 warm-started from the nominal gravity at qd(0)), starts it at
 /// rest at qd(0) at t = −preroll and runs it to `duration_s`. Never throws for divergence.
-ClosedLoopRun RunRobotTracking(const RobotSetup& setup, Variant variant, std::unique_ptr<JointTrajectory> reference,
-                               double duration_s, const RobotRunOptions& options);
+ClosedLoopRun RunRobotTracking(const RobotSetup& setup, Variant variant,
+                               std::unique_ptr<JointTrajectory> reference, double duration_s,
+                               const RobotRunOptions& options);
 
 }  // namespace blocksim

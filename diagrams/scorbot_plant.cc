@@ -6,8 +6,8 @@
 #include "framework/context.h"
 #include "framework/diagram_builder.h"
 #include "multibody/analytic_two_link_arm.h"
-#include "multibody/simbody_arm.h"
 #include "multibody/nominal_dynamics.h"
+#include "multibody/simbody_arm.h"
 #include "multibody/two_link_model.h"
 
 namespace blocksim {
@@ -16,7 +16,8 @@ namespace {
 
 // CONTROL.md 2's wiring around any arm leaf (input tau, outputs q and qdot).
 template <class Arm, class... Args>
-ArmPlant WireActuatedArm(std::string name, const DcMotorParams& motor_params, const DeadzoneParams& deadzone_params,
+ArmPlant WireActuatedArm(std::string name, const DcMotorParams& motor_params,
+                         const DeadzoneParams& deadzone_params,
                          const FrictionParams& friction_params, const Args&... arm_args) {
   DiagramBuilder b(std::move(name));
   const LeafSystem& arm = b.AddSystem<Arm>(arm_args..., "arm");
@@ -44,7 +45,8 @@ ArmPlant WireActuatedArm(std::string name, const DcMotorParams& motor_params, co
 }
 
 // n k_t i = G/m_r + B_r if G ≥ 0, else G/m_l + B_l: the current that holds G through the deadzone.
-Vector HoldingCurrentFor(const Vector& gravity, const DcMotorParams& motor, const DeadzoneParams& deadzone) {
+Vector HoldingCurrentFor(const Vector& gravity, const DcMotorParams& motor,
+                         const DeadzoneParams& deadzone) {
   Vector current(gravity.size());
   for (Eigen::Index j = 0; j < gravity.size(); ++j) {
     const double g = gravity[j];
@@ -83,7 +85,8 @@ ArmBackend ParseArmBackend(const std::string& name) {
   throw std::invalid_argument("unknown plant '" + name + "' (valid: simbody, analytic)");
 }
 
-void ArmPlant::SetState(Context& context, const Vector& q, const Vector& qdot, const Vector& current) const {
+void ArmPlant::SetState(Context& context, const Vector& q, const Vector& qdot,
+                        const Vector& current) const {
   Vector x(q.size() + qdot.size());
   x << q, qdot;
   context.SetContinuousState(*arm, x);
@@ -91,28 +94,31 @@ void ArmPlant::SetState(Context& context, const Vector& q, const Vector& qdot, c
   context.SetContinuousState(*friction, Vector::Zero(current.size()));
 }
 
-
 ArmPlant MakeScorbotPlant(const ScorbotParams& params, ArmBackend backend, std::string name) {
   params.Validate();
   if (backend == ArmBackend::kSimbody) {
-    return WireActuatedArm<SimbodyArm>(std::move(name), params.motor, params.deadzone, params.friction, params.arm);
+    return WireActuatedArm<SimbodyArm>(std::move(name), params.motor, params.deadzone,
+                                       params.friction, params.arm);
   }
-  return WireActuatedArm<AnalyticTwoLinkArm>(std::move(name), params.motor, params.deadzone, params.friction,
-                                             params.arm);
+  return WireActuatedArm<AnalyticTwoLinkArm>(std::move(name), params.motor, params.deadzone,
+                                             params.friction, params.arm);
 }
 
 void RobotPlantParams::Validate() const {
   robot.Validate();
   const int n = num_joints();
-  if (n == 0) throw std::invalid_argument("RobotPlantParams: " + robot.source + " has no movable joint");
+  if (n == 0)
+    throw std::invalid_argument("RobotPlantParams: " + robot.source + " has no movable joint");
   motor.Validate("RobotPlantParams.motor");
   deadzone.Validate("RobotPlantParams.deadzone");
   friction.Validate("RobotPlantParams.friction");
-  for (const auto& [part, joints] : {std::pair{"motor", motor.num_joints()}, std::pair{"deadzone", deadzone.num_joints()},
-                                     std::pair{"friction", friction.num_joints()}}) {
+  for (const auto& [part, joints] :
+       {std::pair{"motor", motor.num_joints()}, std::pair{"deadzone", deadzone.num_joints()},
+        std::pair{"friction", friction.num_joints()}}) {
     if (joints != n) {
-      throw std::invalid_argument("RobotPlantParams: " + std::string(part) + " has " + std::to_string(joints) +
-                                  " joints, the robot " + robot.source + " has " + std::to_string(n));
+      throw std::invalid_argument("RobotPlantParams: " + std::string(part) + " has " +
+                                  std::to_string(joints) + " joints, the robot " + robot.source +
+                                  " has " + std::to_string(n));
     }
   }
 }
@@ -123,7 +129,8 @@ Vector RobotPlantParams::HoldingCurrent(const Vector& q) const {
 
 ArmPlant MakeRobotPlant(const RobotPlantParams& params, std::string name) {
   params.Validate();
-  return WireActuatedArm<SimbodyArm>(std::move(name), params.motor, params.deadzone, params.friction, params.robot);
+  return WireActuatedArm<SimbodyArm>(std::move(name), params.motor, params.deadzone,
+                                     params.friction, params.robot);
 }
 
 }  // namespace blocksim

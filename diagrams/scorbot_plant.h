@@ -5,10 +5,9 @@
 //   V ──► motor ──torque──► deadzone ──τ──►(+)──► arm ──► q, qdot
 //          ▲  └─ i                  T_f ─►(−)      │
 //          └──────────── qdot ◄──── friction ◄─────┘
+#include <Eigen/Dense>
 #include <memory>
 #include <string>
-
-#include <Eigen/Dense>
 
 #include "blocks/actuators/dc_motor.h"
 #include "blocks/actuators/deadzone.h"
@@ -53,7 +52,8 @@ struct ArmPlant {
 };
 
 /// The paper's Scorbot plant (n = 2), its arm from `params.arm` by Simbody or in closed form.
-ArmPlant MakeScorbotPlant(const ScorbotParams& params, ArmBackend backend, std::string name = "plant");
+ArmPlant MakeScorbotPlant(const ScorbotParams& params, ArmBackend backend,
+                          std::string name = "plant");
 
 /// Any robot (for example LoadUrdf's) with one geared DC motor, deadzone and elastoplastic
 /// friction per movable joint: CONTROL.md 2 for n joints.

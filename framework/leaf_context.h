@@ -22,7 +22,8 @@ class LeafContext {
 
   double time() const { return context_->time_; }
   ConstVectorRef input(int port) const {
-    assert(port >= 0 && port < static_cast<int>(slot_->inputs.size()) && "input port index out of range");
+    assert(port >= 0 && port < static_cast<int>(slot_->inputs.size()) &&
+           "input port index out of range");
     const Segment& s = slot_->inputs[port];
     return ConstVectorRef(context_->signals_.data() + s.begin, s.size);
   }

@@ -171,7 +171,8 @@ class LeafSystem : public System {
   /// per call). In a constructor, `this` is already of the constructor's class.
   template <class Derived>
   void CheckOwnMethod(const std::string& what) const {
-    static_assert(std::is_base_of_v<LeafSystem, Derived>, "a block's hooks must be methods of the block (a LeafSystem)");
+    static_assert(std::is_base_of_v<LeafSystem, Derived>,
+                  "a block's hooks must be methods of the block (a LeafSystem)");
     if (dynamic_cast<const Derived*>(this) == nullptr) {
       ThrowInvalid(what + ": the method belongs to another class (" + typeid(Derived).name() +
                    ") than this block's");
@@ -196,7 +197,8 @@ class LeafSystem : public System {
 };
 
 ConstVectorRef LeafContext::cache(int entry) const {
-  assert(entry >= 0 && entry < static_cast<int>(slot_->caches.size()) && "cache entry index out of range");
+  assert(entry >= 0 && entry < static_cast<int>(slot_->caches.size()) &&
+         "cache entry index out of range");
   const int k = slot_->first_cache + entry;
   const Segment& s = slot_->caches[entry];
   double* value = context_->cache_values_.data() + s.begin;

@@ -43,7 +43,8 @@ void SimbodyNominalDynamics::Give(WorkspacePtr w) const {
 }
 
 // An Eigen::Ref to a vector is contiguous (inner stride 1), so its data() is what Simbody reads.
-void SimbodyNominalDynamics::CalcMassMatrix(const ConstVectorView& q, Eigen::Ref<Eigen::MatrixXd> m) const {
+void SimbodyNominalDynamics::CalcMassMatrix(const ConstVectorView& q,
+                                            Eigen::Ref<Eigen::MatrixXd> m) const {
   WorkspacePtr w = Take();
   if (m.outerStride() == num_joints_) {
     engine_.CalcMassMatrix(*w, q.data(), m.data());
@@ -62,7 +63,8 @@ void SimbodyNominalDynamics::CalcBias(const ConstVectorView& q, const ConstVecto
   Give(std::move(w));
 }
 
-void SimbodyNominalDynamics::CalcGravity(const ConstVectorView& q, Eigen::Ref<Eigen::VectorXd> g) const {
+void SimbodyNominalDynamics::CalcGravity(const ConstVectorView& q,
+                                         Eigen::Ref<Eigen::VectorXd> g) const {
   CalcBias(q, Eigen::VectorXd::Zero(num_joints_), g);
 }
 

@@ -6,11 +6,10 @@
 //
 // Two implementations: TwoLinkModel (eq. 67 in closed form) and SimbodyNominalDynamics (any
 // RobotDescription, e.g. from a URDF file, computed by Simbody). Both are thread-safe.
+#include <Eigen/Dense>
 #include <memory>
 #include <mutex>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "multibody/robot_description.h"
 #include "multibody/simbody_engine.h"

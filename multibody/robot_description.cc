@@ -12,10 +12,14 @@ namespace blocksim {
 
 std::string JointTypeName(JointType type) {
   switch (type) {
-    case JointType::kRevolute: return "revolute";
-    case JointType::kContinuous: return "continuous";
-    case JointType::kPrismatic: return "prismatic";
-    case JointType::kFixed: return "fixed";
+    case JointType::kRevolute:
+      return "revolute";
+    case JointType::kContinuous:
+      return "continuous";
+    case JointType::kPrismatic:
+      return "prismatic";
+    case JointType::kFixed:
+      return "fixed";
   }
   return "unknown";
 }
@@ -46,7 +50,9 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-Matrix3d ToMatrix(const Mat3& m) { return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.data()); }
+Matrix3d ToMatrix(const Mat3& m) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.data());
+}
 Mat3 ToArray(const Matrix3d& m) {
   Mat3 a;
   Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a.data()) = m;
@@ -73,8 +79,8 @@ void RobotDescription::AddPointMass(const std::string& link, const Vec3& point_m
   LinkDescription* l = FindLink(link);
   if (!l) throw std::invalid_argument(source + ": AddPointMass: no link named '" + link + "'");
   if (!(mass_kg >= 0) || !std::isfinite(mass_kg)) {
-    throw std::invalid_argument(source + ": AddPointMass on link '" + link + "': mass " + Num(mass_kg) +
-                                " kg, must be >= 0");
+    throw std::invalid_argument(source + ": AddPointMass on link '" + link + "': mass " +
+                                Num(mass_kg) + " kg, must be >= 0");
   }
   if (mass_kg == 0) return;
   const double m0 = l->mass_kg, m = m0 + mass_kg;
@@ -99,21 +105,25 @@ void RobotDescription::Validate() const {
     if (l.name.empty()) fail("a link without a name");
     if (!by_name.emplace(l.name, &l).second) fail("link '" + l.name + "' is defined twice");
     const std::string who = "link '" + l.name + "': ";
-    if (!std::isfinite(l.mass_kg) || l.mass_kg < 0) fail(who + "mass " + Num(l.mass_kg) + " kg, must be >= 0");
+    if (!std::isfinite(l.mass_kg) || l.mass_kg < 0)
+      fail(who + "mass " + Num(l.mass_kg) + " kg, must be >= 0");
     if (!AllFinite(l.com_m.data(), 3)) fail(who + "centre of mass is not finite");
     if (!AllFinite(l.inertia_kg_m2.data(), 9)) fail(who + "inertia is not finite");
     const Matrix3d inertia = ToMatrix(l.inertia_kg_m2);
     const double scale = std::max(1e-300, inertia.cwiseAbs().maxCoeff());
-    if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) fail(who + "inertia is not symmetric");
-    const Vector3d principal = Eigen::SelfAdjointEigenSolver<Matrix3d>(inertia).eigenvalues();  // ascending
+    if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
+      fail(who + "inertia is not symmetric");
+    const Vector3d principal =
+        Eigen::SelfAdjointEigenSolver<Matrix3d>(inertia).eigenvalues();  // ascending
     const double tol = 1e-12 * scale;
     if (principal[0] < -tol) {
-      fail(who + "inertia is not positive semi-definite (smallest principal moment " + Num(principal[0]) +
-           " kg m^2)");
+      fail(who + "inertia is not positive semi-definite (smallest principal moment " +
+           Num(principal[0]) + " kg m^2)");
     }
     if (principal[0] + principal[1] < principal[2] - tol) {
-      fail(who + "inertia breaks the triangle inequality (principal moments " + Num(principal[0]) + ", " +
-           Num(principal[1]) + ", " + Num(principal[2]) + " kg m^2: the two smaller must sum to at least the largest)");
+      fail(who + "inertia breaks the triangle inequality (principal moments " + Num(principal[0]) +
+           ", " + Num(principal[1]) + ", " + Num(principal[2]) +
+           " kg m^2: the two smaller must sum to at least the largest)");
     }
     if (l.mass_kg == 0 && principal[2] > tol) fail(who + "has rotational inertia but no mass");
   }
@@ -130,20 +140,26 @@ void RobotDescription::Validate() const {
     if (!by_name.count(j.parent)) fail(who + "parent link '" + j.parent + "' is not defined");
     if (!by_name.count(j.child)) fail(who + "child link '" + j.child + "' is not defined");
     if (j.child == root_link) fail(who + "moves the root link '" + root_link + "' (a closed loop)");
-    if (placed.count(j.child)) fail(who + "link '" + j.child + "' already has a parent (a closed loop)");
-    if (!placed.count(j.parent)) fail(who + "parent link '" + j.parent + "' is not connected to the root yet");
+    if (placed.count(j.child))
+      fail(who + "link '" + j.child + "' already has a parent (a closed loop)");
+    if (!placed.count(j.parent))
+      fail(who + "parent link '" + j.parent + "' is not connected to the root yet");
     placed.insert(j.child);
-    if (!AllFinite(j.origin_xyz_m.data(), 3) || !AllFinite(j.origin_rotation.data(), 9)) fail(who + "origin is not finite");
+    if (!AllFinite(j.origin_xyz_m.data(), 3) || !AllFinite(j.origin_rotation.data(), 9))
+      fail(who + "origin is not finite");
     const Matrix3d r = ToMatrix(j.origin_rotation);
-    if ((r.transpose() * r - Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 || r.determinant() < 0) {
+    if ((r.transpose() * r - Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
+        r.determinant() < 0) {
       fail(who + "origin rotation is not a rotation");
     }
     if (j.is_movable()) {
       const double norm = Vector3d(j.axis.data()).norm();
-      if (!std::isfinite(norm) || std::abs(norm - 1) > 1e-9) fail(who + "axis must be a unit vector (norm " + Num(norm) + ")");
+      if (!std::isfinite(norm) || std::abs(norm - 1) > 1e-9)
+        fail(who + "axis must be a unit vector (norm " + Num(norm) + ")");
     }
     const JointLimits& lim = j.limits;
-    if (!AllFinite(&lim.lower, 1) || !AllFinite(&lim.upper, 1) || !std::isfinite(lim.effort) || !std::isfinite(lim.velocity)) {
+    if (!AllFinite(&lim.lower, 1) || !AllFinite(&lim.upper, 1) || !std::isfinite(lim.effort) ||
+        !std::isfinite(lim.velocity)) {
       fail(who + "limits are not finite");
     }
     if (lim.has_position_limits && lim.lower > lim.upper) {
@@ -152,13 +168,15 @@ void RobotDescription::Validate() const {
     if (lim.effort < 0 || lim.velocity < 0) fail(who + "effort and velocity limits must be >= 0");
   }
   for (const LinkDescription& l : links) {
-    if (!placed.count(l.name)) fail("link '" + l.name + "' is not connected to the root link '" + root_link + "'");
+    if (!placed.count(l.name))
+      fail("link '" + l.name + "' is not connected to the root link '" + root_link + "'");
   }
 
   // A movable joint whose subtree has no mass has a zero row in the mass matrix.
   std::map<std::string, double> subtree_mass;
   for (const LinkDescription& l : links) subtree_mass[l.name] = l.mass_kg;
-  for (auto it = joints.rbegin(); it != joints.rend(); ++it) subtree_mass[it->parent] += subtree_mass[it->child];
+  for (auto it = joints.rbegin(); it != joints.rend(); ++it)
+    subtree_mass[it->parent] += subtree_mass[it->child];
   for (const JointDescription& j : joints) {
     if (j.is_movable() && subtree_mass[j.child] == 0) {
       fail("joint '" + j.name + "' moves only massless links (from '" + j.child +

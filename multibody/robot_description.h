@@ -19,8 +19,8 @@ using Mat3 = std::array<double, 9>;  // row-major
 struct LinkDescription {
   std::string name;
   double mass_kg = 0;
-  Vec3 com_m{0, 0, 0};        // centre of mass in the link frame
-  Mat3 inertia_kg_m2{};       // about the centre of mass, in the link frame's axes
+  Vec3 com_m{0, 0, 0};   // centre of mass in the link frame
+  Mat3 inertia_kg_m2{};  // about the centre of mass, in the link frame's axes
 };
 
 enum class JointType { kRevolute, kContinuous, kPrismatic, kFixed };
@@ -37,20 +37,20 @@ struct JointLimits {
 struct JointDescription {
   std::string name;
   JointType type = JointType::kRevolute;
-  std::string parent, child;         // link names
-  Vec3 origin_xyz_m{0, 0, 0};        // joint frame in the parent link frame
+  std::string parent, child;   // link names
+  Vec3 origin_xyz_m{0, 0, 0};  // joint frame in the parent link frame
   Mat3 origin_rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
-  Vec3 axis{0, 0, 1};                // unit vector in the joint frame (unused when fixed)
+  Vec3 axis{0, 0, 1};  // unit vector in the joint frame (unused when fixed)
   JointLimits limits;
   bool is_movable() const { return type != JointType::kFixed; }
 };
 
 struct RobotDescription {
   std::string name;
-  std::string source;                     // the file it came from, for messages
-  std::string root_link;                  // welded to ground ("world" is a link of its own)
-  std::vector<LinkDescription> links;     // root first, then in the order of `joints`' children
-  std::vector<JointDescription> joints;   // each after its parent's joint (depth first)
+  std::string source;                    // the file it came from, for messages
+  std::string root_link;                 // welded to ground ("world" is a link of its own)
+  std::vector<LinkDescription> links;    // root first, then in the order of `joints`' children
+  std::vector<JointDescription> joints;  // each after its parent's joint (depth first)
   Vec3 gravity_m_s2{0, 0, -9.81};
 
   /// The movable joints in `joints` order: generalized coordinate j is movable_joints()[j].

@@ -30,7 +30,9 @@ class SimbodyArm final : public LeafSystem {
 
  private:
   void CalcQ(const LeafContext& c, VectorRef y) const { y = c.continuous_state().head(num_joints_); }
-  void CalcQdot(const LeafContext& c, VectorRef y) const { y = c.continuous_state().tail(num_joints_); }
+  void CalcQdot(const LeafContext& c, VectorRef y) const {
+    y = c.continuous_state().tail(num_joints_);
+  }
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const override;
   std::unique_ptr<LeafRecords> DoAllocateRecords() const override;
 

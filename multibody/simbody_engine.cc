@@ -11,7 +11,9 @@ struct ModelWorkspace final : SimbodyEngine::Workspace {
   explicit ModelWorkspace(SimbodyModel::Workspace w) : w(std::move(w)) {}
   SimbodyModel::Workspace w;
 };
-SimbodyModel::Workspace& Of(SimbodyEngine::Workspace& w) { return static_cast<ModelWorkspace&>(w).w; }
+SimbodyModel::Workspace& Of(SimbodyEngine::Workspace& w) {
+  return static_cast<ModelWorkspace&>(w).w;
+}
 }  // namespace
 
 SimbodyEngine::SimbodyEngine(const RobotDescription& robot)
@@ -23,8 +25,8 @@ std::unique_ptr<SimbodyEngine::Workspace> SimbodyEngine::MakeWorkspace() const {
   return std::make_unique<ModelWorkspace>(model_->MakeWorkspace());
 }
 
-void SimbodyEngine::CalcAccelerations(Workspace& w, const double* q, const double* qdot, const double* tau,
-                                      double* qddot) const {
+void SimbodyEngine::CalcAccelerations(Workspace& w, const double* q, const double* qdot,
+                                      const double* tau, double* qddot) const {
   const SimTK::Vector& udot = model_->CalcAccelerations(Of(w), q, qdot, tau);
   for (int j = 0; j < num_joints_; ++j) qddot[j] = udot[j];
 }
@@ -33,7 +35,8 @@ void SimbodyEngine::CalcMassMatrix(Workspace& w, const double* q, double* m) con
   model_->CalcMassMatrix(Of(w), q, m);
 }
 
-void SimbodyEngine::CalcBias(Workspace& w, const double* q, const double* qdot, double* bias) const {
+void SimbodyEngine::CalcBias(Workspace& w, const double* q, const double* qdot,
+                             double* bias) const {
   model_->CalcBias(Of(w), q, qdot, bias);
 }
 

@@ -35,7 +35,8 @@ SimTK::UnitVec3 GravityDirection(const Vec3& g) {
 SimbodyModel::SimbodyModel(const RobotDescription& robot)
     : matter(system),
       forces(system),
-      gravity(forces, matter, GravityDirection(robot.gravity_m_s2), ToVec3(robot.gravity_m_s2).norm()),
+      gravity(forces, matter, GravityDirection(robot.gravity_m_s2),
+              ToVec3(robot.gravity_m_s2).norm()),
       num_joints(robot.num_joints()) {
   robot.Validate();
   // Bodies by index, not by handle: copying an owner handle (such as Ground's) clones the body.
@@ -46,8 +47,8 @@ SimbodyModel::SimbodyModel(const RobotDescription& robot)
     const SimTK::Vec3 com = ToVec3(link.com_m);
     // Simbody wants the inertia about the body origin: the inertia about the centre of mass
     // plus that of the mass concentrated at the centre.
-    const SimTK::Inertia about_origin =
-        SimTK::Inertia(ic[0], ic[4], ic[8], ic[1], ic[2], ic[5]) + SimTK::Inertia(com, link.mass_kg);
+    const SimTK::Inertia about_origin = SimTK::Inertia(ic[0], ic[4], ic[8], ic[1], ic[2], ic[5]) +
+                                        SimTK::Inertia(com, link.mass_kg);
     const SimTK::Body::Rigid body(SimTK::MassProperties(link.mass_kg, com, about_origin));
     SimTK::MobilizedBody& parent = matter.updMobilizedBody(body_of.at(j.parent));
     const SimTK::Rotation origin = ToRotation(j.origin_rotation);
@@ -70,7 +71,8 @@ SimbodyModel::SimbodyModel(const RobotDescription& robot)
         break;
       }
       case JointType::kFixed:
-        index = SimTK::MobilizedBody::Weld(parent, SimTK::Transform(origin, offset), body, SimTK::Transform())
+        index = SimTK::MobilizedBody::Weld(parent, SimTK::Transform(origin, offset), body,
+                                           SimTK::Transform())
                     .getMobilizedBodyIndex();
         break;
     }
@@ -81,8 +83,8 @@ SimbodyModel::SimbodyModel(const RobotDescription& robot)
 
 SimbodyModel::Workspace SimbodyModel::MakeWorkspace() const {
   const int n = num_joints;
-  Workspace w{system.getDefaultState(), SimTK::Vector(n, 0.0), SimTK::Vector(n, 0.0), SimTK::Vector(n, 0.0),
-              SimTK::Vector(n, 0.0), SimTK::Matrix(n, n, 0.0)};
+  Workspace w{system.getDefaultState(), SimTK::Vector(n, 0.0), SimTK::Vector(n, 0.0),
+              SimTK::Vector(n, 0.0),    SimTK::Vector(n, 0.0), SimTK::Matrix(n, n, 0.0)};
   system.realize(w.state, SimTK::Stage::Instance);
   return w;
 }
@@ -98,14 +100,14 @@ void SimbodyModel::SetState(Workspace& w, const double* q, const double* qdot) c
 
 // Hot path of the Simbody plant. The operators skip the Dynamics and Acceleration stages, whose
 // bookkeeping costs more than a small chain's arithmetic; Simbody still computes every term.
-const SimTK::Vector& SimbodyModel::CalcAccelerations(Workspace& w, const double* q, const double* qdot,
-                                                     const double* tau) const {
+const SimTK::Vector& SimbodyModel::CalcAccelerations(Workspace& w, const double* q,
+                                                     const double* qdot, const double* tau) const {
   SetState(w, q, qdot);
   for (int j = 0; j < num_joints; ++j) w.tau[j] = tau[j];
   system.realize(w.state, SimTK::Stage::Velocity);
   // residual = M·0 + C(q, q̇) − τ − Jᵀ F_gravity, so q̈ = −M⁻¹ residual.
-  matter.calcResidualForceIgnoringConstraints(w.state, w.tau, gravity.getBodyForces(w.state), w.zero_udot,
-                                              w.residual);
+  matter.calcResidualForceIgnoringConstraints(w.state, w.tau, gravity.getBodyForces(w.state),
+                                              w.zero_udot, w.residual);
   matter.multiplyByMInv(w.state, w.residual, w.udot);
   w.udot.negateInPlace();
   return w.udot;
@@ -124,8 +126,8 @@ void SimbodyModel::CalcBias(Workspace& w, const double* q, const double* qdot, d
   SetState(w, q, qdot);
   system.realize(w.state, SimTK::Stage::Velocity);
   // With τ = 0 and q̈ = 0 the residual is C(q, q̇) q̇ − Jᵀ F_gravity = C q̇ + G.
-  matter.calcResidualForceIgnoringConstraints(w.state, w.zero_udot, gravity.getBodyForces(w.state), w.zero_udot,
-                                              w.residual);
+  matter.calcResidualForceIgnoringConstraints(w.state, w.zero_udot, gravity.getBodyForces(w.state),
+                                              w.zero_udot, w.residual);
   for (int j = 0; j < num_joints; ++j) bias[j] = w.residual[j];
 }
 

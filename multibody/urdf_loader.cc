@@ -5,8 +5,8 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Dense>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -22,7 +22,8 @@ namespace {
 class CollectMessages final : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      errors += (errors.empty() ? "" : "; ") + text;
   }
   std::string errors;
 };
@@ -61,13 +62,24 @@ JointDescription DescribeJoint(const urdf::Joint& joint, const std::string& wher
   d.child = joint.child_link_name;
   const std::string who = where + ": joint '" + joint.name + "': ";
   switch (joint.type) {
-    case urdf::Joint::REVOLUTE: d.type = JointType::kRevolute; break;
-    case urdf::Joint::CONTINUOUS: d.type = JointType::kContinuous; break;
-    case urdf::Joint::PRISMATIC: d.type = JointType::kPrismatic; break;
-    case urdf::Joint::FIXED: d.type = JointType::kFixed; break;
-    case urdf::Joint::FLOATING: throw std::invalid_argument(who + "type 'floating' is not supported");
-    case urdf::Joint::PLANAR: throw std::invalid_argument(who + "type 'planar' is not supported");
-    default: throw std::invalid_argument(who + "unknown joint type");
+    case urdf::Joint::REVOLUTE:
+      d.type = JointType::kRevolute;
+      break;
+    case urdf::Joint::CONTINUOUS:
+      d.type = JointType::kContinuous;
+      break;
+    case urdf::Joint::PRISMATIC:
+      d.type = JointType::kPrismatic;
+      break;
+    case urdf::Joint::FIXED:
+      d.type = JointType::kFixed;
+      break;
+    case urdf::Joint::FLOATING:
+      throw std::invalid_argument(who + "type 'floating' is not supported");
+    case urdf::Joint::PLANAR:
+      throw std::invalid_argument(who + "type 'planar' is not supported");
+    default:
+      throw std::invalid_argument(who + "unknown joint type");
   }
   if (joint.mimic) throw std::invalid_argument(who + "mimic joints are not supported");
   const urdf::Pose& origin = joint.parent_to_joint_origin_transform;
@@ -76,12 +88,14 @@ JointDescription DescribeJoint(const urdf::Joint& joint, const std::string& wher
   if (d.is_movable()) {
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     const double norm = axis.norm();
-    if (!(norm > 0) || !std::isfinite(norm)) throw std::invalid_argument(who + "axis is zero or not finite");
+    if (!(norm > 0) || !std::isfinite(norm))
+      throw std::invalid_argument(who + "axis is zero or not finite");
     const Eigen::Vector3d unit = norm == 1 ? axis : Eigen::Vector3d(axis / norm);
     d.axis = {unit[0], unit[1], unit[2]};
   }
   if (joint.limits) {
-    d.limits.has_position_limits = d.type == JointType::kRevolute || d.type == JointType::kPrismatic;
+    d.limits.has_position_limits =
+        d.type == JointType::kRevolute || d.type == JointType::kPrismatic;
     d.limits.lower = joint.limits->lower;
     d.limits.upper = joint.limits->upper;
     d.limits.effort = joint.limits->effort;
@@ -96,9 +110,14 @@ void CheckText(const std::string& xml, const std::string& source) {
   int line = 1;
   for (std::size_t i = 0; i < xml.size();) {
     const auto byte = static_cast<unsigned char>(xml[i]);
-    const int length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xE ? 3 : (byte >> 3) == 0x1E ? 4 : 0;
+    const int length = byte < 0x80           ? 1
+                       : (byte >> 5) == 0x6  ? 2
+                       : (byte >> 4) == 0xE  ? 3
+                       : (byte >> 3) == 0x1E ? 4
+                                             : 0;
     bool ok = length > 0 && byte != 0 && i + length <= xml.size();
-    for (int k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(xml[i + k]) >> 6) == 0x2;
+    for (int k = 1; ok && k < length; ++k)
+      ok = (static_cast<unsigned char>(xml[i + k]) >> 6) == 0x2;
     if (!ok) {
       throw std::invalid_argument(source + ":" + std::to_string(line) + ": not UTF-8 text (byte " +
                                   std::to_string(byte) + " at offset " + std::to_string(i) + ")");
@@ -115,16 +134,19 @@ void CheckText(const std::string& xml, const std::string& source) {
 void CheckTree(const TiXmlElement& robot, const std::string& source) {
   auto where = [&](const TiXmlElement& e) { return source + ":" + std::to_string(e.Row()) + ": "; };
   std::map<std::string, int> links;  // name → line
-  for (const TiXmlElement* l = robot.FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+  for (const TiXmlElement* l = robot.FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link")) {
     const char* name = l->Attribute("name");
     if (!name) throw std::invalid_argument(where(*l) + "a <link> without a name");
     if (!links.emplace(name, l->Row()).second) {
-      throw std::invalid_argument(where(*l) + "link '" + name + "' is defined twice (first on line " +
+      throw std::invalid_argument(where(*l) + "link '" + name +
+                                  "' is defined twice (first on line " +
                                   std::to_string(links[name]) + ")");
     }
   }
   std::map<std::string, std::string> parent_of;  // child link → parent link
-  for (const TiXmlElement* j = robot.FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+  for (const TiXmlElement* j = robot.FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
     const char* name = j->Attribute("name");
     const std::string joint = std::string("joint '") + (name ? name : "") + "': ";
     if (!name) throw std::invalid_argument(where(*j) + "a <joint> without a name");
@@ -135,14 +157,17 @@ void CheckTree(const TiXmlElement& robot, const std::string& source) {
     if (!parent_link) throw std::invalid_argument(where(*j) + joint + "no <parent link=...>");
     if (!child_link) throw std::invalid_argument(where(*j) + joint + "no <child link=...>");
     if (!links.count(parent_link)) {
-      throw std::invalid_argument(where(*j) + joint + "parent link '" + parent_link + "' is not defined");
+      throw std::invalid_argument(where(*j) + joint + "parent link '" + parent_link +
+                                  "' is not defined");
     }
     if (!links.count(child_link)) {
-      throw std::invalid_argument(where(*j) + joint + "child link '" + child_link + "' is not defined");
+      throw std::invalid_argument(where(*j) + joint + "child link '" + child_link +
+                                  "' is not defined");
     }
     if (!parent_of.emplace(child_link, parent_link).second) {
-      throw std::invalid_argument(where(*j) + joint + "link '" + child_link + "' already has a parent, '" +
-                                  parent_of[child_link] + "' (a closed loop)");
+      throw std::invalid_argument(where(*j) + joint + "link '" + child_link +
+                                  "' already has a parent, '" + parent_of[child_link] +
+                                  "' (a closed loop)");
     }
   }
   // Every link's chain of parents must end at a root, not come back to itself.
@@ -160,7 +185,8 @@ void CheckTree(const TiXmlElement& robot, const std::string& source) {
 
 }  // namespace
 
-RobotDescription ParseUrdf(const std::string& xml, const std::string& source, const UrdfOptions& options) {
+RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
+                           const UrdfOptions& options) {
   CheckText(xml, source);
   // Well-formedness first, with TinyXML's line number (urdfdom would only say "error parsing XML").
   TiXmlDocument doc;
@@ -175,8 +201,10 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source, co
   CheckTree(*robot, source);
   // The file's order of joints, which urdfdom (a map by name) does not keep.
   std::map<std::string, int> file_order;
-  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-    if (const char* name = j->Attribute("name")) file_order.emplace(name, static_cast<int>(file_order.size()));
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    if (const char* name = j->Attribute("name"))
+      file_order.emplace(name, static_cast<int>(file_order.size()));
   }
 
   urdf::ModelInterfaceSharedPtr model;
@@ -192,8 +220,9 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source, co
     }
     console_bridge::restorePreviousOutputHandler();
     if (!model) {
-      throw std::invalid_argument(source + ": invalid URDF: " +
-                                  (collect.errors.empty() ? std::string("urdfdom rejected it") : collect.errors));
+      throw std::invalid_argument(
+          source + ": invalid URDF: " +
+          (collect.errors.empty() ? std::string("urdfdom rejected it") : collect.errors));
     }
   }
 
@@ -206,15 +235,17 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source, co
   d.root_link = root->name;
   d.links.push_back(DescribeLink(*root));
   // Depth first from the root (each joint, then the subtree it moves), children in file order.
-  std::vector<std::pair<urdf::LinkConstSharedPtr, std::size_t>> path{{root, 0}};  // link, next child
+  std::vector<std::pair<urdf::LinkConstSharedPtr, std::size_t>> path{
+      {root, 0}};  // link, next child
   std::map<std::string, std::vector<urdf::JointSharedPtr>> sorted_children;
   while (!path.empty()) {
     auto& [link, next] = path.back();
     auto& children = sorted_children[link->name];
     if (next == 0) {
       children = link->child_joints;
-      std::sort(children.begin(), children.end(),
-                [&](const auto& a, const auto& b) { return file_order[a->name] < file_order[b->name]; });
+      std::sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
+        return file_order[a->name] < file_order[b->name];
+      });
     }
     if (next == children.size()) {
       path.pop_back();
@@ -236,7 +267,9 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source, co
   }
   // Links urdfdom knows but the tree does not reach.
   for (const auto& [name, link] : model->links_) {
-    if (!d.FindLink(name)) throw std::invalid_argument(source + ": link '" + name + "' is not connected to the root link '" + d.root_link + "'");
+    if (!d.FindLink(name))
+      throw std::invalid_argument(source + ": link '" + name +
+                                  "' is not connected to the root link '" + d.root_link + "'");
   }
   d.Validate();
   return d;

@@ -4,7 +4,8 @@
 
 namespace blocksim {
 
-DeadzoneInverse::DeadzoneInverse(int num_joints, std::string name) : LeafSystem(std::move(name)), n_(num_joints) {
+DeadzoneInverse::DeadzoneInverse(int num_joints, std::string name)
+    : LeafSystem(std::move(name)), n_(num_joints) {
   if (n_ < 1) ThrowInvalid("num_joints = " + std::to_string(n_) + ", must be >= 1");
   alpha2_ = DeclareInputPort("alpha2", n_).index();
   m_n_ = DeclareInputPort("M_n", n_ * n_).index();
@@ -15,8 +16,10 @@ DeadzoneInverse::DeadzoneInverse(int num_joints, std::string name) : LeafSystem(
   m_left_ = DeclareInputPort("m_left", n_).index();
   DeclareOutputPort("alpha2_c", n_, &DeadzoneInverse::CalcAlpha2c, DirectFeedthrough::All());
   DeclareOutputPort("u_c", n_, &DeadzoneInverse::CalcUc, DirectFeedthrough::All());
-  DeclareOutputPort("right", n_, &DeadzoneInverse::CalcRight, DirectFeedthrough::On({"alpha2", "M_n"}));
-  DeclareOutputPort("left", n_, &DeadzoneInverse::CalcLeft, DirectFeedthrough::On({"alpha2", "M_n"}));
+  DeclareOutputPort("right", n_, &DeadzoneInverse::CalcRight,
+                    DirectFeedthrough::On({"alpha2", "M_n"}));
+  DeclareOutputPort("left", n_, &DeadzoneInverse::CalcLeft,
+                    DirectFeedthrough::On({"alpha2", "M_n"}));
   DeclareOutputPort("u_c_right", n_, &DeadzoneInverse::CalcUcRight, DirectFeedthrough::All());
   DeclareOutputPort("u_c_left", n_, &DeadzoneInverse::CalcUcLeft, DirectFeedthrough::All());
   torque_ = DeclareCacheEntry(2 * n_, &DeadzoneInverse::CalcTorque);
@@ -35,7 +38,7 @@ void DeadzoneInverse::CalcUcEntry(const LeafContext& c, VectorRef u_c) const {
     // eq. (8): u_c = (τ_d + B̂_mr)/m̂_r on the right branch, (τ_d + B̂_ml)/m̂_l on the left
     const double tau_d = tau_delta[j];
     u_c[j] = tau_delta[n_ + j] == 1.0 ? (tau_d + c.input(b_right_)[j]) / c.input(m_right_)[j]
-                                                 : (tau_d + c.input(b_left_)[j]) / c.input(m_left_)[j];
+                                      : (tau_d + c.input(b_left_)[j]) / c.input(m_left_)[j];
   }
 }
 

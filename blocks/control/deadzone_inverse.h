@@ -24,17 +24,21 @@ class DeadzoneInverse final : public LeafSystem {
   // input but g_n).
   void CalcTorque(const LeafContext& c, VectorRef tau_delta) const;
   void CalcUcEntry(const LeafContext& c, VectorRef u_c) const;
-  ConstVectorRef Delta(const LeafContext& c) const { return ConstVectorRef(c.cache(torque_).data() + n_, n_); }
+  ConstVectorRef Delta(const LeafContext& c) const {
+    return ConstVectorRef(c.cache(torque_).data() + n_, n_);
+  }
   void CalcAlpha2c(const LeafContext& c, VectorRef y) const;
   void CalcUc(const LeafContext& c, VectorRef y) const { y = c.cache(u_c_); }
   void CalcRight(const LeafContext& c, VectorRef y) const { y = Delta(c); }
   void CalcLeft(const LeafContext& c, VectorRef y) const { y = (1.0 - Delta(c).array()).matrix(); }
-  void CalcUcRight(const LeafContext& c, VectorRef y) const { y = c.cache(u_c_).cwiseProduct(Delta(c)); }
+  void CalcUcRight(const LeafContext& c, VectorRef y) const {
+    y = c.cache(u_c_).cwiseProduct(Delta(c));
+  }
   void CalcUcLeft(const LeafContext& c, VectorRef y) const;
 
   int n_;
   int alpha2_, m_n_, g_n_, b_right_, b_left_, m_right_, m_left_;  // input ports
-  int torque_, u_c_;                                       // cache entries
+  int torque_, u_c_;                                              // cache entries
 };
 
 }  // namespace blocksim

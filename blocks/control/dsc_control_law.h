@@ -28,17 +28,19 @@ struct DscControlLawParams {
 /// number of joints; every parameter has one entry per joint.
 class DscControlLaw final : public LeafSystem {
  public:
-  DscControlLaw(const DscControlLawParams& params, const DcMotorParams& motor, std::string name = "control_law");
+  DscControlLaw(const DscControlLawParams& params, const DcMotorParams& motor,
+                std::string name = "control_law");
 
  private:
   void CalcV(const LeafContext& c, VectorRef v) const;
 
   DscControlLawParams p_;
-  Vector torque_per_amp_over_l_;   // n k_t / L_m
+  Vector torque_per_amp_over_l_;       // n k_t / L_m
   Vector resistance_, back_emf_gear_;  // R_m, k_b n
-  Vector volts_per_accel_;         // L_m / (n k_t)
+  Vector volts_per_accel_;             // L_m / (n k_t)
   int n_;
-  int m_n_, g_n_, qdot_, i_, s1_, s1_dot_, s2_, s3_, xi3_, alpha2_c_, xi3_dot_, rob2_, chi_, rho3_;  // inputs
+  int m_n_, g_n_, qdot_, i_, s1_, s1_dot_, s2_, s3_, xi3_, alpha2_c_, xi3_dot_, rob2_, chi_,
+      rho3_;  // inputs
 };
 
 }  // namespace blocksim

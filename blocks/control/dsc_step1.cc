@@ -14,11 +14,13 @@ DscStep1::DscStep1(const Vector& c1, std::string name) : LeafSystem(std::move(na
   qdot_ = DeclareInputPort("qdot", n).index();
   DeclareOutputPort("S1", n, &DscStep1::CalcS1, DirectFeedthrough::On({"qd", "q"}));
   DeclareOutputPort("S1_dot", n, &DscStep1::CalcS1Dot, DirectFeedthrough::On({"qd_dot", "qdot"}));
-  DeclareOutputPort("alpha1", n, &DscStep1::CalcAlpha1, DirectFeedthrough::On({"qd", "qd_dot", "q"}));
+  DeclareOutputPort("alpha1", n, &DscStep1::CalcAlpha1,
+                    DirectFeedthrough::On({"qd", "qd_dot", "q"}));
 }
 
 void DscStep1::CalcAlpha1(const LeafContext& c, VectorRef y) const {
-  y = -c1_.cwiseProduct(c.input(q_) - c.input(qd_)) + c.input(qd_dot_);  // eq. (27): α1 = −c1 S1 + q̇d
+  y = -c1_.cwiseProduct(c.input(q_) - c.input(qd_)) +
+      c.input(qd_dot_);  // eq. (27): α1 = −c1 S1 + q̇d
 }
 
 }  // namespace blocksim

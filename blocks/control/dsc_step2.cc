@@ -24,7 +24,8 @@ DscStep2::DscStep2(const Vector& c2, const Vector& kappa2, std::string name)
   DeclareOutputPort("S2", n, &DscStep2::CalcS2, DirectFeedthrough::On({"qdot", "xi2"}));
   DeclareOutputPort("rob2", n, &DscStep2::CalcRob2, DirectFeedthrough::On({"qdot", "xi2", "rho2"}));
   DeclareOutputPort("alpha2", n, &DscStep2::CalcAlpha2, DirectFeedthrough::All());
-  DeclareOutputPort("rho2_regressor", n, &DscStep2::CalcAbsS2, DirectFeedthrough::On({"qdot", "xi2"}));
+  DeclareOutputPort("rho2_regressor", n, &DscStep2::CalcAbsS2,
+                    DirectFeedthrough::On({"qdot", "xi2"}));
 }
 
 void DscStep2::CalcRob2(const LeafContext& c, VectorRef y) const {

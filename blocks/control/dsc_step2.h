@@ -20,7 +20,9 @@ class DscStep2 final : public LeafSystem {
  private:
   void CalcS2(const LeafContext& c, VectorRef y) const { y = c.input(qdot_) - c.input(xi2_); }
   void CalcRob2(const LeafContext& c, VectorRef y) const;
-  void CalcAbsS2(const LeafContext& c, VectorRef y) const { y = (c.input(qdot_) - c.input(xi2_)).cwiseAbs(); }
+  void CalcAbsS2(const LeafContext& c, VectorRef y) const {
+    y = (c.input(qdot_) - c.input(xi2_)).cwiseAbs();
+  }
   void CalcAlpha2(const LeafContext& c, VectorRef y) const;
 
   Vector c2_, kappa2_;

@@ -6,7 +6,6 @@
 
 namespace blocksim {
 
-
 FrictionObserver::FrictionObserver(const FrictionParams& nominal, double period_s, std::string name)
     : LeafSystem(std::move(name)), nominal_(nominal), period_s_(period_s) {
   nominal_.Validate(path());

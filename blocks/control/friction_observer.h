@@ -12,8 +12,9 @@ namespace blocksim {
 ///   inputs:  qdot [n], sigma0 [n], sigma1 [n], sigma2 [n], theta [n]  (the estimates)
 ///   outputs: friction [n] T̂f, zdot_hat [n] ż̂, theta_regressor [n] σ̂1 σ̂0 h ẑ (θ̂'s law),
 ///            z_hat [n] ẑ (no feedthrough)
-/// n is the number of joints of `nominal`. h uses the nominal F_c, F_s, v_s, which are not adapted. The exact exponential step is
-/// stable at any speed; explicit Euler at 1 kHz is not above |q̇| ≈ 0.015 rad/s.
+/// n is the number of joints of `nominal`. h uses the nominal F_c, F_s, v_s, which are not adapted.
+/// The exact exponential step is stable at any speed; explicit Euler at 1 kHz is not above |q̇| ≈
+/// 0.015 rad/s.
 class FrictionObserver final : public LeafSystem {
  public:
   FrictionObserver(const FrictionParams& nominal, double period_s, std::string name = "friction_observer");

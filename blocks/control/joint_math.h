@@ -11,7 +11,8 @@ namespace blocksim {
 
 inline constexpr int kMaxJoints = 12;
 using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
-using JointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxJoints>;
+using JointMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxJoints>;
 
 /// M⁻¹ of a symmetric positive-definite mass matrix: for 2 joints the closed form (the same
 /// operations as Eigen's fixed-size 2×2 inverse), otherwise by Cholesky.

@@ -9,13 +9,15 @@ NominalMassMatrix::NominalMassMatrix(std::shared_ptr<const NominalDynamics> mode
   if (!model) ThrowInvalid("no nominal model (NominalDynamics) given");
   n_ = model->num_joints();
   if (n_ < 1 || n_ > kMaxJoints) {
-    ThrowInvalid("the nominal model has " + std::to_string(n_) + " joints; the control blocks take 1 to " +
-                 std::to_string(kMaxJoints));
+    ThrowInvalid("the nominal model has " + std::to_string(n_) +
+                 " joints; the control blocks take 1 to " + std::to_string(kMaxJoints));
   }
   model_ = std::move(model);
   q_ = DeclareInputPort("q", n_).index();
-  DeclareOutputPort("M_n", n_ * n_, &NominalMassMatrix::CalcM, DirectFeedthrough::All(), ReadsTimeOrState::kNo);
-  DeclareOutputPort("g_n", n_ * n_, &NominalMassMatrix::CalcGn, DirectFeedthrough::All(), ReadsTimeOrState::kNo);
+  DeclareOutputPort("M_n", n_ * n_, &NominalMassMatrix::CalcM, DirectFeedthrough::All(),
+                    ReadsTimeOrState::kNo);
+  DeclareOutputPort("g_n", n_ * n_, &NominalMassMatrix::CalcGn, DirectFeedthrough::All(),
+                    ReadsTimeOrState::kNo);
   entry_ = DeclareCacheEntry(2 * n_ * n_, &NominalMassMatrix::CalcMassEntry);
 }
 

@@ -17,13 +17,16 @@ namespace blocksim {
 /// (SimbodyNominalDynamics), which need not be the plant's.
 class NominalMassMatrix final : public LeafSystem {
  public:
-  explicit NominalMassMatrix(std::shared_ptr<const NominalDynamics> model, std::string name = "nominal_model");
+  explicit NominalMassMatrix(std::shared_ptr<const NominalDynamics> model,
+                             std::string name = "nominal_model");
   int num_joints() const { return n_; }
 
  private:
   void CalcMassEntry(const LeafContext& c, VectorRef m_and_inverse) const;  // cache: [M_n, g_n]
   // Plain copies: Eigen's run-time-sized assignment costs more than copying n² doubles.
-  void CalcM(const LeafContext& c, VectorRef m) const { std::copy_n(c.cache(entry_).data(), n_ * n_, m.data()); }
+  void CalcM(const LeafContext& c, VectorRef m) const {
+    std::copy_n(c.cache(entry_).data(), n_ * n_, m.data());
+  }
   void CalcGn(const LeafContext& c, VectorRef g) const {
     std::copy_n(c.cache(entry_).data() + n_ * n_, n_ * n_, g.data());
   }

@@ -5,8 +5,8 @@
 
 namespace blocksim {
 
-SlidingSurface::SlidingSurface(const Vector& gamma1, const Vector& gamma2, const DcMotorParams& motor,
-                               std::string name)
+SlidingSurface::SlidingSurface(const Vector& gamma1, const Vector& gamma2,
+                               const DcMotorParams& motor, std::string name)
     : LeafSystem(std::move(name)), gamma1_(gamma1), gamma2_(gamma2) {
   motor.Validate(path());
   n_ = motor.num_joints();
@@ -22,8 +22,8 @@ SlidingSurface::SlidingSurface(const Vector& gamma1, const Vector& gamma2, const
   DeclareOutputPort("chi", n_, &SlidingSurface::CalcChi, DirectFeedthrough::All());
   DeclareOutputPort("s", n_, &SlidingSurface::CalcS, DirectFeedthrough::All());
   DeclareOutputPort("phi", n_, &SlidingSurface::CalcPhi, DirectFeedthrough::All());
-  s3_ = DeclareCacheEntry(n_, &SlidingSurface::CalcS3Entry);      // reads g_n, i, xi3
-  chi_ = DeclareCacheEntry(n_, &SlidingSurface::CalcChiEntry);    // reads every input
+  s3_ = DeclareCacheEntry(n_, &SlidingSurface::CalcS3Entry);    // reads g_n, i, xi3
+  chi_ = DeclareCacheEntry(n_, &SlidingSurface::CalcChiEntry);  // reads every input
 }
 
 void SlidingSurface::CalcS3Entry(const LeafContext& c, VectorRef s3) const {

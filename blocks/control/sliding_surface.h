@@ -30,8 +30,8 @@ class SlidingSurface final : public LeafSystem {
 
   int n_;
   Vector gamma1_, gamma2_, torque_per_amp_;  // n k_t
-  int g_n_, i_, xi3_, s1_, s2_;  // input ports
-  int s3_, chi_;                 // cache entries
+  int g_n_, i_, xi3_, s1_, s2_;              // input ports
+  int s3_, chi_;                             // cache entries
 };
 
 }  // namespace blocksim

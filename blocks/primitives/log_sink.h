@@ -22,9 +22,7 @@ class LogSink final : public LeafSystem {
     DeclarePeriodicPublish(period_s, offset_s, &LogSink::Record);
   }
 
-  const Log& GetLog(const Context& context) const {
-    return AsLog(*context.records(*this));
-  }
+  const Log& GetLog(const Context& context) const { return AsLog(*context.records(*this)); }
   /// Moves the log out of the context (leaving it empty), instead of copying a long one.
   Log TakeLog(Context& context) const {
     Log& log = AsLog(*context.upd_records(*this));
@@ -39,7 +37,9 @@ class LogSink final : public LeafSystem {
     assert(dynamic_cast<Log*>(&records) != nullptr && "LogSink records of another type");
     return static_cast<Log&>(records);
   }
-  static const Log& AsLog(const LeafRecords& records) { return AsLog(const_cast<LeafRecords&>(records)); }
+  static const Log& AsLog(const LeafRecords& records) {
+    return AsLog(const_cast<LeafRecords&>(records));
+  }
   std::unique_ptr<LeafRecords> DoAllocateRecords() const override {
     auto log = std::make_unique<Log>();
     log->column_names = column_names_;

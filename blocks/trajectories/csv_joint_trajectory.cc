@@ -18,11 +18,13 @@ CsvJointTrajectory::Table CsvJointTrajectory::Read(const std::string& path) {
   }
   table.CheckIncreasing(tc);
   Table out;
-  for (int j = 1; j <= n; ++j) out.has_velocity = out.has_velocity || table.HasColumn("dq" + std::to_string(j));
+  for (int j = 1; j <= n; ++j)
+    out.has_velocity = out.has_velocity || table.HasColumn("dq" + std::to_string(j));
   std::vector<int> qc, dqc;
   for (int j = 1; j <= n; ++j) {
     qc.push_back(table.ColumnIndex("q" + std::to_string(j)));
-    if (out.has_velocity) dqc.push_back(table.ColumnIndex("dq" + std::to_string(j)));  // all or none
+    if (out.has_velocity)
+      dqc.push_back(table.ColumnIndex("dq" + std::to_string(j)));  // all or none
   }
   out.t = table.columns[tc];
   const std::size_t rows = out.t.size();

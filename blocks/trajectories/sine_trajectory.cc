@@ -9,11 +9,12 @@ namespace blocksim {
 SineTrajectory::SineTrajectory(const Vector& amplitude_rad, double frequency_rad_s, double start_s,
                                std::string name)
     : SineTrajectory(amplitude_rad, Vector::Constant(amplitude_rad.size(), frequency_rad_s),
-                     Vector::Zero(amplitude_rad.size()), Vector::Zero(amplitude_rad.size()), start_s,
-                     std::move(name)) {}
+                     Vector::Zero(amplitude_rad.size()), Vector::Zero(amplitude_rad.size()),
+                     start_s, std::move(name)) {}
 
-SineTrajectory::SineTrajectory(const Vector& amplitude_rad, const Vector& frequency_rad_s, const Vector& phase_rad,
-                               const Vector& offset_rad, double start_s, std::string name)
+SineTrajectory::SineTrajectory(const Vector& amplitude_rad, const Vector& frequency_rad_s,
+                               const Vector& phase_rad, const Vector& offset_rad, double start_s,
+                               std::string name)
     : JointTrajectory(static_cast<int>(amplitude_rad.size()), std::move(name)),
       amplitude_(amplitude_rad),
       omega_(frequency_rad_s),

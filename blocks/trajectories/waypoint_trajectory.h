@@ -16,7 +16,8 @@ namespace blocksim {
 /// n is the size of the waypoints; the times must strictly increase.
 class WaypointTrajectory final : public JointTrajectory {
  public:
-  WaypointTrajectory(std::vector<double> times_s, std::vector<Vector> positions, std::string name = "reference");
+  WaypointTrajectory(std::vector<double> times_s, std::vector<Vector> positions,
+                     std::string name = "reference");
   double end_time() const { return t_.back(); }
 
  private:

@@ -33,10 +33,14 @@ int main(int argc, char** argv) {
   std::string path;
   std::vector<double> q_arg, qdot_arg, gravity_arg{0, 0, -9.81};
   app.add_option("file", path, "URDF file")->required();
-  app.add_option("--q", q_arg, "joint positions q1,q2,... [rad or m] (default zeros)")->delimiter(',');
-  app.add_option("--qdot", qdot_arg, "joint velocities [rad/s or m/s] (default zeros)")->delimiter(',');
+  app.add_option("--q", q_arg, "joint positions q1,q2,... [rad or m] (default zeros)")
+      ->delimiter(',');
+  app.add_option("--qdot", qdot_arg, "joint velocities [rad/s or m/s] (default zeros)")
+      ->delimiter(',');
   app.add_option("--gravity", gravity_arg, "gravity gx,gy,gz [m/s^2] in the root frame")
-      ->delimiter(',')->expected(3)->capture_default_str();
+      ->delimiter(',')
+      ->expected(3)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -55,20 +59,24 @@ int main(int argc, char** argv) {
     };
     const Eigen::VectorXd q = state(q_arg, "q"), qdot = state(qdot_arg, "qdot");
 
-    std::printf("robot %s (%s): %d joints, root link %s, gravity %s m/s^2\n", robot.name.c_str(), path.c_str(), n,
-                robot.root_link.c_str(), Vec(robot.gravity_m_s2).c_str());
+    std::printf("robot %s (%s): %d joints, root link %s, gravity %s m/s^2\n", robot.name.c_str(),
+                path.c_str(), n, robot.root_link.c_str(), Vec(robot.gravity_m_s2).c_str());
     std::printf("joints (generalized coordinates in this order):\n");
     int index = 0;
     for (const JointDescription* j : robot.movable_joints()) {
-      std::printf("  %d %s %s parent %s child %s axis %s", ++index, j->name.c_str(), JointTypeName(j->type).c_str(),
-                  j->parent.c_str(), j->child.c_str(), Vec(j->axis).c_str());
-      if (j->limits.has_position_limits) std::printf(" limits [%.17g, %.17g]", j->limits.lower, j->limits.upper);
+      std::printf("  %d %s %s parent %s child %s axis %s", ++index, j->name.c_str(),
+                  JointTypeName(j->type).c_str(), j->parent.c_str(), j->child.c_str(),
+                  Vec(j->axis).c_str());
+      if (j->limits.has_position_limits)
+        std::printf(" limits [%.17g, %.17g]", j->limits.lower, j->limits.upper);
       if (j->limits.effort > 0) std::printf(" effort %.17g", j->limits.effort);
       if (j->limits.velocity > 0) std::printf(" velocity %.17g", j->limits.velocity);
       std::printf("\n");
     }
     for (const JointDescription& j : robot.joints) {
-      if (!j.is_movable()) std::printf("  - %s fixed parent %s child %s\n", j.name.c_str(), j.parent.c_str(), j.child.c_str());
+      if (!j.is_movable())
+        std::printf("  - %s fixed parent %s child %s\n", j.name.c_str(), j.parent.c_str(),
+                    j.child.c_str());
     }
     std::printf("links:\n");
     for (const LinkDescription& l : robot.links) {

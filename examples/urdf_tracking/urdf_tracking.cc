@@ -25,22 +25,26 @@ namespace {
 
 // sine: every joint A sin(ω t) about the start pose q0 = 0; waypoints: q0 → q0 + a → q0 − a → q0
 // over the run, a = (A, −A, A, …); otherwise a CSV file of t, q1 … qn.
-std::unique_ptr<JointTrajectory> MakeReference(const std::string& kind, int n, double amplitude, double omega,
-                                               double duration) {
-  if (kind == "sine") return std::make_unique<SineTrajectory>(Vector::Constant(n, amplitude), omega);
+std::unique_ptr<JointTrajectory> MakeReference(const std::string& kind, int n, double amplitude,
+                                               double omega, double duration) {
+  if (kind == "sine")
+    return std::make_unique<SineTrajectory>(Vector::Constant(n, amplitude), omega);
   if (kind == "waypoints") {
     Vector step(n);
     for (int j = 0; j < n; ++j) step[j] = j % 2 == 0 ? amplitude : -amplitude;
     const Vector zero = Vector::Zero(n);
-    return std::make_unique<WaypointTrajectory>(std::vector<double>{0, duration / 3, 2 * duration / 3, duration},
-                                                std::vector<Vector>{zero, step, -step, zero});
+    return std::make_unique<WaypointTrajectory>(
+        std::vector<double>{0, duration / 3, 2 * duration / 3, duration},
+        std::vector<Vector>{zero, step, -step, zero});
   }
   if (kind == "circle") {
-    throw std::invalid_argument("--trajectory circle: the circle is for the paper's planar 2-link arm (see "
-                                "circle_tracking); here use sine, waypoints or a CSV file");
+    throw std::invalid_argument(
+        "--trajectory circle: the circle is for the paper's planar 2-link arm (see "
+        "circle_tracking); here use sine, waypoints or a CSV file");
   }
   if (fs::path(kind).extension() != ".csv") {
-    throw std::invalid_argument("--trajectory '" + kind + "': expected sine, waypoints or a .csv file");
+    throw std::invalid_argument("--trajectory '" + kind +
+                                "': expected sine, waypoints or a .csv file");
   }
   auto csv = std::make_unique<CsvJointTrajectory>(kind);
   if (csv->num_joints() != n) {
@@ -58,13 +62,14 @@ bool HaveCommand(const std::string& name) {
 void DrawErrors(const fs::path& out, const std::string& csv, int n, const std::string& title) {
   const fs::path script = out / "errors.gp";
   std::ofstream gp(script);
-  gp << "set terminal pngcairo noenhanced size 1000," << 250 + 150 * n << "\nset output '" << (out / "errors.png").string()
+  gp << "set terminal pngcairo noenhanced size 1000," << 250 + 150 * n << "\nset output '"
+     << (out / "errors.png").string()
      << "'\nset datafile separator ','\nset key autotitle columnhead\nset multiplot layout " << n
      << ",1 title '" << title << "'\nset grid\nset autoscale xfix\n";
   for (int j = 0; j < n; ++j) {
-    gp << "set ylabel 'e" << j + 1 << " [rad]'\n" << (j + 1 == n ? "set xlabel 't [s]'\n" : "")
-       << "plot '" << csv << "' using 1:($" << j + 2 << "-$" << n + j + 2 << ") with lines lw 1.5 title 'q"
-       << j + 1 << " - qd" << j + 1 << "'\n";
+    gp << "set ylabel 'e" << j + 1 << " [rad]'\n"
+       << (j + 1 == n ? "set xlabel 't [s]'\n" : "") << "plot '" << csv << "' using 1:($" << j + 2
+       << "-$" << n + j + 2 << ") with lines lw 1.5 title 'q" << j + 1 << " - qd" << j + 1 << "'\n";
   }
   gp << "unset multiplot\n";
   gp.close();
@@ -77,18 +82,25 @@ void DrawErrors(const fs::path& out, const std::string& csv, int n, const std::s
 
 int main(int argc, char** argv) {
   CLI::App app("blocksim example: AF_DSMC tracking on a robot from a URDF file");
-  std::string urdf, nominal_urdf, variant_name = "AF_DSMC_DF", trajectory = "sine", out_dir = "out/urdf_tracking";
+  std::string urdf, nominal_urdf, variant_name = "AF_DSMC_DF", trajectory = "sine",
+                                  out_dir = "out/urdf_tracking";
   double duration = 10, amplitude = 0.005, omega = 1.2566;
   app.add_option("--urdf", urdf, "the robot (URDF file); gravity along -z")->required();
-  app.add_option("--nominal-urdf", nominal_urdf, "the controller's model (default: the plant's file)");
+  app.add_option("--nominal-urdf", nominal_urdf,
+                 "the controller's model (default: the plant's file)");
   app.add_option("--variant", variant_name, "AF_DSC | AF_DSMC | AF_DSMC_D | AF_DSMC_DF | AF_DSC_DF")
       ->capture_default_str();
-  app.add_option("--trajectory", trajectory, "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")
+  app.add_option("--trajectory", trajectory,
+                 "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")
       ->capture_default_str();
   app.add_option("--duration", duration, "simulated time after the 2 s pre-roll [s]")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--amplitude", amplitude, "sine amplitude, or waypoint step, per joint [rad]")->capture_default_str();
-  app.add_option("--frequency", omega, "sine frequency [rad/s]")->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--amplitude", amplitude, "sine amplitude, or waypoint step, per joint [rad]")
+      ->capture_default_str();
+  app.add_option("--frequency", omega, "sine frequency [rad/s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -96,8 +108,9 @@ int main(int argc, char** argv) {
     const Variant variant = ParseVariant(variant_name);
     const RobotDescription robot = LoadUrdf(urdf);
     const RobotDescription nominal = nominal_urdf.empty() ? robot : LoadUrdf(nominal_urdf);
-    const RobotSetup setup = robot.name == "three_link_arm" ? ThreeLinkArmSetup(robot, nominal)
-                                                            : PaperActuatorsAndGains(robot, nominal);
+    const RobotSetup setup = robot.name == "three_link_arm"
+                                 ? ThreeLinkArmSetup(robot, nominal)
+                                 : PaperActuatorsAndGains(robot, nominal);
     const int n = robot.num_joints();
     auto reference = MakeReference(trajectory, n, amplitude, omega, duration);
     const fs::path out(out_dir);
@@ -108,23 +121,27 @@ int main(int argc, char** argv) {
     const std::string dot = (out / "controller.dot").string();
     std::ofstream(dot) << MakeController(variant, pictured)->GetGraphvizString();
     if (HaveCommand("dot")) {
-      if (std::system(("dot -Tsvg '" + dot + "' -o '" + (out / "controller.svg").string() + "'").c_str()) != 0) {
+      if (std::system(
+              ("dot -Tsvg '" + dot + "' -o '" + (out / "controller.svg").string() + "'").c_str()) !=
+          0) {
         std::fprintf(stderr, "warning: dot failed on %s\n", dot.c_str());
       }
     }
 
     RobotRunOptions options;
-    const ClosedLoopRun r = RunRobotTracking(setup, variant, std::move(reference), duration, options);
+    const ClosedLoopRun r =
+        RunRobotTracking(setup, variant, std::move(reference), duration, options);
     const std::string log = (out / "log.csv").string();
     WriteCsv(log, {&r.tracking, &r.estimates});
-    if (HaveCommand("gnuplot")) DrawErrors(out, log, n, robot.name + ", " + variant_name + ", " + trajectory);
+    if (HaveCommand("gnuplot"))
+      DrawErrors(out, log, n, robot.name + ", " + variant_name + ", " + trajectory);
 
-    std::printf("%s (%d joints), %s, %s for %g s:\n", robot.name.c_str(), n, variant_name.c_str(), trajectory.c_str(),
-                duration);
+    std::printf("%s (%d joints), %s, %s for %g s:\n", robot.name.c_str(), n, variant_name.c_str(),
+                trajectory.c_str(), duration);
     const auto joints = robot.movable_joints();
     for (int j = 0; j < n; ++j) {
-      std::printf("  %-12s RMS error %.4e rad, max %.4e rad\n", joints[j]->name.c_str(), r.rms_rad[j],
-                  r.max_abs_error_rad[j]);
+      std::printf("  %-12s RMS error %.4e rad, max %.4e rad\n", joints[j]->name.c_str(),
+                  r.rms_rad[j], r.max_abs_error_rad[j]);
     }
     std::printf("  %lld derivative evaluations; wrote %s, %s, %s\n",
                 static_cast<long long>(r.integrator.derivative_evaluations), log.c_str(),

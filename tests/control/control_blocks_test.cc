@@ -20,9 +20,9 @@
 #include "blocks/primitives/constant_source.h"
 #include "blocks/primitives/sine.h"
 #include "framework/context.h"
-#include "multibody/two_link_model.h"
 #include "framework/diagram_builder.h"
 #include "framework/simulator.h"
+#include "multibody/two_link_model.h"
 
 namespace blocksim {
 namespace {
@@ -84,7 +84,8 @@ TEST(ProjectionAdaptation, NeverLeavesItsBoundsAndMovesFreelyAgain) {
   ProjectionAdaptation law({V2(1.0, -2.0), V2(-1, -1), V2(1, 1), V2(0, 0.5), 1e-3, 0}, "law");
   Simulator sim(law);
   auto& ctx = sim.get_mutable_context();
-  ctx.FixInputPort(law.get_input_port("regressor"), V2(5.0, 5.0));  // pushes element 0 up, element 1 down
+  ctx.FixInputPort(law.get_input_port("regressor"),
+                   V2(5.0, 5.0));  // pushes element 0 up, element 1 down
   double worst_excess = 0;
   sim.set_monitor([&](const Context& c) {
     const auto x = c.discrete_state();
@@ -169,7 +170,8 @@ TEST(DeadzoneInverse, ComposedWithTheTrueDeadzoneIsTheIdentity) {
   const Deadzone deadzone(dz);
   DeadzoneInverse inverse(2);
   auto ctx = inverse.CreateDefaultContext();
-  ctx->FixInputPort(inverse.get_input_port("B_right"), dz.slope_right.cwiseProduct(dz.break_right));  // B̂_mr = m_r B_r
+  ctx->FixInputPort(inverse.get_input_port("B_right"),
+                    dz.slope_right.cwiseProduct(dz.break_right));  // B̂_mr = m_r B_r
   ctx->FixInputPort(inverse.get_input_port("B_left"), dz.slope_left.cwiseProduct(dz.break_left));
   ctx->FixInputPort(inverse.get_input_port("m_right"), dz.slope_right);
   ctx->FixInputPort(inverse.get_input_port("m_left"), dz.slope_left);
@@ -203,7 +205,9 @@ TEST(NominalMassMatrix, GivesTheClosedFormMassMatrixAndItsInverse) {
   ctx->FixInputPort(mass.get_input_port("q"), V2(0.3, M_PI / 2));
   const Vector m = mass.EvalOutput(*ctx, "M_n"), g = mass.EvalOutput(*ctx, "g_n");
   EXPECT_LT((Eigen::Map<const Eigen::Matrix2d>(m.data()) - hand).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_LT((Eigen::Map<const Eigen::Matrix2d>(g.data()) * hand - Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff(),
+  EXPECT_LT((Eigen::Map<const Eigen::Matrix2d>(g.data()) * hand - Eigen::Matrix2d::Identity())
+                .cwiseAbs()
+                .maxCoeff(),
             1e-12);
 }
 
@@ -214,8 +218,13 @@ TEST(NominalMassMatrix, InvertsAThreeJointMassMatrix) {
     void CalcMassMatrix(const ConstVectorView& q, Eigen::Ref<Eigen::MatrixXd> m) const override {
       m << 3 + q[0] * q[0], 0.5, 0.1, 0.5, 2, 0.2, 0.1, 0.2, 1;
     }
-    void CalcBias(const ConstVectorView&, const ConstVectorView&, Eigen::Ref<Eigen::VectorXd> b) const override { b.setZero(); }
-    void CalcGravity(const ConstVectorView&, Eigen::Ref<Eigen::VectorXd> g) const override { g.setZero(); }
+    void CalcBias(const ConstVectorView&, const ConstVectorView&,
+                  Eigen::Ref<Eigen::VectorXd> b) const override {
+      b.setZero();
+    }
+    void CalcGravity(const ConstVectorView&, Eigen::Ref<Eigen::VectorXd> g) const override {
+      g.setZero();
+    }
   };
   NominalMassMatrix mass(std::make_shared<Fixed>());
   auto ctx = mass.CreateDefaultContext();

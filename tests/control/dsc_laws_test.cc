@@ -49,9 +49,14 @@ TEST(DscStep2, VirtualControlWithFrictionCompensation) {
   auto ctx = step2.CreateDefaultContext();
   const Vector qdot = V2(0.1, -0.2), xi2 = V2(0.09, -0.1), s1 = V2(1e-3, -2e-3);
   const Vector xi2_dot = V2(3, 4), f2 = V2(-30, 30), rho2 = V2(0.2, 0.5), tf = V2(0.07, -0.06);
-  for (const auto& [port, v] : std::vector<std::pair<std::string, Vector>>{
-           {"g_n", kGn}, {"qdot", qdot}, {"S1", s1}, {"xi2", xi2}, {"xi2_dot", xi2_dot}, {"f2", f2}, {"rho2", rho2},
-           {"friction", tf}}) {
+  for (const auto& [port, v] : std::vector<std::pair<std::string, Vector>>{{"g_n", kGn},
+                                                                           {"qdot", qdot},
+                                                                           {"S1", s1},
+                                                                           {"xi2", xi2},
+                                                                           {"xi2_dot", xi2_dot},
+                                                                           {"f2", f2},
+                                                                           {"rho2", rho2},
+                                                                           {"friction", tf}}) {
     ctx->FixInputPort(step2.get_input_port(port), v);
   }
   const Eigen::Vector2d s2 = qdot - xi2;  // (0.01, −0.1)
@@ -86,7 +91,8 @@ TEST(SlidingSurface, CurrentGivesAccelerationAndChiWeighsTheErrors) {
 }
 
 DscControlLaw MakeLaw() {
-  return DscControlLaw({V2(20, 10), V2(0.2, 0.2), V2(0.2, 0.2), V2(300, 300), V2(20, 20)}, DcMotorParams::Paper());
+  return DscControlLaw({V2(20, 10), V2(0.2, 0.2), V2(0.2, 0.2), V2(300, 300), V2(20, 20)},
+                       DcMotorParams::Paper());
 }
 
 std::unique_ptr<Context> LawContext(const DscControlLaw& law) {

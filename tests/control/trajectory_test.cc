@@ -28,7 +28,8 @@ void ExpectVelocityIsTheDerivative(const JointTrajectory& r, double t0, double t
 }
 
 TEST(SineTrajectory, EachJointHasItsAmplitudeFrequencyPhaseAndOffset) {
-  const SineTrajectory sine(V3(0.1, 0.2, 0.05), V3(1.0, 2.0, 3.0), V3(0.0, 0.5, -1.0), V3(0.3, -0.2, 1.0), 0.0);
+  const SineTrajectory sine(V3(0.1, 0.2, 0.05), V3(1.0, 2.0, 3.0), V3(0.0, 0.5, -1.0),
+                            V3(0.3, -0.2, 1.0), 0.0);
   ASSERT_EQ(sine.num_joints(), 3);
   ASSERT_EQ(sine.get_output_port("qd").size(), 3);
   const double t = 1.7;
@@ -52,14 +53,17 @@ TEST(SineTrajectory, OutputsThroughTheContextEqualEval) {
 
 TEST(SineTrajectory, BadParametersAreNamed) {
   EXPECT_THAT([] { SineTrajectory s(V3(0.1, 0.1, 0.1), V3(1, 0, 1), V3(0, 0, 0), V3(0, 0, 0)); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("frequency_rad_s[1] = 0, must be > 0")));
-  EXPECT_THAT([] { SineTrajectory s(V3(0.1, 0.1, 0.1), V3(1, 1, 1), Vector::Zero(2), V3(0, 0, 0)); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("phase_rad has 2 entries")));
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("frequency_rad_s[1] = 0, must be > 0")));
+  EXPECT_THAT(
+      [] { SineTrajectory s(V3(0.1, 0.1, 0.1), V3(1, 1, 1), Vector::Zero(2), V3(0, 0, 0)); },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("phase_rad has 2 entries")));
 }
 
 // One quintic segment: qd = a + (b − a)(10 s³ − 15 s⁴ + 6 s⁵), s = (t − t0)/T.
 TEST(WaypointTrajectory, QuinticSegmentsRestAtEveryWaypoint) {
-  const WaypointTrajectory way({0.0, 2.0, 3.0}, {V3(0, 0, 0), V3(0.4, -0.2, 1.0), V3(0.1, 0.1, 0.1)});
+  const WaypointTrajectory way({0.0, 2.0, 3.0},
+                               {V3(0, 0, 0), V3(0.4, -0.2, 1.0), V3(0.1, 0.1, 0.1)});
   ASSERT_EQ(way.num_joints(), 3);
   for (double t : {0.0, 2.0, 3.0}) EXPECT_LT(way.Eval(t).qd_dot.norm(), 1e-15) << t;
   EXPECT_EQ(way.Eval(2.0).qd, V3(0.4, -0.2, 1.0));
@@ -76,10 +80,17 @@ TEST(WaypointTrajectory, QuinticSegmentsRestAtEveryWaypoint) {
 TEST(WaypointTrajectory, BadWaypointsAreNamed) {
   EXPECT_THAT([] { WaypointTrajectory w({0.0}, {V3(0, 0, 0)}); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("at least 2 waypoints")));
-  EXPECT_THAT([] { WaypointTrajectory w({0.0, 1.0, 1.0}, {V3(0, 0, 0), V3(1, 1, 1), V3(2, 2, 2)}); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("waypoint 2: time 1 s must be after 1 s")));
-  EXPECT_THAT([] { WaypointTrajectory w({0.0, 1.0}, {V3(0, 0, 0), Vector::Zero(2)}); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("waypoint 1 has 2 joints")));
+  EXPECT_THAT(
+      [] {
+        WaypointTrajectory w({0.0, 1.0, 1.0}, {V3(0, 0, 0), V3(1, 1, 1), V3(2, 2, 2)});
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(
+          HasSubstr("waypoint 2: time 1 s must be after 1 s")));
+  EXPECT_THAT(
+      [] {
+        WaypointTrajectory w({0.0, 1.0}, {V3(0, 0, 0), Vector::Zero(2)});
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("waypoint 1 has 2 joints")));
 }
 
 std::string WriteFile(const std::string& name, const std::string& text) {
@@ -89,18 +100,20 @@ std::string WriteFile(const std::string& name, const std::string& text) {
 }
 
 TEST(CsvJointTrajectory, ThreeJointsInterpolatedAndDifferenced) {
-  const CsvJointTrajectory csv(WriteFile("blocksim_three.csv", "t,q1,q2,q3\n0,0,1,2\n1,0.5,1,1\n2,1,1,0\n"));
+  const CsvJointTrajectory csv(
+      WriteFile("blocksim_three.csv", "t,q1,q2,q3\n0,0,1,2\n1,0.5,1,1\n2,1,1,0\n"));
   ASSERT_EQ(csv.num_joints(), 3);
   const JointReference r = csv.Eval(0.5);
   EXPECT_NEAR(r.qd[0], 0.25, 1e-15);
   EXPECT_NEAR(r.qd[2], 1.5, 1e-15);
-  EXPECT_NEAR(r.qd_dot[0], 0.5, 1e-15);   // one-sided, then central differences
+  EXPECT_NEAR(r.qd_dot[0], 0.5, 1e-15);  // one-sided, then central differences
   EXPECT_NEAR(r.qd_dot[2], -1.0, 1e-15);
   EXPECT_EQ(csv.Eval(-1).qd_dot, Vector::Zero(3));
 }
 
 TEST(CsvJointTrajectory, VelocityColumnsMustCoverEveryJoint) {
-  const std::string path = WriteFile("blocksim_partial_dq.csv", "t,q1,q2,q3,dq1,dq3\n0,0,0,0,0,0\n1,1,1,1,1,1\n");
+  const std::string path =
+      WriteFile("blocksim_partial_dq.csv", "t,q1,q2,q3,dq1,dq3\n0,0,0,0,0,0\n1,1,1,1,1,1\n");
   EXPECT_THAT([&] { CsvJointTrajectory csv(path); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("dq2")));
 }

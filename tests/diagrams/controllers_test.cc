@@ -89,14 +89,16 @@ TEST(ClosedLoop, BadControllerParametersAreNamed) {
   p = ControllerParams::Paper();
   p.laws.rho2.initial[0] = 3;
   EXPECT_THAT([&] { MakeAfDsc(p); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("laws.rho2.initial[0] = 3, must be within [lower, upper] = [0, 2]")));
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("laws.rho2.initial[0] = 3, must be within [lower, upper] = [0, 2]")));
   p = ControllerParams::Paper();
   p.c2 = Vector::Constant(3, 20.0);
-  EXPECT_THAT([&] { MakeAfDsmcDf(p); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("c2 has 3 entries, expected one per joint (2)")));
+  EXPECT_THAT([&] { MakeAfDsmcDf(p); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr(
+                                            "c2 has 3 entries, expected one per joint (2)")));
   p = ControllerParams::Paper();
   p.model = nullptr;
-  EXPECT_THAT([&] { MakeAfDsc(p); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("model")));
+  EXPECT_THAT([&] { MakeAfDsc(p); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("model")));
 }
 
 TEST(ClosedLoop, NegativeLogPeriodsAreNamed) {

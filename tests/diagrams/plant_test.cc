@@ -36,7 +36,8 @@ TEST(ScorbotPlant, HoldingCurrentIsAnEquilibrium) {
     auto ctx = plant.diagram->CreateDefaultContext();
     const Eigen::Vector2d i0 = params.HoldingCurrent(q);
     plant.SetState(*ctx, q, Eigen::Vector2d::Zero(), i0);
-    ctx->FixInputPort(plant.diagram->get_input_port("V"), params.motor.resistance_ohm.cwiseProduct(Vector(i0)));
+    ctx->FixInputPort(plant.diagram->get_input_port("V"),
+                      params.motor.resistance_ohm.cwiseProduct(Vector(i0)));
     Vector xdot;
     plant.diagram->CalcTimeDerivatives(*ctx, &xdot);
     EXPECT_LT(xdot.cwiseAbs().maxCoeff(), 1e-9) << xdot.transpose();

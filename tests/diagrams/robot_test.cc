@@ -36,12 +36,14 @@ TEST(RobotTracking, PaperArmFromUrdfReproducesThePaperRuns) {
   paper.estimates_log_period_s = 0;
   paper.w2_log_period_s = 0;
   paper.backend = ArmBackend::kAnalytic;
-  for (auto [variant, tolerance] : {std::pair{Variant::kAfDsc, 1e-9}, std::pair{Variant::kAfDsmcDf, 0.02}}) {
+  for (auto [variant, tolerance] :
+       {std::pair{Variant::kAfDsc, 1e-9}, std::pair{Variant::kAfDsmcDf, 0.02}}) {
     const ClosedLoopRun urdf = RunRobotTracking(setup, variant, PaperSine(2), 20.0, options);
     const RunResult reference = RunExperiment(ScenarioByName("sine"), variant, paper);
     ASSERT_FALSE(urdf.diverged) << urdf.stop_reason;
     for (int j = 0; j < 2; ++j) {
-      EXPECT_NEAR(urdf.rms_rad[j] / reference.rms_rad[j], 1.0, tolerance) << VariantName(variant) << " joint " << j + 1;
+      EXPECT_NEAR(urdf.rms_rad[j] / reference.rms_rad[j], 1.0, tolerance)
+          << VariantName(variant) << " joint " << j + 1;
     }
   }
 }
@@ -64,8 +66,8 @@ TEST(RobotTracking, ThreeJointArmTracksWithEveryEstimateInsideItsBounds) {
   }
   const EstimateLaws& l = setup.controller.laws;
   const std::vector<std::pair<std::string, const EstimateLaw*>> laws{
-      {"rho2", &l.rho2},     {"rho3", &l.rho3},       {"sigma0", &l.sigma0}, {"sigma1", &l.sigma1},
-      {"sigma2", &l.sigma2}, {"theta", &l.theta},     {"B_right", &l.b_right}, {"B_left", &l.b_left},
+      {"rho2", &l.rho2},       {"rho3", &l.rho3},    {"sigma0", &l.sigma0},   {"sigma1", &l.sigma1},
+      {"sigma2", &l.sigma2},   {"theta", &l.theta},  {"B_right", &l.b_right}, {"B_left", &l.b_left},
       {"m_right", &l.m_right}, {"m_left", &l.m_left}};
   ASSERT_GT(r.estimates.num_samples(), 9000u);
   for (const auto& [name, law] : laws) {
@@ -73,8 +75,8 @@ TEST(RobotTracking, ThreeJointArmTracksWithEveryEstimateInsideItsBounds) {
       const int column = r.estimates.ColumnIndex(name + std::to_string(j + 1));
       for (std::size_t k = 0; k < r.estimates.num_samples(); ++k) {
         const double v = r.estimates.value(k, column);
-        ASSERT_TRUE(v >= law->lower[j] && v <= law->upper[j]) << name << j + 1 << " = " << v << " at t = "
-                                                             << r.estimates.times[k];
+        ASSERT_TRUE(v >= law->lower[j] && v <= law->upper[j])
+            << name << j + 1 << " = " << v << " at t = " << r.estimates.times[k];
       }
     }
   }
@@ -83,15 +85,19 @@ TEST(RobotTracking, ThreeJointArmTracksWithEveryEstimateInsideItsBounds) {
 TEST(RobotTracking, ControllerForAnotherNumberOfJointsIsRefusedNamingBothPorts) {
   const RobotDescription arm = LoadUrdf(kModels + "/three_link_arm.urdf");
   const RobotSetup three = ThreeLinkArmSetup(arm, arm);
-  EXPECT_THAT([&] {
-    BuildClosedLoop("mismatch", MakeRobotPlant(three.plant), MakeController(Variant::kAfDsc, ControllerParams::Paper()),
-                    PaperSine(2), nullptr, 1e-3, ClosedLoopLogging{});
-  }, ::testing::ThrowsMessage<std::invalid_argument>(
-         HasSubstr("cannot connect output plant.q (size 3) to input AF_DSC.q (size 2)")));
+  EXPECT_THAT(
+      [&] {
+        BuildClosedLoop("mismatch", MakeRobotPlant(three.plant),
+                        MakeController(Variant::kAfDsc, ControllerParams::Paper()), PaperSine(2),
+                        nullptr, 1e-3, ClosedLoopLogging{});
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(
+          HasSubstr("cannot connect output plant.q (size 3) to input AF_DSC.q (size 2)")));
   const RobotDescription two = LoadUrdf(kModels + "/scorbot_2link.urdf");
-  EXPECT_THAT([&] { PaperActuatorsAndGains(arm, two); },
-              ::testing::ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("three_link_arm.urdf has 3 joints"),
-                                                                    HasSubstr("scorbot_2link.urdf has 2"))));
+  EXPECT_THAT(
+      [&] { PaperActuatorsAndGains(arm, two); },
+      ::testing::ThrowsMessage<std::invalid_argument>(AllOf(
+          HasSubstr("three_link_arm.urdf has 3 joints"), HasSubstr("scorbot_2link.urdf has 2"))));
 }
 
 }  // namespace

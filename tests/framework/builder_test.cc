@@ -173,12 +173,14 @@ class Borrower final : public LeafSystem {
 
 TEST(LeafSystem, HooksOfAnotherBlockClassAreRefusedWhenDeclared) {
   EXPECT_THAT([] { Borrower b(Borrower::What::kOutput); },
-              ::testing::ThrowsMessage<std::invalid_argument>(
-                  AllOf(HasSubstr("borrower: output port 'y'"), HasSubstr("belongs to another class"))));
-  EXPECT_THAT([] { Borrower b(Borrower::What::kCache); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("borrower: a cache entry")));
+              ::testing::ThrowsMessage<std::invalid_argument>(AllOf(
+                  HasSubstr("borrower: output port 'y'"), HasSubstr("belongs to another class"))));
+  EXPECT_THAT(
+      [] { Borrower b(Borrower::What::kCache); },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("borrower: a cache entry")));
   EXPECT_THAT([] { Borrower b(Borrower::What::kUpdate); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("borrower: a periodic discrete update")));
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("borrower: a periodic discrete update")));
   EXPECT_NO_THROW(Lender{});
 }
 

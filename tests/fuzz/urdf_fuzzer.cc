@@ -18,8 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& joint : robot.joints) {
       if (!robot.FindLink(joint.parent) || !robot.FindLink(joint.child)) __builtin_trap();
       if (joint.is_movable()) {
-        const double norm = std::sqrt(joint.axis[0] * joint.axis[0] + joint.axis[1] * joint.axis[1] +
-                                      joint.axis[2] * joint.axis[2]);
+        const double norm =
+            std::sqrt(joint.axis[0] * joint.axis[0] + joint.axis[1] * joint.axis[1] +
+                      joint.axis[2] * joint.axis[2]);
         if (!(std::abs(norm - 1) <= 1e-9)) __builtin_trap();
       }
     }

@@ -30,11 +30,13 @@ const std::string kModels = BLOCKSIM_MODELS_DIR;
 
 // A URDF robot from a body of links and joints.
 std::string Robot(const std::string& body) {
-  return "<?xml version=\"1.0\"?>\n<robot name=\"test\">\n<link name=\"world\"/>\n" + body + "</robot>\n";
+  return "<?xml version=\"1.0\"?>\n<robot name=\"test\">\n<link name=\"world\"/>\n" + body +
+         "</robot>\n";
 }
-std::string Link(const std::string& name, double mass, const std::string& xyz = "0 0 0",
-                 const std::string& inertia = "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"",
-                 const std::string& rpy = "0 0 0") {
+std::string Link(
+    const std::string& name, double mass, const std::string& xyz = "0 0 0",
+    const std::string& inertia = "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"",
+    const std::string& rpy = "0 0 0") {
   std::ostringstream s;
   s.precision(17);
   s << "<link name=\"" << name << "\"><inertial><origin xyz=\"" << xyz << "\" rpy=\"" << rpy
@@ -80,7 +82,8 @@ TEST(Urdf, NominalInterfaceOfTheClosedFormAgreesWithItsFixedSizeForm) {
   const Eigen::Vector2d q(0.3, -1.2), qdot(0.5, 2.0);
   EXPECT_EQ(nominal.num_joints(), 2);
   EXPECT_EQ(nominal.MassMatrix(q), Eigen::MatrixXd(closed.MassMatrix(q)));
-  EXPECT_EQ(nominal.Bias(q, qdot), Eigen::VectorXd(closed.CoriolisTimesVelocity(q, qdot) + closed.Gravity(q)));
+  EXPECT_EQ(nominal.Bias(q, qdot),
+            Eigen::VectorXd(closed.CoriolisTimesVelocity(q, qdot) + closed.Gravity(q)));
 }
 
 TEST(Urdf, SimbodyNominalModelGivesTheSameAnswerOnManyThreads) {
@@ -103,7 +106,8 @@ TEST(Urdf, SimbodyNominalModelGivesTheSameAnswerOnManyThreads) {
 
 TEST(Urdf, PlantFromTheFileMatchesTheClosedFormOnRandomStates) {
   const SimbodyArm urdf(LoadUrdf(kModels + "/scorbot_2link.urdf"));
-  EXPECT_LT(WorstRelativeDifference(urdf, AnalyticTwoLinkArm(ArmModel::ScorbotPaper()), 3, 500), 1e-9);
+  EXPECT_LT(WorstRelativeDifference(urdf, AnalyticTwoLinkArm(ArmModel::ScorbotPaper()), 3, 500),
+            1e-9);
 }
 
 // Open loop, the same torques: the file's arm and today's ArmModel arm stay together.
@@ -115,7 +119,8 @@ TEST(Urdf, PlantFromTheFileReproducesTheArmModelPlantOpenLoop) {
   for (int k = 0; k < 2; ++k) {
     Simulator sim(*arms[k]);
     sim.get_mutable_context().upd_continuous_state() << 0.1, 0.2, 0.0, 0.0;
-    sim.get_mutable_context().FixInputPort(arms[k]->get_input_port("tau"), (Vector(2) << 58.0, 14.0).finished());
+    sim.get_mutable_context().FixInputPort(arms[k]->get_input_port("tau"),
+                                           (Vector(2) << 58.0, 14.0).finished());
     sim.AdvanceTo(1.0);
     final[k] = sim.get_context().continuous_state();
   }
@@ -132,7 +137,9 @@ TEST(Urdf, PayloadAddedToTheLastLinkMatchesTheClosedForm) {
   const TwoLinkModel closed(arm);
   const Eigen::Vector2d q(0.7, 2.1), qdot(-0.3, 0.8);
   EXPECT_LT((simbody.MassMatrix(q) - closed.MassMatrix(q)).cwiseAbs().maxCoeff(), 1e-10);
-  EXPECT_LT((simbody.Bias(q, qdot) - closed.CoriolisTimesVelocity(q, qdot) - closed.Gravity(q)).cwiseAbs().maxCoeff(),
+  EXPECT_LT((simbody.Bias(q, qdot) - closed.CoriolisTimesVelocity(q, qdot) - closed.Gravity(q))
+                .cwiseAbs()
+                .maxCoeff(),
             1e-10);
 }
 
@@ -154,21 +161,24 @@ TEST(Urdf, PendulumWithFullInertiaAndObliqueAxisMatchesTheClosedForm) {
   };
   std::ostringstream inertia_attr, com_s, rpy_i, rpy_o;
   inertia_attr.precision(17);
-  inertia_attr << "ixx=\"" << inertia(0, 0) << "\" ixy=\"" << inertia(0, 1) << "\" ixz=\"" << inertia(0, 2)
-               << "\" iyy=\"" << inertia(1, 1) << "\" iyz=\"" << inertia(1, 2) << "\" izz=\"" << inertia(2, 2) << "\"";
+  inertia_attr << "ixx=\"" << inertia(0, 0) << "\" ixy=\"" << inertia(0, 1) << "\" ixz=\""
+               << inertia(0, 2) << "\" iyy=\"" << inertia(1, 1) << "\" iyz=\"" << inertia(1, 2)
+               << "\" izz=\"" << inertia(2, 2) << "\"";
   com_s << com.transpose();
   rpy_i << rpy_inertial.transpose();
   rpy_o << rpy_origin.transpose();
-  const std::string xml = Robot(Joint("pivot", "revolute", "world", "bob", "1 2 2", "0.3 0.1 -0.2", rpy_o.str(),
-                                      "<limit lower=\"-3\" upper=\"3\" effort=\"10\" velocity=\"2\"/>") +
-                                Link("bob", mass, com_s.str(), inertia_attr.str(), rpy_i.str()));
+  const std::string xml =
+      Robot(Joint("pivot", "revolute", "world", "bob", "1 2 2", "0.3 0.1 -0.2", rpy_o.str(),
+                  "<limit lower=\"-3\" upper=\"3\" effort=\"10\" velocity=\"2\"/>") +
+            Link("bob", mass, com_s.str(), inertia_attr.str(), rpy_i.str()));
   const RobotDescription robot = ParseUrdf(xml, "pendulum.urdf");
   EXPECT_EQ(robot.movable_joints()[0]->limits.upper, 3.0);
   const SimbodyNominalDynamics simbody(robot);
 
   const Eigen::Matrix3d r_i = rot(rpy_inertial), r0 = rot(rpy_origin);
   const Eigen::Matrix3d i_com = r_i * inertia * r_i.transpose();
-  const Eigen::Matrix3d i_origin = i_com + mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
+  const Eigen::Matrix3d i_origin =
+      i_com + mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
   const double m_expected = axis.dot(i_origin * axis);
   const Eigen::Vector3d g(0, 0, -9.81);
   for (double q = -3; q <= 3; q += 0.25) {
@@ -176,7 +186,8 @@ TEST(Urdf, PendulumWithFullInertiaAndObliqueAxisMatchesTheClosedForm) {
     const double g_expected = -mass * g.dot(r0 * axis.cross(rc));
     const Eigen::VectorXd qv = Eigen::VectorXd::Constant(1, q);
     EXPECT_NEAR(simbody.MassMatrix(qv)(0, 0), m_expected, 1e-12) << "q = " << q;
-    EXPECT_NEAR(simbody.Bias(qv, Eigen::VectorXd::Constant(1, 1.7))[0], g_expected, 1e-12) << "q = " << q;
+    EXPECT_NEAR(simbody.Bias(qv, Eigen::VectorXd::Constant(1, 1.7))[0], g_expected, 1e-12)
+        << "q = " << q;
   }
 }
 
@@ -226,7 +237,9 @@ TEST(Urdf, FreeThreeLinkArmConservesEnergy) {
   ctx.upd_continuous_state() << 0.3, 0.5, -0.4, 1.0, -1.0, 2.0;
   ctx.FixInputPort(arm.get_input_port("tau"), Vector::Zero(3));
   auto workspace = arm.engine().MakeWorkspace();
-  auto energy = [&](const Vector& x) { return arm.engine().CalcEnergy(*workspace, x.data(), x.data() + 3); };
+  auto energy = [&](const Vector& x) {
+    return arm.engine().CalcEnergy(*workspace, x.data(), x.data() + 3);
+  };
   const double e0 = energy(ctx.continuous_state());
   sim.AdvanceTo(5.0);
   const Vector x1 = ctx.continuous_state();
@@ -249,7 +262,8 @@ void ExpectRejected(const std::string& xml, const std::vector<std::string>& frag
 
 TEST(UrdfErrors, MissingFileIsNamed) {
   EXPECT_THAT([] { LoadUrdf("/nonexistent/arm.urdf"); },
-              ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("/nonexistent/arm.urdf"), HasSubstr("cannot open"))));
+              ThrowsMessage<std::invalid_argument>(
+                  AllOf(HasSubstr("/nonexistent/arm.urdf"), HasSubstr("cannot open"))));
 }
 
 TEST(UrdfErrors, MalformedXmlNamesTheLine) {
@@ -260,20 +274,27 @@ TEST(UrdfErrors, MalformedXmlNamesTheLine) {
 }
 
 TEST(UrdfErrors, BytesThatAreNotUtf8TextAreNamedWithTheirLine) {
-  ExpectRejected(std::string("<?xml version=\"1.0\"?>\n<robot name=\"r\">\n<link name=\"a\xE2\"/>\n</robot>"),
-                 {"bad.urdf:3:", "not UTF-8"});
-  ExpectRejected(std::string("<robot name=\"r\">\n<link name=\"a\"/>") + '\0' + "</robot>", {"bad.urdf:2:", "not UTF-8"});
+  ExpectRejected(
+      std::string("<?xml version=\"1.0\"?>\n<robot name=\"r\">\n<link name=\"a\xE2\"/>\n</robot>"),
+      {"bad.urdf:3:", "not UTF-8"});
+  ExpectRejected(std::string("<robot name=\"r\">\n<link name=\"a\"/>") + '\0' + "</robot>",
+                 {"bad.urdf:2:", "not UTF-8"});
 }
 
 TEST(UrdfErrors, TreeErrorsNameTheLine) {
-  ExpectRejected("<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"a\"/>\n</robot>", {"bad.urdf:3:", "defined twice"});
-  ExpectRejected("<robot name=\"r\">\n<link name=\"a\"/>\n<joint name=\"j\" type=\"fixed\"><child link=\"a\"/></joint>\n</robot>",
-                 {"bad.urdf:3:", "joint 'j'", "no <parent"});
+  ExpectRejected("<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"a\"/>\n</robot>",
+                 {"bad.urdf:3:", "defined twice"});
+  ExpectRejected(
+      "<robot name=\"r\">\n<link name=\"a\"/>\n<joint name=\"j\" type=\"fixed\"><child "
+      "link=\"a\"/></joint>\n</robot>",
+      {"bad.urdf:3:", "joint 'j'", "no <parent"});
 }
 
 TEST(UrdfErrors, FloatingAndPlanarJointsAreRefused) {
-  ExpectRejected(Robot(Joint("free", "floating", "world", "a") + Link("a", 1)), {"joint 'free'", "floating"});
-  ExpectRejected(Robot(Joint("flat", "planar", "world", "a") + Link("a", 1)), {"joint 'flat'", "planar"});
+  ExpectRejected(Robot(Joint("free", "floating", "world", "a") + Link("a", 1)),
+                 {"joint 'free'", "floating"});
+  ExpectRejected(Robot(Joint("flat", "planar", "world", "a") + Link("a", 1)),
+                 {"joint 'flat'", "planar"});
 }
 
 TEST(UrdfErrors, MissingParentLinkIsNamed) {
@@ -296,17 +317,20 @@ TEST(UrdfErrors, NegativeMassIsNamed) {
 
 TEST(UrdfErrors, NonPhysicalInertiaIsNamed) {
   ExpectRejected(Robot(Joint("j", "continuous", "world", "a") +
-                       Link("a", 1, "0.1 0 0", "ixx=\"-0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"")),
+                       Link("a", 1, "0.1 0 0",
+                            "ixx=\"-0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"")),
                  {"link 'a'", "positive semi-definite"});
   ExpectRejected(Robot(Joint("j", "continuous", "world", "a") +
-                       Link("a", 1, "0.1 0 0", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.5\"")),
+                       Link("a", 1, "0.1 0 0",
+                            "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.5\"")),
                  {"link 'a'", "triangle inequality"});
 }
 
 TEST(UrdfErrors, JointMovingOnlyMasslessLinksIsNamed) {
-  ExpectRejected(Robot(Joint("j1", "continuous", "world", "a") + Link("a", 1, "0.1 0 0") +
-                       Joint("j2", "continuous", "a", "tip", "0 0 1", "0.2 0 0") + "<link name=\"tip\"/>\n"),
-                 {"joint 'j2'", "massless", "singular"});
+  ExpectRejected(
+      Robot(Joint("j1", "continuous", "world", "a") + Link("a", 1, "0.1 0 0") +
+            Joint("j2", "continuous", "a", "tip", "0 0 1", "0.2 0 0") + "<link name=\"tip\"/>\n"),
+      {"joint 'j2'", "massless", "singular"});
 }
 
 TEST(UrdfErrors, ZeroAxisIsNamed) {
@@ -317,7 +341,8 @@ TEST(UrdfErrors, ZeroAxisIsNamed) {
 TEST(UrdfErrors, MasslessFrameWeldedToABodyIsFine) {
   const RobotDescription robot =
       ParseUrdf(Robot(Joint("j", "continuous", "world", "a", "0 0 1") + Link("a", 1, "0.1 0 0") +
-                      Joint("flange", "fixed", "a", "frame", "0 0 1", "0.2 0 0") + "<link name=\"frame\"/>\n"),
+                      Joint("flange", "fixed", "a", "frame", "0 0 1", "0.2 0 0") +
+                      "<link name=\"frame\"/>\n"),
                 "ok.urdf");
   EXPECT_EQ(robot.num_joints(), 1);
   const SimbodyNominalDynamics simbody(robot);
@@ -325,9 +350,11 @@ TEST(UrdfErrors, MasslessFrameWeldedToABodyIsFine) {
 }
 
 TEST(UrdfErrors, RobotWithoutMovableJointIsRefusedByThePlant) {
-  const RobotDescription robot = ParseUrdf(Robot(Joint("w", "fixed", "world", "a") + Link("a", 1)), "still.urdf");
-  EXPECT_THAT([&] { SimbodyArm arm(robot, "arm"); },
-              ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("arm"), HasSubstr("no movable joint"))));
+  const RobotDescription robot =
+      ParseUrdf(Robot(Joint("w", "fixed", "world", "a") + Link("a", 1)), "still.urdf");
+  EXPECT_THAT(
+      [&] { SimbodyArm arm(robot, "arm"); },
+      ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("arm"), HasSubstr("no movable joint"))));
 }
 
 }  // namespace

@@ -45,7 +45,8 @@ TEST(Soak, SixHundredSecondsOfDisturbanceRejectionStaySound) {
     ++samples;
     const auto x = c.continuous_state(*e.loop.plant.arm);
     if (c.time() >= 0) {
-      const Eigen::Vector2d error = x.head<2>() - Eigen::Vector2d(e.loop.reference->Eval(c.time()).qd);
+      const Eigen::Vector2d error =
+          x.head<2>() - Eigen::Vector2d(e.loop.reference->Eval(c.time()).qd);
       worst_error = std::max(worst_error, error.cwiseAbs().maxCoeff());
     }
     for (const ProjectionAdaptation* law : laws) {
