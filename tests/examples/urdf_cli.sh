@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # urdf_info and urdf_tracking from the command line: urdf_info's M(q) and C(q, q̇)q̇ + G(q) for the
-# paper's arm against eq. 67 computed here independently (awk), its listing of the 3-joint arm,
+# paper's arm (eq. 67) and a cart-pole (a prismatic joint) against closed forms computed here
+# independently (awk), its listing of the 3-joint arm,
 # a short tracking run's files and lines, and bad input (exit 2, one line naming the culprit,
 # nothing written).
 #   urdf_cli.sh URDF_INFO URDF_TRACKING MODELS_DIR
@@ -28,6 +29,31 @@ printf '%s\n' "$rows" | awk -v q1=0.3 -v q2=-1.2 -v d1=0.5 -v d2=2 '
         for (i = 1; i <= 6; ++i) { d = v[i] - e[i]; if (d < 0) d = -d
           if (d > 1e-12 * (1 + (e[i] < 0 ? -e[i] : e[i]))) { print "entry " i ": " v[i] " != " e[i]; exit 1 } } }' \
   || fail "urdf_info's M and bias differ from eq. 67"
+
+# A cart (prismatic along x, mc = 1.5 kg) carrying a pole (point mass m = 0.4 kg at l = 0.6 m
+# about -y): M = [[mc + m, -m l s], [-m l s, m l^2]], C q̇ + G = (-m l c θ̇², m g l c).
+cat > "$scratch/cart_pole.urdf" <<'URDF'
+<robot name="cart_pole">
+  <link name="world"/>
+  <joint name="rail" type="prismatic"><parent link="world"/><child link="cart"/>
+    <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="50" velocity="1"/></joint>
+  <link name="cart"><inertial><mass value="1.5"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+  <joint name="hinge" type="continuous"><parent link="cart"/><child link="pole"/><axis xyz="0 -1 0"/></joint>
+  <link name="pole"><inertial><origin xyz="0.6 0 0"/><mass value="0.4"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+</robot>
+URDF
+out=$("$info" "$scratch/cart_pole.urdf" --q 0.2,0.7 --qdot -0.7,1.3) || fail "urdf_info on the cart-pole exited $?"
+printf '%s\n' "$out" | grep -q "1 rail prismatic parent world child cart axis (1, 0, 0) limits \[-1, 1\]" || fail "rail line: $out"
+rows=$(printf '%s\n' "$out" | awk '/^M\(q\):/{m=1; next} /^C\(q, qdot\)/{m=0; b=1; next} /^G\(q\):/{b=0} m||b {print $1, $2}')
+printf '%s\n' "$rows" | awk -v th=0.7 -v dth=1.3 '
+  BEGIN { mc = 1.5; m = 0.4; l = 0.6; g = 9.81; s = sin(th); c = cos(th)
+          e[1] = mc + m; e[2] = -m * l * s; e[3] = e[2]; e[4] = m * l * l
+          e[5] = -m * l * c * dth * dth; e[6] = m * g * l * c }
+  { v[++k] = $1; v[++k] = $2 }
+  END { if (k != 6) { print "expected 6 numbers, got " k; exit 1 }
+        for (i = 1; i <= 6; ++i) { d = v[i] - e[i]; if (d < 0) d = -d
+          if (d > 1e-12 * (1 + (e[i] < 0 ? -e[i] : e[i]))) { print "entry " i ": " v[i] " != " e[i]; exit 1 } } }' \
+  || fail "urdf_info's cart-pole M and bias differ from the closed form"
 
 out=$("$info" "$models/three_link_arm.urdf") || fail "urdf_info on the 3-joint arm exited $?"
 printf '%s\n' "$out" | grep -q "3 joints" || fail "3 joints"
