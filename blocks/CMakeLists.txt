@@ -1,5 +1,6 @@
 blocksim_add_library(blocksim_blocks
-  SOURCES primitives/csv_table.cc primitives/csv_trajectory.cc
+  SOURCES primitives/csv_table.cc primitives/csv_trajectory.cc primitives/linear_system.cc
+          primitives/transfer_function.cc primitives/pid_controller.cc
           actuators/dc_motor.cc actuators/deadzone.cc actuators/elastoplastic_friction.cc
           control/dsc_filter.cc control/fuzzy_system.cc control/projection_adaptation.cc
           control/friction_observer.cc control/dsc_step1.cc control/dsc_step2.cc

@@ -1,20 +1,13 @@
 #pragma once
 // Checks shared by the per-joint parameter structs of the actuator blocks.
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "framework/format.h"
 #include "framework/types.h"
 
 namespace blocksim {
-
-/// A number with the digits it needs to read back exactly ("1e-09", "0.28"), for messages.
-inline std::string FormatNumber(double v) {
-  char buf[32];
-  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
-  return std::string(buf, end);
-}
 
 /// Throws std::invalid_argument "<who>: <field>[j] = v, must be <rule>" on the first entry of
 /// `values` that fails `ok`, or when the size differs from `joints`.

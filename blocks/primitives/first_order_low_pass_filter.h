@@ -1,0 +1,35 @@
+#pragma once
+#include <cmath>
+
+#include "framework/format.h"
+#include "framework/leaf_system.h"
+
+namespace blocksim {
+
+/// FirstOrderLowPassFilter   τ ẏ = u − y   (H(s) = 1/(τ s + 1): gain 1/√2 at ω = 1/τ, i.e. a
+///                           cut-off f_c = 1/(2π τ))
+///   inputs:  u [n]
+///   outputs: y [n]   (no direct feedthrough)
+///   state:   y [n], zero by default
+class FirstOrderLowPassFilter final : public LeafSystem {
+ public:
+  FirstOrderLowPassFilter(double time_constant_s, int size, std::string name = "low_pass")
+      : LeafSystem(std::move(name)), tau_(time_constant_s) {
+    if (!(time_constant_s > 0) || !std::isfinite(time_constant_s)) {
+      ThrowInvalid("time_constant_s = " + FormatNumber(time_constant_s) + ", must be > 0");
+    }
+    if (size <= 0) ThrowInvalid("size = " + std::to_string(size) + ", must be > 0");
+    DeclareInputPort("u", size);
+    DeclareOutputPort("y", size, &FirstOrderLowPassFilter::CalcY, DirectFeedthrough::None());
+    DeclareContinuousState(Vector::Zero(size));
+  }
+
+ private:
+  void CalcY(const LeafContext& c, VectorRef y) const { y = c.continuous_state(); }
+  void DoCalcTimeDerivatives(const LeafContext& c, VectorRef ydot) const override {
+    ydot = (c.input(0) - c.continuous_state()) / tau_;
+  }
+  double tau_;
+};
+
+}  // namespace blocksim
