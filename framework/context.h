@@ -46,6 +46,12 @@ class Context {
   /// Throws naming the first input port of the system that has no fixed value.
   void CheckInputsFixed() const;
 
+  /// The seed every random block of this context derives its stream from (with its path in the
+  /// diagram): the same seed gives the same run, on any thread. 0 unless set; set it before the
+  /// first AdvanceTo, which draws the first samples.
+  void SetRandomSeed(std::uint64_t seed) { random_seed_ = seed; }
+  std::uint64_t random_seed() const { return random_seed_; }
+
   /// A leaf's records (nullptr when it keeps none).
   const LeafRecords* records(const System& leaf) const;
   LeafRecords* upd_records(const System& leaf);
@@ -71,6 +77,7 @@ class Context {
   mutable Vector cache_values_;
   mutable std::vector<std::uint64_t> cache_pass_;  // per entry; UINT64_MAX: never computed
   std::uint64_t pass_ = 0;
+  std::uint64_t random_seed_ = 0;
 };
 
 }  // namespace blocksim

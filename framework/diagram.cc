@@ -8,6 +8,7 @@
 
 #include "framework/leaf_system.h"
 #include "framework/program.h"
+#include "framework/random.h"
 
 namespace blocksim {
 
@@ -85,6 +86,7 @@ class Flattener {
     LeafSlot slot;
     slot.leaf = &leaf;
     slot.index = s;
+    slot.stream = StreamId(leaf.path());
     slot.xc = {p_.num_continuous, leaf.num_continuous_states()};
     slot.xd = {p_.num_discrete, leaf.num_discrete_states()};
     p_.num_continuous += leaf.num_continuous_states();

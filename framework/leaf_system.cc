@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "framework/program.h"
+#include "framework/random.h"
 
 namespace blocksim {
 
@@ -56,6 +57,7 @@ std::unique_ptr<Program> LeafSystem::Compile() const {
   LeafSlot slot;
   slot.leaf = this;
   slot.index = 0;
+  slot.stream = StreamId(path());
   int signal = 0;
   for (int i = 0; i < num_input_ports(); ++i) {
     slot.inputs.push_back({signal, get_input_port(i).size()});

@@ -2,6 +2,7 @@
 // Program: a system flattened at Build() into leaves, buffer offsets and an evaluation order.
 // Everything the hot path needs is resolved here to integers: no strings, no lookups, no
 // allocation while evaluating.
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <unordered_map>
@@ -32,6 +33,7 @@ struct LeafSlot {
   std::vector<Segment> outputs;    // in Context signals: where each output is written
   std::vector<Segment> caches;     // in Context cache values: each cache entry of the leaf
   int first_cache = 0;             // the index of its first cache entry in Context
+  std::uint64_t stream = 0;        // StreamId of the leaf's path: its random stream within a seed
 };
 
 /// One output computation resolved at Build(): what the evaluation loops call, in order.

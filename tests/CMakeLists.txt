@@ -17,7 +17,7 @@ blocksim_add_test(framework_tests
           framework/allocation_test.cc framework/cache_entry_test.cc
   LIBS blocksim LABELS unit)
 blocksim_add_test(primitives_tests
-  SOURCES primitives/primitives_test.cc primitives/csv_test.cc primitives/library_test.cc
+  SOURCES primitives/primitives_test.cc primitives/csv_test.cc primitives/library_test.cc primitives/random_test.cc
   LIBS blocksim LABELS unit)
 
 # An outside project finds the installed package with find_package(blocksim).
