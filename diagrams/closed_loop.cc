@@ -6,7 +6,21 @@
 #include "blocks/primitives/adder.h"
 #include "blocks/primitives/constant_source.h"
 #include "blocks/primitives/multiplexer.h"
+#include "blocks/primitives/discrete_time_delay.h"
+#include "blocks/primitives/gain.h"
+#include "blocks/primitives/quantizer.h"
+#include "blocks/primitives/random_source.h"
+#include "blocks/primitives/saturation.h"
+#include "blocks/primitives/discrete_time_delay.h"
+#include "blocks/primitives/gain.h"
+#include "blocks/primitives/quantizer.h"
+#include "blocks/primitives/random_source.h"
+#include "blocks/primitives/saturation.h"
 #include "blocks/primitives/zero_order_hold.h"
+#include "blocks/sensors/rotary_encoder.h"
+#include "blocks/sensors/velocity_estimator.h"
+#include "blocks/sensors/rotary_encoder.h"
+#include "blocks/sensors/velocity_estimator.h"
 #include "diagrams/controllers.h"
 #include "framework/context.h"
 #include "framework/diagram_builder.h"
@@ -21,11 +35,82 @@ std::vector<std::string> JointColumns(const std::vector<std::string>& stems, int
   return names;
 }
 
+namespace {
+
+// What the controller reads (measured q, q̇, i) and what drives the plant's voltage: the plant's
+// own ports, or the measurement and actuation chain's (measurement_chain.h). All effects off
+// wires exactly what CONTROL.md describes: the plant's outputs and a ZOH.
+struct Chain {
+  const OutputPort *q, *qdot, *i;  // to the controller
+  const InputPort* command;        // the controller's V goes here
+  const OutputPort* held;          // the held voltage, before the disturbance
+};
+
+Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, double period_s,
+                int n) {
+  Chain c{&plant.get_output_port("q"), &plant.get_output_port("qdot"),
+          &plant.get_output_port("i"), nullptr, nullptr};
+  if (s.encoders) {
+    auto& encoder = b.AddSystem<RotaryEncoder>(s.counts_per_revolution, "encoder");
+    b.Connect(*c.q, encoder.get_input_port("q"));
+    c.q = &encoder.get_output_port("y");
+  }
+  if (s.velocity_estimate) {
+    auto& estimator =
+        b.AddSystem<VelocityEstimator>(period_s, s.velocity_cutoff_hz, "velocity_estimator");
+    b.Connect(*c.q, estimator.get_input_port("q"));
+    c.qdot = &estimator.get_output_port("qdot");
+  }
+  if (s.current_measurement) {
+    RandomParams noise;
+    noise.stddev = s.current_noise_a;
+    auto& source = b.AddSystem<RandomSource>(noise, period_s, n, 0.0, "current_noise");
+    auto& noisy = b.AddSystem<Adder>(std::vector<double>{1, 1}, n, "current_sensor");
+    auto& range = b.AddSystem<Saturation>(Vector::Constant(n, -s.current_range_a),
+                                          Vector::Constant(n, s.current_range_a), "adc_range");
+    auto& adc = b.AddSystem<Quantizer>(n, 2 * s.current_range_a / std::ldexp(1.0, s.adc_bits),
+                                       0.0, "adc");
+    b.Connect(*c.i, noisy.get_input_port("u0"));
+    b.Connect(source.get_output_port("y"), noisy.get_input_port("u1"));
+    b.Connect(noisy.get_output_port("y"), range.get_input_port("u"));
+    b.Connect(range.get_output_port("y"), adc.get_input_port("u"));
+    c.i = &adc.get_output_port("y");
+  }
+  // The hold: a ZOH, or one more sample of delay (V computed at t_k acts from t_k+1).
+  if (s.computation_delay) {
+    auto& delay = b.AddSystem<DiscreteTimeDelay>(period_s, 1, n, "computation_delay");
+    c.command = &delay.get_input_port("u");
+    c.held = &delay.get_output_port("y");
+  } else {
+    auto& zoh = b.AddSystem<ZeroOrderHold>(period_s, n, "zoh");
+    c.command = &zoh.get_input_port("u");
+    c.held = &zoh.get_output_port("y");
+  }
+  if (s.output_stage) {  // the DAC and the amplifier, ahead of the hold
+    auto& to_dac = b.AddSystem<Gain>(1.0 / s.amplifier_gain, n, "dac_command");
+    auto& dac_range = b.AddSystem<Saturation>(Vector::Constant(n, -s.dac_range_v),
+                                              Vector::Constant(n, s.dac_range_v), "dac_range");
+    auto& dac = b.AddSystem<Quantizer>(n, 2 * s.dac_range_v / std::ldexp(1.0, s.dac_bits), 0.0, "dac");
+    auto& amplifier = b.AddSystem<Gain>(s.amplifier_gain, n, "amplifier");
+    auto& limit = b.AddSystem<Saturation>(Vector::Constant(n, -s.amplifier_limit_v),
+                                          Vector::Constant(n, s.amplifier_limit_v), "amplifier_limit");
+    b.Connect(to_dac.get_output_port("y"), dac_range.get_input_port("u"));
+    b.Connect(dac_range.get_output_port("y"), dac.get_input_port("u"));
+    b.Connect(dac.get_output_port("y"), amplifier.get_input_port("u"));
+    b.Connect(amplifier.get_output_port("y"), limit.get_input_port("u"));
+    b.Connect(limit.get_output_port("y"), *c.command);
+    c.command = &to_dac.get_input_port("u");
+  }
+  return c;
+}
+
+}  // namespace
+
 ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
                            std::unique_ptr<Diagram> controller,
                            std::unique_ptr<JointTrajectory> reference,
                            std::unique_ptr<LeafSystem> disturbance, double period_s,
-                           const ClosedLoopLogging& logging) {
+                           const ClosedLoopLogging& logging, const SensorOptions& sensors) {
   for (const auto& [field, period] :
        {std::pair{"estimates_log_period_s", logging.estimates_period_s},
         std::pair{"w2_log_period_s", logging.w2_period_s}}) {
@@ -38,24 +123,25 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
   ClosedLoop loop;
   const int n = plant_parts.diagram->get_input_port("V").size();
   loop.num_joints = n;
+  sensors.Validate(n);
   DiagramBuilder b(name);
   loop.reference = &b.AddSystem(std::move(reference));
   auto& ctrl = b.AddSystem(std::move(controller));
   loop.controller = &ctrl;
   auto& plant = b.AddSystem(std::move(plant_parts.diagram));
   loop.plant = std::move(plant_parts);
-  auto& zoh = b.AddSystem<ZeroOrderHold>(period_s, n, "zoh");
+  const Chain chain = WireChain(b, plant, sensors, period_s, n);
   auto& volts = b.AddSystem<Adder>(std::vector<double>{1, 1}, n, "V_applied");
   const OutputPort& extra =
       disturbance ? b.AddSystem(std::move(disturbance)).get_output_port("y")
                   : b.AddSystem<ConstantSource>(Vector::Zero(n), "no_pulses").get_output_port("y");
   b.Connect(loop.reference->get_output_port("qd"), ctrl.get_input_port("qd"));
   b.Connect(loop.reference->get_output_port("qd_dot"), ctrl.get_input_port("qd_dot"));
-  b.Connect(plant.get_output_port("q"), ctrl.get_input_port("q"));
-  b.Connect(plant.get_output_port("qdot"), ctrl.get_input_port("qdot"));
-  b.Connect(plant.get_output_port("i"), ctrl.get_input_port("i"));
-  b.Connect(ctrl.get_output_port("V"), zoh.get_input_port("u"));
-  b.Connect(zoh.get_output_port("y"), volts.get_input_port("u0"));
+  b.Connect(*chain.q, ctrl.get_input_port("q"));
+  b.Connect(*chain.qdot, ctrl.get_input_port("qdot"));
+  b.Connect(*chain.i, ctrl.get_input_port("i"));
+  b.Connect(ctrl.get_output_port("V"), *chain.command);
+  b.Connect(*chain.held, volts.get_input_port("u0"));
   b.Connect(extra, volts.get_input_port("u1"));
   b.Connect(volts.get_output_port("y"), plant.get_input_port("V"));
 
@@ -107,6 +193,8 @@ ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start
   const int n = loop.num_joints;
   auto context = loop.diagram->CreateDefaultContext();
   context->set_time(start.time_s);
+  context->SetRandomSeed(start.random_seed);
+  context->SetRandomSeed(start.random_seed);
   loop.plant.SetState(*context, start.q, start.qdot, start.current);
 
   Simulator sim(*loop.diagram, std::move(context), simulator);

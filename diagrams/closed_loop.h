@@ -12,6 +12,7 @@
 
 #include "blocks/primitives/log_sink.h"
 #include "blocks/trajectories/joint_trajectory.h"
+#include "diagrams/measurement_chain.h"
 #include "diagrams/scorbot_plant.h"
 #include "framework/diagram.h"
 #include "framework/simulator.h"
@@ -35,6 +36,8 @@ struct ClosedLoop {
   const LogSink* w2_log = nullptr;         // every fuzzy weight, joint by joint
 };
 
+/// `sensors` puts the measurement and actuation chain of measurement_chain.h between plant and
+/// controller (Ideal(): none, CONTROL.md exactly).
 /// Wires the loop. `disturbance` (a source with output "y" [n], e.g. voltage pulses) is added to
 /// the held voltage; null means none. The controller must be one of MakeController's variants
 /// (its ports) for the plant's number of joints: Build() names both ports when sizes differ.
@@ -42,11 +45,13 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant,
                            std::unique_ptr<Diagram> controller,
                            std::unique_ptr<JointTrajectory> reference,
                            std::unique_ptr<LeafSystem> disturbance, double period_s,
-                           const ClosedLoopLogging& logging);
+                           const ClosedLoopLogging& logging,
+                           const SensorOptions& sensors = SensorOptions::Ideal());
 
 struct ClosedLoopStart {
   double time_s = -2.0;  // the pre-roll starts here; the RMS counts from t = 0
   Vector q, qdot, current;
+  std::uint64_t random_seed = 0;  // the context's (Context::SetRandomSeed): the sensor noise
 };
 
 struct Divergence {

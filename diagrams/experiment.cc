@@ -80,7 +80,7 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   e.loop = BuildClosedLoop(scenario.name + "_" + VariantName(variant),
                            MakeScorbotPlant(e.plant_params, options.backend),
                            MakeController(variant, controller), std::move(reference),
-                           std::move(pulses), controller.period_s, logging);
+                           std::move(pulses), controller.period_s, logging, options.sensors);
   return e;
 }
 
@@ -90,7 +90,7 @@ RunResult RunExperiment(const Scenario& preset, Variant variant, const Experimen
   // At rest at qd(0), held by the current that balances gravity through the deadzone.
   const Eigen::Vector2d qd0 = e.loop.reference->Eval(0.0).qd;
   const ClosedLoopStart at_rest{-options.preroll_s, qd0, Vector::Zero(2),
-                                e.plant_params.HoldingCurrent(qd0)};
+                                e.plant_params.HoldingCurrent(qd0), options.random_seed};
   ClosedLoopRun run = RunClosedLoop(e.loop, at_rest, e.scenario.duration_s,
                                     {options.divergence_error_rad, options.divergence_speed_rad_s},
                                     options.simulator);

@@ -44,6 +44,10 @@ struct ExperimentOptions {
   /// A user's joint reference (CSV: t, q1, q2, optionally dq1, dq2) in place of the scenario's
   /// trajectory; the run then lasts until the file's last time. Empty: the built-in one.
   std::string reference_csv;
+  /// The measurement and actuation chain between plant and controller (measurement_chain.h);
+  /// Ideal() is CONTROL.md exactly. `random_seed` seeds its noise.
+  SensorOptions sensors = SensorOptions::Ideal();
+  std::uint64_t random_seed = 0;
   bool record_logs = true;                       // false: no loggers (long runs; no RMS)
   double estimates_log_period_s = 1e-3;          // ρ̂, σ̂, θ̂, B̂, m̂; 0: not logged
   double w2_log_period_s = 1e-3;                 // the 98 fuzzy weights (17 MB per sine run at

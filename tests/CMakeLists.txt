@@ -44,7 +44,8 @@ add_test(NAME reproduce_paper_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examp
                                           $<TARGET_FILE:reproduce_paper>)
 set_tests_properties(reproduce_paper_cli PROPERTIES LABELS "examples" TIMEOUT 300)
 blocksim_add_test(bench_tests SOURCES bench/fused_baseline_test.cc LIBS blocksim_fused_baseline LABELS unit)
-target_sources(diagrams_tests PRIVATE diagrams/reference_test.cc diagrams/determinism_test.cc diagrams/robot_test.cc)
+target_sources(diagrams_tests PRIVATE diagrams/reference_test.cc diagrams/determinism_test.cc diagrams/robot_test.cc
+                                     diagrams/sensors_test.cc)
 target_compile_definitions(diagrams_tests PRIVATE BLOCKSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 # Soak: labelled so it can be run apart (ctest -L soak), and run in CI.

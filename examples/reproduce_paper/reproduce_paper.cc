@@ -34,6 +34,8 @@ struct Settings {
   std::string integrator = "rk4";
   std::string plant = "simbody";
   int log_every = 10;  // write every 10th sample (100 Hz) to logs/; 1 writes all
+  std::string sensors = "ideal";  // the measurement chain (diagrams/measurement_chain.h)
+  std::uint64_t seed = 0;         // the sensor noise's
 };
 
 struct Job {
@@ -423,6 +425,12 @@ int main(int argc, char** argv) {
   app.add_option("--rtol", options_rtol, "RK45 relative tolerance")->capture_default_str();
   app.add_option("--atol", options_atol, "RK45 absolute tolerance")->capture_default_str();
   app.add_option("--log-every", settings.log_every, "write every Nth 1 kHz sample to logs/")->capture_default_str();
+  app.add_option("--sensors", settings.sensors,
+                 "ideal (CONTROL.md: q, qdot, i exact) | realistic (encoders, velocity estimate, noisy "
+                 "current ADC, one sample of delay, DAC and amplifier) | a list of those effects: "
+                 "encoders,velocity,current,delay,output")
+      ->capture_default_str();
+  app.add_option("--seed", settings.seed, "seed of the sensor noise")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   std::vector<Job> jobs;
@@ -432,6 +440,8 @@ int main(int argc, char** argv) {
     if (settings.log_every < 1) throw std::invalid_argument("--log-every " + std::to_string(settings.log_every) + ": must be >= 1");
     jobs = SelectJobs(settings.only);
     options.backend = ParseArmBackend(settings.plant);
+    options.sensors = SensorOptions::ByName(settings.sensors);
+    options.random_seed = settings.seed;
     options.simulator.scheme = ParseIntegrationScheme(settings.integrator);
     options.estimates_log_period_s = settings.log_every * options.controller.period_s;
     options.w2_log_period_s = options.estimates_log_period_s;
@@ -572,7 +582,9 @@ int main(int argc, char** argv) {
       integrator << "step " << options.simulator.rk4_step_s << " s";
     }
     report << "# AF_DSMC on the simulated Scorbot: the paper's experiments\n\n"
-           << "Settings: plant `" << settings.plant << "`, integrator `" << settings.integrator
+           << "Settings: plant `" << settings.plant << "`, sensors `" << settings.sensors << "`"
+           << (settings.sensors == "ideal" ? "" : " (seed " + std::to_string(settings.seed) + ")")
+           << ", integrator `" << settings.integrator
            << "` (" << integrator.str() << "), controller `ControllerParams::Paper()` "
            << "(CONTROL.md 4.10), sample period " << options.controller.period_s << " s, pre-roll "
            << options.preroll_s << " s, " << results.size() << " runs on " << settings.jobs

@@ -41,12 +41,13 @@ TEST(Soak, SixHundredSecondsOfDisturbanceRejectionStaySound) {
   Simulator sim(*e.loop.diagram, std::move(context), options.simulator);
   double worst_error = 0;
   long samples = 0, out_of_bounds = 0;
+  Eigen::Vector2d qd, qd_dot;  // filled without allocating: a soak must not churn the heap
   sim.set_monitor([&](const Context& c) {
     ++samples;
     const auto x = c.continuous_state(*e.loop.plant.arm);
     if (c.time() >= 0) {
-      const Eigen::Vector2d error =
-          x.head<2>() - Eigen::Vector2d(e.loop.reference->Eval(c.time()).qd);
+      e.loop.reference->Eval(c.time(), VectorRef(qd.data(), 2), VectorRef(qd_dot.data(), 2));
+      const Eigen::Vector2d error = x.head<2>() - qd;
       worst_error = std::max(worst_error, error.cwiseAbs().maxCoeff());
     }
     for (const ProjectionAdaptation* law : laws) {

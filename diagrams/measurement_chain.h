@@ -1,0 +1,61 @@
+#pragma once
+// The measurement and actuation chain of the paper's experiment (a MATLAB real-time target on a
+// Humusoft MF624 board at 1 kHz), between the plant and the controller; each effect on its own.
+//
+//   plant.q ──[encoder]──► q_meas ──► controller.q          [velocity estimate] from q_meas
+//   plant.i ──(+ noise)──[ADC]──► controller.i                 ► controller.qdot
+//   controller.V ──[DAC, amplifier gain and limit]──[one sample of delay]──ZOH──► plant.V
+//
+// All off (SensorOptions::Ideal) is CONTROL.md exactly: the controller sees q, q̇ and i as they
+// are and its voltage acts from the sample it was computed at.
+#include <string>
+
+#include "framework/types.h"
+
+namespace blocksim {
+
+struct SensorOptions {
+  /// q through a RotaryEncoder. Counts per revolution at the joint: the Scorbot ER-4u's
+  /// published controller parameters give 10,216 counts per 90° at the shoulder and elbow, so
+  /// 40,864 per revolution (Δ = 1.54e-4 rad).
+  bool encoders = false;
+  Vector counts_per_revolution;
+  /// q̇ from the measured angle (VelocityEstimator: backward difference, first-order low-pass).
+  /// The cut-off is our assumption (the paper gives none): 50 Hz, well above the 0.2 Hz sine.
+  bool velocity_estimate = false;
+  Vector velocity_cutoff_hz;
+  /// i measured with Gaussian noise and an ADC. MF624: 14-bit ADC over ±10 V (Humusoft data
+  /// sheet); the current sensor's scale (±10 V ↔ ±60 A, so the sine's 51 A fits) and its noise
+  /// (σ = 20 mA, about 3 LSB) are our assumptions.
+  bool current_measurement = false;
+  double current_range_a = 60;
+  double current_noise_a = 0.02;
+  int adc_bits = 14;
+  /// One sample of computation delay: the voltage computed from the samples at t_k acts from
+  /// t_k+1.
+  bool computation_delay = false;
+  /// The output stage: MF624's 14-bit DAC over ±10 V (data sheet), then a servo amplifier of
+  /// gain 6 V/V with a ±60 V limit (our assumption: the paper gives none; 6 × 10 V covers the
+  /// 46 V that holds the model's arm horizontal).
+  bool output_stage = false;
+  int dac_bits = 14;
+  double dac_range_v = 10;
+  double amplifier_gain = 6;
+  double amplifier_limit_v = 60;
+
+  /// Every effect off: the controller sees the plant exactly (CONTROL.md).
+  static SensorOptions Ideal(int num_joints = 2);
+  /// Every effect on, with the values above.
+  static SensorOptions Realistic(int num_joints = 2);
+  /// "ideal", "realistic", or a comma-separated list of the effects to switch on: encoders,
+  /// velocity, current, delay, output. Anything else throws listing the valid names.
+  static SensorOptions ByName(const std::string& name, int num_joints = 2);
+  bool any() const {
+    return encoders || velocity_estimate || current_measurement || computation_delay || output_stage;
+  }
+  /// Throws naming the field and the value: counts > 0, cut-off > 0, noise ≥ 0 and finite, bits
+  /// in [1, 32], ranges, gain and limit > 0, one entry per joint where per joint.
+  void Validate(int num_joints) const;
+};
+
+}  // namespace blocksim
