@@ -5,20 +5,13 @@
 
 #include "blocks/primitives/adder.h"
 #include "blocks/primitives/constant_source.h"
+#include "blocks/primitives/discrete_time_delay.h"
+#include "blocks/primitives/gain.h"
 #include "blocks/primitives/multiplexer.h"
-#include "blocks/primitives/discrete_time_delay.h"
-#include "blocks/primitives/gain.h"
-#include "blocks/primitives/quantizer.h"
-#include "blocks/primitives/random_source.h"
-#include "blocks/primitives/saturation.h"
-#include "blocks/primitives/discrete_time_delay.h"
-#include "blocks/primitives/gain.h"
 #include "blocks/primitives/quantizer.h"
 #include "blocks/primitives/random_source.h"
 #include "blocks/primitives/saturation.h"
 #include "blocks/primitives/zero_order_hold.h"
-#include "blocks/sensors/rotary_encoder.h"
-#include "blocks/sensors/velocity_estimator.h"
 #include "blocks/sensors/rotary_encoder.h"
 #include "blocks/sensors/velocity_estimator.h"
 #include "diagrams/controllers.h"
@@ -48,8 +41,8 @@ struct Chain {
 
 Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, double period_s,
                 int n) {
-  Chain c{&plant.get_output_port("q"), &plant.get_output_port("qdot"),
-          &plant.get_output_port("i"), nullptr, nullptr};
+  Chain c{&plant.get_output_port("q"), &plant.get_output_port("qdot"), &plant.get_output_port("i"),
+          nullptr, nullptr};
   if (s.encoders) {
     auto& encoder = b.AddSystem<RotaryEncoder>(s.counts_per_revolution, "encoder");
     b.Connect(*c.q, encoder.get_input_port("q"));
@@ -68,8 +61,8 @@ Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, 
     auto& noisy = b.AddSystem<Adder>(std::vector<double>{1, 1}, n, "current_sensor");
     auto& range = b.AddSystem<Saturation>(Vector::Constant(n, -s.current_range_a),
                                           Vector::Constant(n, s.current_range_a), "adc_range");
-    auto& adc = b.AddSystem<Quantizer>(n, 2 * s.current_range_a / std::ldexp(1.0, s.adc_bits),
-                                       0.0, "adc");
+    auto& adc =
+        b.AddSystem<Quantizer>(n, 2 * s.current_range_a / std::ldexp(1.0, s.adc_bits), 0.0, "adc");
     b.Connect(*c.i, noisy.get_input_port("u0"));
     b.Connect(source.get_output_port("y"), noisy.get_input_port("u1"));
     b.Connect(noisy.get_output_port("y"), range.get_input_port("u"));
@@ -90,10 +83,12 @@ Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, 
     auto& to_dac = b.AddSystem<Gain>(1.0 / s.amplifier_gain, n, "dac_command");
     auto& dac_range = b.AddSystem<Saturation>(Vector::Constant(n, -s.dac_range_v),
                                               Vector::Constant(n, s.dac_range_v), "dac_range");
-    auto& dac = b.AddSystem<Quantizer>(n, 2 * s.dac_range_v / std::ldexp(1.0, s.dac_bits), 0.0, "dac");
+    auto& dac =
+        b.AddSystem<Quantizer>(n, 2 * s.dac_range_v / std::ldexp(1.0, s.dac_bits), 0.0, "dac");
     auto& amplifier = b.AddSystem<Gain>(s.amplifier_gain, n, "amplifier");
-    auto& limit = b.AddSystem<Saturation>(Vector::Constant(n, -s.amplifier_limit_v),
-                                          Vector::Constant(n, s.amplifier_limit_v), "amplifier_limit");
+    auto& limit =
+        b.AddSystem<Saturation>(Vector::Constant(n, -s.amplifier_limit_v),
+                                Vector::Constant(n, s.amplifier_limit_v), "amplifier_limit");
     b.Connect(to_dac.get_output_port("y"), dac_range.get_input_port("u"));
     b.Connect(dac_range.get_output_port("y"), dac.get_input_port("u"));
     b.Connect(dac.get_output_port("y"), amplifier.get_input_port("u"));

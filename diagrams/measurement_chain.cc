@@ -17,7 +17,8 @@ SensorOptions SensorOptions::Ideal(int num_joints) {
 
 SensorOptions SensorOptions::Realistic(int num_joints) {
   SensorOptions s = Ideal(num_joints);
-  s.encoders = s.velocity_estimate = s.current_measurement = s.computation_delay = s.output_stage = true;
+  s.encoders = s.velocity_estimate = s.current_measurement = s.computation_delay = s.output_stage =
+      true;
   return s;
 }
 
@@ -37,9 +38,10 @@ SensorOptions SensorOptions::ByName(const std::string& name, int num_joints) {
                  : effect == "output"   ? &s.output_stage
                                         : nullptr;
     if (!flag) {
-      throw std::invalid_argument("unknown sensors '" + name +
-                                  "' (valid: ideal, realistic, or a comma-separated list of encoders, "
-                                  "velocity, current, delay, output)");
+      throw std::invalid_argument(
+          "unknown sensors '" + name +
+          "' (valid: ideal, realistic, or a comma-separated list of encoders, "
+          "velocity, current, delay, output)");
     }
     *flag = true;
     begin = end + 1;
@@ -50,20 +52,27 @@ SensorOptions SensorOptions::ByName(const std::string& name, int num_joints) {
 void SensorOptions::Validate(int num_joints) const {
   const std::string who = "SensorOptions";
   auto fail = [&](const std::string& field, double value, const char* rule) {
-    throw std::invalid_argument(who + ": " + field + " = " + FormatNumber(value) + ", must be " + rule);
+    throw std::invalid_argument(who + ": " + field + " = " + FormatNumber(value) + ", must be " +
+                                rule);
   };
-  if (encoders) CheckPerJoint(who, "counts_per_revolution", counts_per_revolution, num_joints, Positive, "> 0");
-  if (velocity_estimate) CheckPerJoint(who, "velocity_cutoff_hz", velocity_cutoff_hz, num_joints, Positive, "> 0");
+  if (encoders)
+    CheckPerJoint(who, "counts_per_revolution", counts_per_revolution, num_joints, Positive, "> 0");
+  if (velocity_estimate)
+    CheckPerJoint(who, "velocity_cutoff_hz", velocity_cutoff_hz, num_joints, Positive, "> 0");
   if (current_measurement) {
-    if (!(current_range_a > 0) || !std::isfinite(current_range_a)) fail("current_range_a", current_range_a, "> 0");
-    if (!(current_noise_a >= 0) || !std::isfinite(current_noise_a)) fail("current_noise_a", current_noise_a, ">= 0 and finite");
+    if (!(current_range_a > 0) || !std::isfinite(current_range_a))
+      fail("current_range_a", current_range_a, "> 0");
+    if (!(current_noise_a >= 0) || !std::isfinite(current_noise_a))
+      fail("current_noise_a", current_noise_a, ">= 0 and finite");
     if (adc_bits < 1 || adc_bits > 32) fail("adc_bits", adc_bits, "between 1 and 32");
   }
   if (output_stage) {
     if (dac_bits < 1 || dac_bits > 32) fail("dac_bits", dac_bits, "between 1 and 32");
     if (!(dac_range_v > 0) || !std::isfinite(dac_range_v)) fail("dac_range_v", dac_range_v, "> 0");
-    if (!(amplifier_gain > 0) || !std::isfinite(amplifier_gain)) fail("amplifier_gain", amplifier_gain, "> 0");
-    if (!(amplifier_limit_v > 0) || !std::isfinite(amplifier_limit_v)) fail("amplifier_limit_v", amplifier_limit_v, "> 0");
+    if (!(amplifier_gain > 0) || !std::isfinite(amplifier_gain))
+      fail("amplifier_gain", amplifier_gain, "> 0");
+    if (!(amplifier_limit_v > 0) || !std::isfinite(amplifier_limit_v))
+      fail("amplifier_limit_v", amplifier_limit_v, "> 0");
   }
 }
 

@@ -51,7 +51,8 @@ struct SensorOptions {
   /// velocity, current, delay, output. Anything else throws listing the valid names.
   static SensorOptions ByName(const std::string& name, int num_joints = 2);
   bool any() const {
-    return encoders || velocity_estimate || current_measurement || computation_delay || output_stage;
+    return encoders || velocity_estimate || current_measurement || computation_delay ||
+           output_stage;
   }
   /// Throws naming the field and the value: counts > 0, cut-off > 0, noise ≥ 0 and finite, bits
   /// in [1, 32], ranges, gain and limit > 0, one entry per joint where per joint.

@@ -36,7 +36,9 @@ class LeafContext {
   }
   /// This leaf's random stream in this context: the context's seed mixed with the leaf's path
   /// (framework/random.h draws samples from it).
-  std::uint64_t random_stream() const { return Mix64(Mix64(context_->random_seed_) ^ slot_->stream); }
+  std::uint64_t random_stream() const {
+    return Mix64(Mix64(context_->random_seed_) ^ slot_->stream);
+  }
   /// This leaf's per-context records (nullptr if it keeps none): logs, or scratch space such as
   /// a multibody engine's state. Mutable, because they belong to the context, not the block.
   LeafRecords* records() const { return context_->records_[slot_->index].get(); }

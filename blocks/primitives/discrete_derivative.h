@@ -13,10 +13,12 @@ class DiscreteDerivative final : public LeafSystem {
  public:
   DiscreteDerivative(double period_s, int size, std::string name = "derivative")
       : LeafSystem(std::move(name)), n_(size), period_(period_s) {
-    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty()) ThrowInvalid(problem);
+    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty())
+      ThrowInvalid(problem);
     if (size <= 0) ThrowInvalid("size = " + std::to_string(size) + ", must be > 0");
     DeclareInputPort("u", n_);
-    DeclareOutputPort("y", n_, &DiscreteDerivative::CalcY, DirectFeedthrough::None(), ReadsTimeOrState::kNo);
+    DeclareOutputPort("y", n_, &DiscreteDerivative::CalcY, DirectFeedthrough::None(),
+                      ReadsTimeOrState::kNo);
     DeclareDiscreteState(Vector::Zero(2 * n_ + 1));
     DeclarePeriodicDiscreteUpdate(period_s, 0.0, &DiscreteDerivative::Sample);
   }

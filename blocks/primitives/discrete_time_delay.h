@@ -11,18 +11,26 @@ namespace blocksim {
 ///   state:   the last N + 1 samples, oldest first (a shift register)
 class DiscreteTimeDelay final : public LeafSystem {
  public:
-  DiscreteTimeDelay(double period_s, int delay_samples, const Vector& initial, std::string name = "delay")
-      : LeafSystem(std::move(name)), n_(static_cast<int>(initial.size())), slots_(delay_samples + 1) {
-    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty()) ThrowInvalid(problem);
-    if (delay_samples < 0) ThrowInvalid("delay_samples = " + std::to_string(delay_samples) + ", must be >= 0");
-    if (n_ == 0 || !initial.allFinite()) ThrowInvalid("initial must be finite with at least one element");
+  DiscreteTimeDelay(double period_s, int delay_samples, const Vector& initial,
+                    std::string name = "delay")
+      : LeafSystem(std::move(name)),
+        n_(static_cast<int>(initial.size())),
+        slots_(delay_samples + 1) {
+    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty())
+      ThrowInvalid(problem);
+    if (delay_samples < 0)
+      ThrowInvalid("delay_samples = " + std::to_string(delay_samples) + ", must be >= 0");
+    if (n_ == 0 || !initial.allFinite())
+      ThrowInvalid("initial must be finite with at least one element");
     DeclareInputPort("u", n_);
-    DeclareOutputPort("y", n_, &DiscreteTimeDelay::CalcY, DirectFeedthrough::None(), ReadsTimeOrState::kNo);
+    DeclareOutputPort("y", n_, &DiscreteTimeDelay::CalcY, DirectFeedthrough::None(),
+                      ReadsTimeOrState::kNo);
     DeclareDiscreteState(initial.replicate(slots_, 1));
     DeclarePeriodicDiscreteUpdate(period_s, 0.0, &DiscreteTimeDelay::Shift);
   }
   DiscreteTimeDelay(double period_s, int delay_samples, int size, std::string name = "delay")
-      : DiscreteTimeDelay(period_s, delay_samples, Vector::Zero(size > 0 ? size : 0), std::move(name)) {}
+      : DiscreteTimeDelay(period_s, delay_samples, Vector::Zero(size > 0 ? size : 0),
+                          std::move(name)) {}
 
  private:
   void CalcY(const LeafContext& c, VectorRef y) const { y = c.discrete_state().head(n_); }

@@ -35,7 +35,8 @@ class LinearSystem : public LeafSystem {
 ///   state:   x [A.rows()] (discrete), zero by default
 class DiscreteLinearSystem final : public LeafSystem {
  public:
-  DiscreteLinearSystem(const StateSpace& ss, double period_s, std::string name = "discrete_linear_system");
+  DiscreteLinearSystem(const StateSpace& ss, double period_s,
+                       std::string name = "discrete_linear_system");
   const StateSpace& matrices() const { return ss_; }
 
  private:

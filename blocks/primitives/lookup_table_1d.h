@@ -16,23 +16,30 @@ namespace blocksim {
 class LookupTable1d final : public LeafSystem {
  public:
   enum class Outside { kClamp, kExtrapolate };
-  LookupTable1d(std::vector<double> breakpoints, std::vector<double> values, Outside outside, int size = 1,
-                std::string name = "lookup")
-      : LeafSystem(std::move(name)), x_(std::move(breakpoints)), y_(std::move(values)), outside_(outside) {
+  LookupTable1d(std::vector<double> breakpoints, std::vector<double> values, Outside outside,
+                int size = 1, std::string name = "lookup")
+      : LeafSystem(std::move(name)),
+        x_(std::move(breakpoints)),
+        y_(std::move(values)),
+        outside_(outside) {
     if (size <= 0) ThrowInvalid("size = " + std::to_string(size) + ", must be > 0");
-    if (x_.size() < 2) ThrowInvalid("needs at least 2 breakpoints, got " + std::to_string(x_.size()));
+    if (x_.size() < 2)
+      ThrowInvalid("needs at least 2 breakpoints, got " + std::to_string(x_.size()));
     if (y_.size() != x_.size()) {
-      ThrowInvalid(std::to_string(y_.size()) + " values for " + std::to_string(x_.size()) + " breakpoints");
+      ThrowInvalid(std::to_string(y_.size()) + " values for " + std::to_string(x_.size()) +
+                   " breakpoints");
     }
     for (std::size_t k = 0; k < x_.size(); ++k) {
-      if (!std::isfinite(x_[k]) || !std::isfinite(y_[k])) ThrowInvalid("breakpoint " + std::to_string(k) + " is not finite");
+      if (!std::isfinite(x_[k]) || !std::isfinite(y_[k]))
+        ThrowInvalid("breakpoint " + std::to_string(k) + " is not finite");
       if (k > 0 && !(x_[k] > x_[k - 1])) {
-        ThrowInvalid("breakpoints must strictly increase: breakpoints[" + std::to_string(k) + "] = " +
-                     FormatNumber(x_[k]) + " after " + FormatNumber(x_[k - 1]));
+        ThrowInvalid("breakpoints must strictly increase: breakpoints[" + std::to_string(k) +
+                     "] = " + FormatNumber(x_[k]) + " after " + FormatNumber(x_[k - 1]));
       }
     }
     DeclareInputPort("u", size);
-    DeclareOutputPort("y", size, &LookupTable1d::CalcY, DirectFeedthrough::All(), ReadsTimeOrState::kNo);
+    DeclareOutputPort("y", size, &LookupTable1d::CalcY, DirectFeedthrough::All(),
+                      ReadsTimeOrState::kNo);
   }
   double Lookup(double u) const {
     if (outside_ == Outside::kClamp) {

@@ -11,26 +11,30 @@ namespace blocksim {
 void PidGains::Validate(const std::string& who) const {
   const int n = num_channels();
   if (n == 0) throw std::invalid_argument(who + ": kp is empty: one gain per channel");
-  const std::pair<const char*, const Vector*> fields[] = {{"kp", &kp}, {"ki", &ki}, {"kd", &kd},
-                                                          {"derivative_filter_s", &derivative_filter_s},
-                                                          {"lower", &lower}, {"upper", &upper}};
+  const std::pair<const char*, const Vector*> fields[] = {
+      {"kp", &kp},       {"ki", &ki},
+      {"kd", &kd},       {"derivative_filter_s", &derivative_filter_s},
+      {"lower", &lower}, {"upper", &upper}};
   for (const auto& [name, v] : fields) {
     if (v->size() != n) {
-      throw std::invalid_argument(who + ": " + name + " has " + std::to_string(v->size()) + " entries, kp " +
-                                  std::to_string(n));
+      throw std::invalid_argument(who + ": " + name + " has " + std::to_string(v->size()) +
+                                  " entries, kp " + std::to_string(n));
     }
   }
   for (int i = 0; i < n; ++i) {
     const std::string at = "[" + std::to_string(i) + "] = ";
     for (const auto& [name, v] : {fields[0], fields[1], fields[2]}) {
-      if (!std::isfinite((*v)[i]) || (*v)[i] < 0) throw std::invalid_argument(who + ": " + name + at + FormatNumber((*v)[i]) + ", must be >= 0");
+      if (!std::isfinite((*v)[i]) || (*v)[i] < 0)
+        throw std::invalid_argument(who + ": " + name + at + FormatNumber((*v)[i]) +
+                                    ", must be >= 0");
     }
     if (!(derivative_filter_s[i] > 0) || !std::isfinite(derivative_filter_s[i])) {
-      throw std::invalid_argument(who + ": derivative_filter_s" + at + FormatNumber(derivative_filter_s[i]) + ", must be > 0");
+      throw std::invalid_argument(who + ": derivative_filter_s" + at +
+                                  FormatNumber(derivative_filter_s[i]) + ", must be > 0");
     }
     if (std::isnan(lower[i]) || std::isnan(upper[i]) || !(lower[i] < upper[i])) {
-      throw std::invalid_argument(who + ": lower" + at + FormatNumber(lower[i]) + " must be below upper" + at +
-                                  FormatNumber(upper[i]));
+      throw std::invalid_argument(who + ": lower" + at + FormatNumber(lower[i]) +
+                                  " must be below upper" + at + FormatNumber(upper[i]));
     }
   }
 }
@@ -67,17 +71,20 @@ void PidController::DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) 
   for (int i = 0; i < n_; ++i) {
     const double e = c.input(0)[i];
     const bool hold = HoldIntegral(Unsaturated(c, i), g_.lower[i], g_.upper[i], e);
-    xdot[i] = hold ? 0.0 : g_.ki[i] * e;                                     // İ = ki e
+    xdot[i] = hold ? 0.0 : g_.ki[i] * e;                                    // İ = ki e
     xdot[n_ + i] = (g_.kd[i] * e - x[n_ + i]) / g_.derivative_filter_s[i];  // ẇ = D
   }
 }
 
-DiscretePidController::DiscretePidController(const PidGains& gains, double period_s, std::string name)
+DiscretePidController::DiscretePidController(const PidGains& gains, double period_s,
+                                             std::string name)
     : LeafSystem(std::move(name)), g_(gains), n_(gains.num_channels()), period_(period_s) {
   g_.Validate(path());
-  if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty()) ThrowInvalid(problem);
+  if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty())
+    ThrowInvalid(problem);
   DeclareInputPort("e", n_);
-  DeclareOutputPort("u", n_, &DiscretePidController::CalcU, DirectFeedthrough::None(), ReadsTimeOrState::kNo);
+  DeclareOutputPort("u", n_, &DiscretePidController::CalcU, DirectFeedthrough::None(),
+                    ReadsTimeOrState::kNo);
   DeclareDiscreteState(Vector::Zero(4 * n_ + 1));
   DeclarePeriodicDiscreteUpdate(period_s, 0.0, &DiscretePidController::Sample);
 }
@@ -88,10 +95,12 @@ void DiscretePidController::Sample(const LeafContext& c, VectorRef next) const {
   const bool started = x[4 * n_] != 0.0;
   for (int i = 0; i < n_; ++i) {
     const double integral = x[i], tau = g_.derivative_filter_s[i];
-    const double d = started ? (tau * x[n_ + i] + g_.kd[i] * (e[i] - x[2 * n_ + i])) / (tau + period_) : 0.0;
+    const double d =
+        started ? (tau * x[n_ + i] + g_.kd[i] * (e[i] - x[2 * n_ + i])) / (tau + period_) : 0.0;
     const double unsaturated = g_.kp[i] * e[i] + integral + d;
-    next[i] = HoldIntegral(unsaturated, g_.lower[i], g_.upper[i], e[i]) ? integral
-                                                                          : integral + g_.ki[i] * period_ * e[i];
+    next[i] = HoldIntegral(unsaturated, g_.lower[i], g_.upper[i], e[i])
+                  ? integral
+                  : integral + g_.ki[i] * period_ * e[i];
     next[n_ + i] = d;
     next[2 * n_ + i] = e[i];
     next[3 * n_ + i] = std::clamp(unsaturated, g_.lower[i], g_.upper[i]);

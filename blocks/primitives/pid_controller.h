@@ -34,7 +34,8 @@ class PidController final : public LeafSystem {
 };
 
 /// DiscretePidController   at t_k = k·Ts, held over [t_k, t_k+1):
-///   D_k = (τ_d D_k−1 + kd (e_k − e_k−1)) / (τ_d + Ts)   (backward Euler of the filtered derivative;
+///   D_k = (τ_d D_k−1 + kd (e_k − e_k−1)) / (τ_d + Ts)   (backward Euler of the filtered
+///   derivative;
 ///                                                         0 at the first sample)
 ///   u_k = sat(kp e_k + I_k + D_k);  I_k+1 = I_k + ki Ts e_k unless u_k is saturated and e_k pushes
 ///   it further
@@ -46,7 +47,9 @@ class DiscretePidController final : public LeafSystem {
   DiscretePidController(const PidGains& gains, double period_s, std::string name = "pid");
 
  private:
-  void CalcU(const LeafContext& c, VectorRef u) const { u = c.discrete_state().segment(3 * n_, n_); }
+  void CalcU(const LeafContext& c, VectorRef u) const {
+    u = c.discrete_state().segment(3 * n_, n_);
+  }
   void Sample(const LeafContext& c, VectorRef next) const;
   PidGains g_;
   int n_;

@@ -16,7 +16,9 @@ class Product final : public LeafSystem {
   }
 
  private:
-  void CalcY(const LeafContext& c, VectorRef y) const { y = c.input(u0_).cwiseProduct(c.input(u1_)); }
+  void CalcY(const LeafContext& c, VectorRef y) const {
+    y = c.input(u0_).cwiseProduct(c.input(u1_));
+  }
   int u0_, u1_;
 };
 

@@ -14,10 +14,13 @@ class Quantizer final : public LeafSystem {
   Quantizer(int size, double step, double offset = 0.0, std::string name = "quantizer")
       : LeafSystem(std::move(name)), step_(step), offset_(offset) {
     if (size <= 0) ThrowInvalid("size = " + std::to_string(size) + ", must be > 0");
-    if (!(step > 0) || !std::isfinite(step)) ThrowInvalid("step = " + FormatNumber(step) + ", must be > 0");
-    if (!std::isfinite(offset)) ThrowInvalid("offset = " + FormatNumber(offset) + ", must be finite");
+    if (!(step > 0) || !std::isfinite(step))
+      ThrowInvalid("step = " + FormatNumber(step) + ", must be > 0");
+    if (!std::isfinite(offset))
+      ThrowInvalid("offset = " + FormatNumber(offset) + ", must be finite");
     DeclareInputPort("u", size);
-    DeclareOutputPort("y", size, &Quantizer::CalcY, DirectFeedthrough::All(), ReadsTimeOrState::kNo);
+    DeclareOutputPort("y", size, &Quantizer::CalcY, DirectFeedthrough::All(),
+                      ReadsTimeOrState::kNo);
   }
   double Quantize(double u) const { return offset_ + step_ * std::round((u - offset_) / step_); }
 

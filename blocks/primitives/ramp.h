@@ -13,7 +13,8 @@ class Ramp final : public LeafSystem {
  public:
   Ramp(const Vector& slope, double start_s, const Vector& initial, std::string name = "ramp")
       : LeafSystem(std::move(name)), slope_(slope), start_(start_s), initial_(initial) {
-    if (slope.size() == 0 || slope.size() != initial.size()) ThrowInvalid("slope and initial must have the same, non-zero size");
+    if (slope.size() == 0 || slope.size() != initial.size())
+      ThrowInvalid("slope and initial must have the same, non-zero size");
     if (!slope.allFinite() || !initial.allFinite() || !std::isfinite(start_s)) {
       ThrowInvalid("slope, start_s and initial must be finite");
     }
@@ -24,7 +25,9 @@ class Ramp final : public LeafSystem {
   }
 
  private:
-  void CalcY(const LeafContext& c, VectorRef y) const { y = initial_ + slope_ * std::max(0.0, c.time() - start_); }
+  void CalcY(const LeafContext& c, VectorRef y) const {
+    y = initial_ + slope_ * std::max(0.0, c.time() - start_);
+  }
   void AtStart(const LeafContext&, VectorRef started) const { started[0] = 1; }
   Vector slope_;
   double start_;

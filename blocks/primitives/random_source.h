@@ -12,8 +12,8 @@ namespace blocksim {
 struct RandomParams {
   enum class Distribution { kGaussian, kUniform };
   Distribution distribution = Distribution::kGaussian;
-  double mean = 0, stddev = 1;    // Gaussian
-  double lower = 0, upper = 1;    // uniform on [lower, upper)
+  double mean = 0, stddev = 1;  // Gaussian
+  double lower = 0, upper = 1;  // uniform on [lower, upper)
 };
 
 /// RandomSource   y = a fresh sample per element at every t_k = k·period + offset, held over
@@ -29,11 +29,14 @@ class RandomSource final : public LeafSystem {
   RandomSource(const RandomParams& params, double period_s, int size, double offset_s = 0.0,
                std::string name = "random")
       : LeafSystem(std::move(name)), p_(params), n_(size), period_(period_s), offset_(offset_s) {
-    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty()) ThrowInvalid(problem);
+    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty())
+      ThrowInvalid(problem);
     if (size <= 0) ThrowInvalid("size = " + std::to_string(size) + ", must be > 0");
-    if (!std::isfinite(offset_s)) ThrowInvalid("offset_s = " + FormatNumber(offset_s) + ", must be finite");
+    if (!std::isfinite(offset_s))
+      ThrowInvalid("offset_s = " + FormatNumber(offset_s) + ", must be finite");
     if (p_.distribution == RandomParams::Distribution::kGaussian) {
-      if (!std::isfinite(p_.mean)) ThrowInvalid("mean = " + FormatNumber(p_.mean) + ", must be finite");
+      if (!std::isfinite(p_.mean))
+        ThrowInvalid("mean = " + FormatNumber(p_.mean) + ", must be finite");
       if (!(p_.stddev >= 0) || !std::isfinite(p_.stddev)) {
         ThrowInvalid("stddev = " + FormatNumber(p_.stddev) + ", must be >= 0 and finite");
       }
@@ -41,7 +44,8 @@ class RandomSource final : public LeafSystem {
       ThrowInvalid("lower = " + FormatNumber(p_.lower) + ", upper = " + FormatNumber(p_.upper) +
                    ": needs finite lower < upper");
     }
-    DeclareOutputPort("y", n_, &RandomSource::CalcY, DirectFeedthrough::None(), ReadsTimeOrState::kNo);
+    DeclareOutputPort("y", n_, &RandomSource::CalcY, DirectFeedthrough::None(),
+                      ReadsTimeOrState::kNo);
     DeclareDiscreteState(Vector::Zero(n_));
     DeclarePeriodicDiscreteUpdate(period_s, offset_s, &RandomSource::Draw);
     DeclareInitializationUpdate(&RandomSource::Draw);
@@ -55,7 +59,8 @@ class RandomSource final : public LeafSystem {
     const auto k = static_cast<std::uint64_t>(static_cast<std::int64_t>(periods));
     const std::uint64_t stream = c.random_stream();
     for (int i = 0; i < n_; ++i) {
-      const std::uint64_t index = k * static_cast<std::uint64_t>(n_) + static_cast<std::uint64_t>(i);
+      const std::uint64_t index =
+          k * static_cast<std::uint64_t>(n_) + static_cast<std::uint64_t>(i);
       next[i] = p_.distribution == RandomParams::Distribution::kGaussian
                     ? p_.mean + p_.stddev * GaussianAt(stream, index)
                     : p_.lower + (p_.upper - p_.lower) * UniformAt(stream, index);

@@ -12,16 +12,23 @@ namespace blocksim {
 ///   outputs: y [n]   (no direct feedthrough)
 class RateLimiter final : public LeafSystem {
  public:
-  RateLimiter(double period_s, double rising_per_s, double falling_per_s, int size, std::string name = "rate_limiter")
-      : LeafSystem(std::move(name)), n_(size), up_(rising_per_s * period_s), down_(falling_per_s * period_s) {
-    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty()) ThrowInvalid(problem);
+  RateLimiter(double period_s, double rising_per_s, double falling_per_s, int size,
+              std::string name = "rate_limiter")
+      : LeafSystem(std::move(name)),
+        n_(size),
+        up_(rising_per_s * period_s),
+        down_(falling_per_s * period_s) {
+    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty())
+      ThrowInvalid(problem);
     if (size <= 0) ThrowInvalid("size = " + std::to_string(size) + ", must be > 0");
-    if (!(rising_per_s > 0) || !(falling_per_s > 0) || !std::isfinite(rising_per_s) || !std::isfinite(falling_per_s)) {
-      ThrowInvalid("rising_per_s = " + FormatNumber(rising_per_s) + ", falling_per_s = " + FormatNumber(falling_per_s) +
-                   ": both must be > 0");
+    if (!(rising_per_s > 0) || !(falling_per_s > 0) || !std::isfinite(rising_per_s) ||
+        !std::isfinite(falling_per_s)) {
+      ThrowInvalid("rising_per_s = " + FormatNumber(rising_per_s) +
+                   ", falling_per_s = " + FormatNumber(falling_per_s) + ": both must be > 0");
     }
     DeclareInputPort("u", n_);
-    DeclareOutputPort("y", n_, &RateLimiter::CalcY, DirectFeedthrough::None(), ReadsTimeOrState::kNo);
+    DeclareOutputPort("y", n_, &RateLimiter::CalcY, DirectFeedthrough::None(),
+                      ReadsTimeOrState::kNo);
     DeclareDiscreteState(Vector::Zero(n_ + 1));  // [y, started]
     DeclarePeriodicDiscreteUpdate(period_s, 0.0, &RateLimiter::Sample);
   }
@@ -32,7 +39,8 @@ class RateLimiter final : public LeafSystem {
     const auto x = c.discrete_state();
     const auto u = c.input(0);
     const bool started = x[n_] != 0.0;
-    for (int i = 0; i < n_; ++i) next[i] = started ? x[i] + std::clamp(u[i] - x[i], -down_, up_) : u[i];
+    for (int i = 0; i < n_; ++i)
+      next[i] = started ? x[i] + std::clamp(u[i] - x[i], -down_, up_) : u[i];
     next[n_] = 1.0;
   }
   int n_;

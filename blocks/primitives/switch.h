@@ -14,7 +14,8 @@ class Switch final : public LeafSystem {
   Switch(int size, double threshold, std::string name = "switch")
       : LeafSystem(std::move(name)), threshold_(threshold) {
     if (size <= 0) ThrowInvalid("size = " + std::to_string(size) + ", must be > 0");
-    if (!std::isfinite(threshold)) ThrowInvalid("threshold = " + FormatNumber(threshold) + ", must be finite");
+    if (!std::isfinite(threshold))
+      ThrowInvalid("threshold = " + FormatNumber(threshold) + ", must be finite");
     u_true_ = DeclareInputPort("u_true", size).index();
     control_ = DeclareInputPort("control", 1).index();
     u_false_ = DeclareInputPort("u_false", size).index();

@@ -20,8 +20,8 @@ class TransferFunction final : public LinearSystem {
   /// C = (b̂_n − a_n b̂_0 … b̂_1 − a_1 b̂_0) reversed, D = b̂_0 (b̂ the numerator padded to n + 1 and
   /// divided by a_0). Throws std::invalid_argument naming `who` for a zero leading coefficient
   /// or a numerator of higher order than the denominator.
-  static StateSpace Realize(const std::vector<double>& numerator, const std::vector<double>& denominator,
-                            const std::string& who);
+  static StateSpace Realize(const std::vector<double>& numerator,
+                            const std::vector<double>& denominator, const std::string& who);
 };
 
 }  // namespace blocksim

@@ -16,18 +16,22 @@ namespace blocksim {
 /// Δ = 1.54e-4 rad.
 class RotaryEncoder final : public LeafSystem {
  public:
-  RotaryEncoder(const Vector& counts_per_revolution, const Vector& offset_rad, std::string name = "encoder")
+  RotaryEncoder(const Vector& counts_per_revolution, const Vector& offset_rad,
+                std::string name = "encoder")
       : LeafSystem(std::move(name)), offset_(offset_rad) {
     const int n = static_cast<int>(counts_per_revolution.size());
     if (n == 0) ThrowInvalid("counts_per_revolution is empty: one entry per joint");
     CheckPerJoint(path(), "counts_per_revolution", counts_per_revolution, n, Positive, "> 0");
-    CheckPerJoint(path(), "offset_rad", offset_, n, [](double) { return true; }, "finite");
+    CheckPerJoint(
+        path(), "offset_rad", offset_, n, [](double) { return true; }, "finite");
     increment_ = (2 * M_PI) / counts_per_revolution.array();
     DeclareInputPort("q", n);
-    DeclareOutputPort("y", n, &RotaryEncoder::CalcY, DirectFeedthrough::All(), ReadsTimeOrState::kNo);
+    DeclareOutputPort("y", n, &RotaryEncoder::CalcY, DirectFeedthrough::All(),
+                      ReadsTimeOrState::kNo);
   }
   RotaryEncoder(const Vector& counts_per_revolution, std::string name = "encoder")
-      : RotaryEncoder(counts_per_revolution, Vector::Zero(counts_per_revolution.size()), std::move(name)) {}
+      : RotaryEncoder(counts_per_revolution, Vector::Zero(counts_per_revolution.size()),
+                      std::move(name)) {}
   const Vector& increment_rad() const { return increment_; }
 
  private:

@@ -9,7 +9,8 @@
 namespace blocksim {
 
 /// VelocityEstimator   at t_k: d_k = (q_k − q_k−1)/Ts (backward difference), then a first-order
-///                     low-pass discretised exactly: v_k = a v_k−1 + (1 − a) d_k, a = e^(−2π f_c Ts)
+///                     low-pass discretised exactly: v_k = a v_k−1 + (1 − a) d_k, a = e^(−2π f_c
+///                     Ts)
 ///   inputs:  q [n]  the measured angle
 ///   outputs: qdot [n]  v_k (direct feedthrough on q: computed within the sample, as on a
 ///            real-time target; 0 until the first difference exists)
@@ -17,14 +18,17 @@ namespace blocksim {
 /// cutoff_hz: per joint, > 0.
 class VelocityEstimator final : public LeafSystem {
  public:
-  VelocityEstimator(double period_s, const Vector& cutoff_hz, std::string name = "velocity_estimator")
+  VelocityEstimator(double period_s, const Vector& cutoff_hz,
+                    std::string name = "velocity_estimator")
       : LeafSystem(std::move(name)), n_(static_cast<int>(cutoff_hz.size())), period_(period_s) {
-    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty()) ThrowInvalid(problem);
+    if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty())
+      ThrowInvalid(problem);
     if (n_ == 0) ThrowInvalid("cutoff_hz is empty: one entry per joint");
     CheckPerJoint(path(), "cutoff_hz", cutoff_hz, n_, Positive, "> 0");
     decay_ = (-2 * M_PI * period_s * cutoff_hz.array()).exp();
     q_ = DeclareInputPort("q", n_).index();
-    DeclareOutputPort("qdot", n_, &VelocityEstimator::CalcQdot, DirectFeedthrough::All(), ReadsTimeOrState::kNo);
+    DeclareOutputPort("qdot", n_, &VelocityEstimator::CalcQdot, DirectFeedthrough::All(),
+                      ReadsTimeOrState::kNo);
     DeclareDiscreteState(Vector::Zero(2 * n_ + 1));
     DeclarePeriodicDiscreteUpdate(period_s, 0.0, &VelocityEstimator::Sample);
   }

@@ -425,10 +425,11 @@ int main(int argc, char** argv) {
   app.add_option("--rtol", options_rtol, "RK45 relative tolerance")->capture_default_str();
   app.add_option("--atol", options_atol, "RK45 absolute tolerance")->capture_default_str();
   app.add_option("--log-every", settings.log_every, "write every Nth 1 kHz sample to logs/")->capture_default_str();
-  app.add_option("--sensors", settings.sensors,
-                 "ideal (CONTROL.md: q, qdot, i exact) | realistic (encoders, velocity estimate, noisy "
-                 "current ADC, one sample of delay, DAC and amplifier) | a list of those effects: "
-                 "encoders,velocity,current,delay,output")
+  app.add_option(
+         "--sensors", settings.sensors,
+         "ideal (CONTROL.md: q, qdot, i exact) | realistic (encoders, velocity estimate, noisy "
+         "current ADC, one sample of delay, DAC and amplifier) | a list of those effects: "
+         "encoders,velocity,current,delay,output")
       ->capture_default_str();
   app.add_option("--seed", settings.seed, "seed of the sensor noise")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -584,11 +585,12 @@ int main(int argc, char** argv) {
     report << "# AF_DSMC on the simulated Scorbot: the paper's experiments\n\n"
            << "Settings: plant `" << settings.plant << "`, sensors `" << settings.sensors << "`"
            << (settings.sensors == "ideal" ? "" : " (seed " + std::to_string(settings.seed) + ")")
-           << ", integrator `" << settings.integrator
-           << "` (" << integrator.str() << "), controller `ControllerParams::Paper()` "
+           << ", integrator `" << settings.integrator << "` (" << integrator.str()
+           << "), controller `ControllerParams::Paper()` "
            << "(CONTROL.md 4.10), sample period " << options.controller.period_s << " s, pre-roll "
            << options.preroll_s << " s, " << results.size() << " runs on " << settings.jobs
-           << " threads: " << Percent(runs_s) << " s for the runs, their logs, figures and diagrams, " << Percent(total_s)
+           << " threads: " << Percent(runs_s)
+           << " s for the runs, their logs, figures and diagrams, " << Percent(total_s)
            << " s in all. Ours: simulation; paper: experiment on the real arm.\n\n"
            << table3 << table4 << extra;
     for (const auto& f : drawn_figures) report << "![" << f << "](figures/" << f << ".png)\n\n";

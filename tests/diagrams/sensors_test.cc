@@ -17,7 +17,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-RunResult ShortSine(Variant variant, const SensorOptions& sensors, std::uint64_t seed, double duration_s = 1.0) {
+RunResult ShortSine(Variant variant, const SensorOptions& sensors, std::uint64_t seed,
+                    double duration_s = 1.0) {
   ExperimentOptions options;
   options.backend = ArmBackend::kAnalytic;
   options.sensors = sensors;
@@ -30,7 +31,8 @@ RunResult ShortSine(Variant variant, const SensorOptions& sensors, std::uint64_t
 
 TEST(Sensors, EveryEffectOffIsTheIdealLoopBitForBit) {
   SensorOptions off = SensorOptions::Realistic();
-  off.encoders = off.velocity_estimate = off.current_measurement = off.computation_delay = off.output_stage = false;
+  off.encoders = off.velocity_estimate = off.current_measurement = off.computation_delay =
+      off.output_stage = false;
   const RunResult ideal = ShortSine(Variant::kAfDsmcDf, SensorOptions::Ideal(), 0);
   const RunResult chain = ShortSine(Variant::kAfDsmcDf, off, 99);
   EXPECT_EQ(ideal.tracking.values, chain.tracking.values);
@@ -41,7 +43,8 @@ TEST(Sensors, RealisticRunIsRepeatableForASeedAndDiffersAcrossSeeds) {
   const RunResult a = ShortSine(Variant::kAfDsc, SensorOptions::Realistic(), 1);
   const RunResult b = ShortSine(Variant::kAfDsc, SensorOptions::Realistic(), 1);
   const RunResult c = ShortSine(Variant::kAfDsc, SensorOptions::Realistic(), 2);
-  // (Realistic runs may diverge — README "Towards the experiment"; a diverged run is repeatable too.)
+  // (Realistic runs may diverge — README "Towards the experiment"; a diverged run is repeatable
+  // too.)
   ASSERT_GT(a.tracking.num_samples(), 100u);
   EXPECT_EQ(a.tracking.values, b.tracking.values);
   EXPECT_EQ(a.stop_reason, b.stop_reason);
@@ -64,18 +67,20 @@ TEST(Sensors, EachEffectAloneChangesTheRun) {
 
 TEST(Sensors, BadOptionsAreNamed) {
   EXPECT_THAT([] { SensorOptions::ByName("perfect"); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("unknown sensors 'perfect' (valid: ideal, realistic")));
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("unknown sensors 'perfect' (valid: ideal, realistic")));
   SensorOptions s = SensorOptions::Realistic();
   s.counts_per_revolution[1] = 0;
-  EXPECT_THAT([&] { s.Validate(2); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("counts_per_revolution[1] = 0, must be > 0")));
+  EXPECT_THAT([&] { s.Validate(2); }, ::testing::ThrowsMessage<std::invalid_argument>(
+                                          HasSubstr("counts_per_revolution[1] = 0, must be > 0")));
   s = SensorOptions::Realistic();
   s.adc_bits = 40;
-  EXPECT_THAT([&] { s.Validate(2); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("adc_bits = 40")));
+  EXPECT_THAT([&] { s.Validate(2); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("adc_bits = 40")));
   s = SensorOptions::Realistic();
   s.current_noise_a = -0.1;
-  EXPECT_THAT([&] { s.Validate(2); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("current_noise_a = -0.1, must be >= 0")));
+  EXPECT_THAT([&] { s.Validate(2); }, ::testing::ThrowsMessage<std::invalid_argument>(
+                                          HasSubstr("current_noise_a = -0.1, must be >= 0")));
 }
 
 // A ramp q = c t sampled at Ts: the difference is c from the second sample on, and the low-pass
@@ -94,8 +99,9 @@ TEST(VelocityEstimator, BackwardDifferenceThroughTheLowPass) {
     const double v_k = sim.get_context().discrete_state(est)[1];
     EXPECT_NEAR(v_k, c * (1 - std::pow(a, k)), 1e-12) << "k = " << k;
   }
-  EXPECT_THAT([] { VelocityEstimator bad(1e-3, Vector::Constant(1, 0.0)); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("cutoff_hz[0] = 0, must be > 0")));
+  EXPECT_THAT(
+      [] { VelocityEstimator bad(1e-3, Vector::Constant(1, 0.0)); },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("cutoff_hz[0] = 0, must be > 0")));
 }
 
 }  // namespace

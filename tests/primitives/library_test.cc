@@ -27,6 +27,7 @@
 #include "blocks/primitives/transfer_function.h"
 #include "blocks/sensors/rotary_encoder.h"
 #include "framework/context.h"
+#include "tests/primitives/test_vectors.h"
 #include "framework/diagram_builder.h"
 #include "framework/simulator.h"
 
@@ -36,12 +37,6 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-Vector V(std::initializer_list<double> values) {
-  Vector v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
 Vector S(double x) { return Vector::Constant(1, x); }
 
 // y(t) of a single-input single-output block driven by a unit step at t = 0, from rest.
@@ -67,7 +62,8 @@ TEST(Switch, PassesTheFirstInputAtOrAboveTheThreshold) {
   auto ctx = s.CreateDefaultContext();
   ctx->FixInputPort(s.get_input_port("u_true"), V({1, 2}));
   ctx->FixInputPort(s.get_input_port("u_false"), V({-1, -2}));
-  for (auto [control, expected] : {std::pair{0.5, V({1, 2})}, {0.7, V({1, 2})}, {0.49, V({-1, -2})}}) {
+  for (auto [control, expected] :
+       {std::pair{0.5, V({1, 2})}, {0.7, V({1, 2})}, {0.49, V({-1, -2})}}) {
     ctx->FixInputPort(s.get_input_port("control"), S(control));
     EXPECT_EQ(Vector(s.EvalOutput(*ctx, "y")), expected) << control;
   }
@@ -109,7 +105,8 @@ TEST(Quantizer, IsAStaircaseAroundItsOffset) {
   for (auto [u, y] : {std::pair{0.1, 0.1}, {0.34, 0.1}, {0.36, 0.6}, {-0.2, -0.4}, {1.2, 1.1}}) {
     EXPECT_NEAR(q.Quantize(u), y, 1e-15) << u;
   }
-  EXPECT_THAT([] { Quantizer bad(1, 0.0); }, ThrowsMessage<std::invalid_argument>(HasSubstr("step = 0, must be > 0")));
+  EXPECT_THAT([] { Quantizer bad(1, 0.0); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("step = 0, must be > 0")));
 }
 
 TEST(RotaryEncoder, ReadsWholeIncrementsAtKnownAngles) {
@@ -124,8 +121,12 @@ TEST(RotaryEncoder, ReadsWholeIncrementsAtKnownAngles) {
   ctx->FixInputPort(enc.get_input_port("q"), V({-0.5 * d0, 0.01}));
   EXPECT_NEAR(enc.EvalOutput(*ctx, "y")[0], -d0, 1e-15);  // a counter truncates toward −∞
   EXPECT_NEAR(enc.increment_rad()[0], 1.5376e-4, 1e-8);
-  EXPECT_THAT([] { RotaryEncoder bad(V({100, 0})); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("encoder: counts_per_revolution[1] = 0, must be > 0")));
+  EXPECT_THAT(
+      [] {
+        RotaryEncoder bad(V({100, 0}));
+      },
+      ThrowsMessage<std::invalid_argument>(
+          HasSubstr("encoder: counts_per_revolution[1] = 0, must be > 0")));
 }
 
 TEST(LookupTable1d, InterpolatesAndClampsOrExtrapolates) {
@@ -137,8 +138,12 @@ TEST(LookupTable1d, InterpolatesAndClampsOrExtrapolates) {
   EXPECT_DOUBLE_EQ(clamp.Lookup(5.0), 3.0);
   EXPECT_DOUBLE_EQ(extrapolate.Lookup(-1.0), -2.0);
   EXPECT_DOUBLE_EQ(extrapolate.Lookup(5.0), 4.0);
-  EXPECT_THAT([] { LookupTable1d bad({0, 1, 1}, {0, 1, 2}, LookupTable1d::Outside::kClamp); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("breakpoints must strictly increase: breakpoints[2] = 1")));
+  EXPECT_THAT(
+      [] {
+        LookupTable1d bad({0, 1, 1}, {0, 1, 2}, LookupTable1d::Outside::kClamp);
+      },
+      ThrowsMessage<std::invalid_argument>(
+          HasSubstr("breakpoints must strictly increase: breakpoints[2] = 1")));
 }
 
 TEST(DiscreteTimeDelay, IsAShiftRegisterOfSamples) {
@@ -168,7 +173,8 @@ TEST(DiscreteDerivative, BackwardDifferenceOfASampledRamp) {
   auto d = b.Build();
   Simulator sim(*d);
   sim.AdvanceTo(0.005);
-  EXPECT_EQ(d->EvalOutput(sim.get_mutable_context(), "y")[0], 0.0);  // the first sample has no previous one
+  EXPECT_EQ(d->EvalOutput(sim.get_mutable_context(), "y")[0],
+            0.0);  // the first sample has no previous one
   sim.AdvanceTo(0.255);
   EXPECT_NEAR(d->EvalOutput(sim.get_mutable_context(), "y")[0], 3.0, 1e-9);
 }
@@ -214,15 +220,19 @@ TEST(FirstOrderLowPassFilter, StepResponseAndGainAtTheCutOff) {
 TEST(LinearSystem, SecondOrderStepResponseMatchesTheClosedForm) {
   // ẍ + 2ζω ẋ + ω² x = ω² u, y = x: underdamped step response.
   const double w = 4.0, zeta = 0.3;
-  StateSpace ss{(Matrix(2, 2) << 0, 1, -w * w, -2 * zeta * w).finished(), (Matrix(2, 1) << 0, w * w).finished(),
-                (Matrix(1, 2) << 1, 0).finished(), Matrix::Zero(1, 1)};
+  StateSpace ss{(Matrix(2, 2) << 0, 1, -w * w, -2 * zeta * w).finished(),
+                (Matrix(2, 1) << 0, w * w).finished(), (Matrix(1, 2) << 1, 0).finished(),
+                Matrix::Zero(1, 1)};
   const LinearSystem sys(ss);
   EXPECT_FALSE(sys.get_output_port("y").size() != 1);
   const double wd = w * std::sqrt(1 - zeta * zeta), t = 1.3;
-  const double expected = 1 - std::exp(-zeta * w * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
+  const double expected =
+      1 - std::exp(-zeta * w * t) *
+              (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
   EXPECT_NEAR(StepResponse(sys, t), expected, 1e-9);
   ss.D = Matrix::Zero(2, 1);
-  EXPECT_THAT([&] { LinearSystem bad(ss); }, ThrowsMessage<std::invalid_argument>(HasSubstr("D is 2×1, must be 1×1")));
+  EXPECT_THAT([&] { LinearSystem bad(ss); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("D is 2×1, must be 1×1")));
 }
 
 TEST(DiscreteLinearSystem, IteratesItsDifferenceEquation) {
@@ -242,17 +252,25 @@ TEST(TransferFunction, StepResponsesOfFirstAndSecondOrderAndProper) {
   const TransferFunction second({w * w}, {1, 2 * zeta * w, w * w});
   const double wd = w * std::sqrt(1 - zeta * zeta), t = 0.9;
   EXPECT_NEAR(StepResponse(second, t),
-              1 - std::exp(-zeta * w * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)),
+              1 - std::exp(-zeta * w * t) *
+                      (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)),
               1e-9);
   // (s + 2)/(s + 1) = 1 + 1/(s + 1): step response 2 − e^−t, with direct feedthrough.
   const TransferFunction proper({1, 2}, {1, 1});
   EXPECT_NEAR(StepResponse(proper, 0.7), 2 - std::exp(-0.7), 1e-9);
   // 4/(2 s + 2) = 2/(s + 1): the leading coefficient is normalised.
   EXPECT_NEAR(StepResponse(TransferFunction({4}, {2, 2}), 0.4), 2 * (1 - std::exp(-0.4)), 1e-9);
-  EXPECT_THAT([] { TransferFunction bad({1}, {0, 1}); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("denominator's leading coefficient is 0")));
-  EXPECT_THAT([] { TransferFunction bad({1, 0, 0}, {1, 1}); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("numerator's order (2) is above the denominator's (1)")));
+  EXPECT_THAT(
+      [] {
+        TransferFunction bad({1}, {0, 1});
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("denominator's leading coefficient is 0")));
+  EXPECT_THAT(
+      [] {
+        TransferFunction bad({1, 0, 0}, {1, 1});
+      },
+      ThrowsMessage<std::invalid_argument>(
+          HasSubstr("numerator's order (2) is above the denominator's (1)")));
 }
 
 PidGains Gains(double kp, double ki, double kd, double lower = -INFINITY, double upper = INFINITY) {
@@ -301,7 +319,8 @@ TEST(PidController, OnAFirstOrderPlant) {
   auto d = b.Build();
   Simulator sim(*d);
   sim.AdvanceTo(0.02);
-  EXPECT_NEAR(d->EvalOutput(sim.get_mutable_context(), "u")[0], 0.5 * 2 * (1 - std::exp(-0.02 / 0.01)), 1e-8);
+  EXPECT_NEAR(d->EvalOutput(sim.get_mutable_context(), "u")[0],
+              0.5 * 2 * (1 - std::exp(-0.02 / 0.01)), 1e-8);
 }
 
 TEST(PidController, AntiWindupStopsTheIntegralAtTheLimit) {
@@ -313,19 +332,24 @@ TEST(PidController, AntiWindupStopsTheIntegralAtTheLimit) {
   EXPECT_NEAR(end.y, 0.6, 1e-6);
   EXPECT_NEAR(end.integral, 0.6 - 1 * 0.4, 1e-3);
   EXPECT_THAT([] { PidController bad(Gains(1, 0, 0, 1, -1)); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("pid: lower[0] = 1 must be below upper[0] = -1")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("pid: lower[0] = 1 must be below upper[0] = -1")));
   PidGains g = Gains(1, 0, 0);
   g.derivative_filter_s = S(0);
-  EXPECT_THAT([&] { PidController bad(g); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("derivative_filter_s[0] = 0, must be > 0")));
+  EXPECT_THAT(
+      [&] { PidController bad(g); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("derivative_filter_s[0] = 0, must be > 0")));
 }
 
 TEST(DiscretePidController, SampledPiOnAFirstOrderPlant) {
   // At 1 kHz on a 0.5 s plant the sampled PI behaves as the continuous one: no steady error,
   // and the P-only loop settles where the continuous one does.
-  EXPECT_NEAR(RunLoop(std::make_unique<DiscretePidController>(Gains(3, 4, 0), 1e-3), 20.0).y, 1.0, 1e-6);
-  EXPECT_NEAR(RunLoop(std::make_unique<DiscretePidController>(Gains(3, 0, 0), 1e-3), 5.0).y, 0.75, 1e-6);
-  const LoopEnd end = RunLoop(std::make_unique<DiscretePidController>(Gains(1, 5, 0, -0.6, 0.6), 1e-3), 30.0);
+  EXPECT_NEAR(RunLoop(std::make_unique<DiscretePidController>(Gains(3, 4, 0), 1e-3), 20.0).y, 1.0,
+              1e-6);
+  EXPECT_NEAR(RunLoop(std::make_unique<DiscretePidController>(Gains(3, 0, 0), 1e-3), 5.0).y, 0.75,
+              1e-6);
+  const LoopEnd end =
+      RunLoop(std::make_unique<DiscretePidController>(Gains(1, 5, 0, -0.6, 0.6), 1e-3), 30.0);
   EXPECT_NEAR(end.u, 0.6, 1e-12);
   EXPECT_NEAR(end.integral, 0.6 - 1 * 0.4, 1e-2);
   EXPECT_THAT([] { DiscretePidController bad(Gains(1, 0, 0), 0.0); },

@@ -14,6 +14,7 @@
 #include "blocks/primitives/sine.h"
 #include "blocks/primitives/zero_order_hold.h"
 #include "framework/context.h"
+#include "tests/primitives/test_vectors.h"
 #include "framework/diagram_builder.h"
 #include "framework/simulator.h"
 
@@ -22,12 +23,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-Vector V(std::initializer_list<double> values) {
-  Vector v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
 
 TEST(ConstantSource, OutputsItsValue) {
   ConstantSource c(V({1.5, -2}));

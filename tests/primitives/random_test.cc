@@ -82,7 +82,8 @@ double Correlation(const std::vector<double>& a, const std::vector<double>& b) {
   return sab / std::sqrt(saa * sbb);
 }
 double Lag1(const std::vector<double>& x) {
-  return Correlation(std::vector<double>(x.begin(), x.end() - 1), std::vector<double>(x.begin() + 1, x.end()));
+  return Correlation(std::vector<double>(x.begin(), x.end() - 1),
+                     std::vector<double>(x.begin() + 1, x.end()));
 }
 
 // 100,000 samples: the standard error of a mean is σ/316, of a variance σ²·0.0045, of a
@@ -129,8 +130,10 @@ TEST(RandomSource, ContextsNeverShareAStream) {
     if (k % 2 == 0) s2.AdvanceTo(k * 0.01);
   }
   s2.AdvanceTo(0.5);
-  const auto& log1 = static_cast<const LogSink&>(d->GetSubsystemByName("log_g")).GetLog(s1.get_mutable_context());
-  const auto& log2 = static_cast<const LogSink&>(d->GetSubsystemByName("log_g")).GetLog(s2.get_mutable_context());
+  const auto& log1 =
+      static_cast<const LogSink&>(d->GetSubsystemByName("log_g")).GetLog(s1.get_mutable_context());
+  const auto& log2 =
+      static_cast<const LogSink&>(d->GetSubsystemByName("log_g")).GetLog(s2.get_mutable_context());
   EXPECT_EQ(log1.values, log2.values);
   EXPECT_EQ(log1.values, [&] {
     const Samples alone = RunNoise(*d, 3, 0.5);
@@ -160,13 +163,14 @@ TEST(RandomSource, BadParametersAreNamed) {
   RandomParams p;
   p.stddev = -1;
   EXPECT_THAT([&] { RandomSource r(p, 1e-3, 1, 0.0, "current_noise"); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("current_noise: stddev = -1, must be >= 0")));
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("current_noise: stddev = -1, must be >= 0")));
   p = RandomParams{};
   p.distribution = RandomParams::Distribution::kUniform;
   p.lower = 1;
   p.upper = 1;
-  EXPECT_THAT([&] { RandomSource r(p, 1e-3, 1); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("needs finite lower < upper")));
+  EXPECT_THAT([&] { RandomSource r(p, 1e-3, 1); }, ::testing::ThrowsMessage<std::invalid_argument>(
+                                                       HasSubstr("needs finite lower < upper")));
 }
 
 }  // namespace
