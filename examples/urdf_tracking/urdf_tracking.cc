@@ -108,9 +108,11 @@ int main(int argc, char** argv) {
     const Variant variant = ParseVariant(variant_name);
     const RobotDescription robot = LoadUrdf(urdf);
     const RobotDescription nominal = nominal_urdf.empty() ? robot : LoadUrdf(nominal_urdf);
-    const RobotSetup setup = robot.name == "three_link_arm"
-                                 ? ThreeLinkArmSetup(robot, nominal)
-                                 : PaperActuatorsAndGains(robot, nominal);
+    // models/three_link_arm.urdf's wrist needs its own drive (ThreeLinkArmSetup); any other robot
+    // starts from the paper's actuators and gains.
+    const bool three_link = robot.name == "three_link_arm";
+    const RobotSetup setup =
+        three_link ? ThreeLinkArmSetup(robot, nominal) : PaperActuatorsAndGains(robot, nominal);
     const int n = robot.num_joints();
     auto reference = MakeReference(trajectory, n, amplitude, omega, duration);
     const fs::path out(out_dir);
@@ -138,6 +140,7 @@ int main(int argc, char** argv) {
 
     std::printf("%s (%d joints), %s, %s for %g s:\n", robot.name.c_str(), n, variant_name.c_str(),
                 trajectory.c_str(), duration);
+    std::printf("  actuators and gains: %s\n", three_link ? "ThreeLinkArmSetup" : "PaperActuatorsAndGains");
     const auto joints = robot.movable_joints();
     for (int j = 0; j < n; ++j) {
       std::printf("  %-12s RMS error %.4e rad, max %.4e rad\n", joints[j]->name.c_str(),
