@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "multibody/two_link_model.h"
+
 namespace blocksim {
 
 namespace {
@@ -15,6 +17,7 @@ Vector Extend(const Vector& paper, int n) {
 
 RobotSetup PaperActuatorsAndGains(const RobotDescription& plant, const RobotDescription& nominal) {
   const int n = plant.num_joints();
+  if (n < 1) throw std::invalid_argument("PaperActuatorsAndGains: " + plant.source + " has no movable joint");
   if (nominal.num_joints() != n) {
     throw std::invalid_argument("PaperActuatorsAndGains: the plant " + plant.source + " has " +
                                 std::to_string(n) + " joints, the nominal model " + nominal.source +
@@ -71,8 +74,8 @@ RobotSetup ThreeLinkArmSetup(const RobotDescription& plant, const RobotDescripti
   // designed in, are the elbow's. The laws whose rate reads φ = g_nᵀ s (∝ 1/k) on an estimate
   // ∝ k get their gain scaled by k², B̂'s bounds by k.
   const int w = 2;  // the wrist pitch
-  const double k =
-      SimbodyNominalDynamics(plant).MassMatrix(Vector::Zero(3))(w, w) / (3.59 * 0.41 * 0.41);
+  const double elbow = TwoLinkModel(ArmModel::ScorbotPaper()).MassMatrix(Eigen::Vector2d::Zero())(1, 1);
+  const double k = SimbodyNominalDynamics(plant).MassMatrix(Vector::Zero(3))(w, w) / elbow;
   DcMotorParams& m = s.plant.motor;
   m.resistance_ohm[w] /= k;
   m.inductance_h[w] /= k;
