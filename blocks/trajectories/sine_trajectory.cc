@@ -30,12 +30,18 @@ SineTrajectory::SineTrajectory(const Vector& amplitude_rad, const Vector& freque
   if (!std::isfinite(start_s)) ThrowInvalid("start_s must be finite");
 }
 
+// Joints that share frequency and phase (the paper's sine) share one sin and one cos.
 void SineTrajectory::DoEval(double t, VectorRef qd, VectorRef qd_dot) const {
   const double elapsed = t < start_ ? 0.0 : t - start_;  // held at qd(t0) before t0
+  double phase = 0, s = 0, c = 0;
   for (int j = 0; j < num_joints(); ++j) {
-    const double phase = omega_[j] * elapsed + phase_[j];
-    qd[j] = offset_[j] + amplitude_[j] * std::sin(phase);
-    qd_dot[j] = t < start_ ? 0.0 : amplitude_[j] * omega_[j] * std::cos(phase);
+    if (j == 0 || omega_[j] != omega_[j - 1] || phase_[j] != phase_[j - 1]) {
+      phase = omega_[j] * elapsed + phase_[j];
+      s = std::sin(phase);
+      c = std::cos(phase);
+    }
+    qd[j] = offset_[j] + amplitude_[j] * s;
+    qd_dot[j] = t < start_ ? 0.0 : amplitude_[j] * omega_[j] * c;
   }
 }
 
