@@ -67,6 +67,9 @@ void ControllerParams::Validate() const {
   const std::string who = "ControllerParams";
   if (!model) throw std::invalid_argument(who + ": model (the nominal dynamics) is not set");
   const int n = model->num_joints();
+  if (const std::string problem = JointCountProblem(n); !problem.empty()) {
+    throw std::invalid_argument(who + ": the model has " + problem);
+  }
   if (!(period_s > 0) || !std::isfinite(period_s)) {
     throw std::invalid_argument(who + ": period_s = " + FormatNumber(period_s) + ", must be > 0");
   }

@@ -253,15 +253,8 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
     }
     const urdf::JointSharedPtr& joint = children[next++];
     d.joints.push_back(DescribeJoint(*joint, source));
+    // CheckTree made sure the child exists and has this one parent, so the walk ends.
     const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
-    if (!child) {
-      throw std::invalid_argument(source + ": joint '" + joint->name + "': child link '" +
-                                  joint->child_link_name + "' is not defined");
-    }
-    if (d.FindLink(child->name)) {
-      throw std::invalid_argument(source + ": joint '" + joint->name + "': link '" + child->name +
-                                  "' already has a parent (a closed loop)");
-    }
     d.links.push_back(DescribeLink(*child));
     path.emplace_back(child, 0);
   }

@@ -6,7 +6,7 @@ namespace blocksim {
 
 DeadzoneInverse::DeadzoneInverse(int num_joints, std::string name)
     : LeafSystem(std::move(name)), n_(num_joints) {
-  if (n_ < 1) ThrowInvalid("num_joints = " + std::to_string(n_) + ", must be >= 1");
+  if (const std::string problem = JointCountProblem(n_); !problem.empty()) ThrowInvalid("num_joints: " + problem);
   alpha2_ = DeclareInputPort("alpha2", n_).index();
   m_n_ = DeclareInputPort("M_n", n_ * n_).index();
   g_n_ = DeclareInputPort("g_n", n_ * n_).index();

@@ -14,6 +14,9 @@ DscControlLaw::DscControlLaw(const DscControlLawParams& params, const DcMotorPar
     : LeafSystem(std::move(name)), p_(params) {
   motor.Validate(path());
   const int n = n_ = motor.num_joints();
+  if (const std::string problem = JointCountProblem(n); !problem.empty()) {
+    ThrowInvalid("motor parameters for " + problem);
+  }
   CheckPerJoint(path(), "c2", p_.c2, n, Positive, "> 0");
   CheckPerJoint(path(), "gamma1", p_.gamma1, n, NonNegative, ">= 0");
   CheckPerJoint(path(), "gamma2", p_.gamma2, n, NonNegative, ">= 0");

@@ -10,7 +10,7 @@ namespace blocksim {
 DscStep2::DscStep2(const Vector& c2, const Vector& kappa2, std::string name)
     : LeafSystem(std::move(name)), c2_(c2), kappa2_(kappa2) {
   const int n = static_cast<int>(c2.size());
-  if (n == 0) ThrowInvalid("c2 is empty: one gain per joint");
+  if (const std::string problem = JointCountProblem(n); !problem.empty()) ThrowInvalid("c2 for " + problem);
   CheckPerJoint(path(), "c2", c2_, n, Positive, "> 0");
   CheckPerJoint(path(), "kappa2", kappa2_, n, Positive, "> 0");
   g_n_ = DeclareInputPort("g_n", n * n).index();

@@ -4,6 +4,7 @@
 // Matrix-vector products of these sizes use lazyProduct (coefficient by coefficient): the
 // general GEMV kernel's dispatch costs more than the arithmetic of 2 joints.
 #include <Eigen/Dense>
+#include <string>
 
 #include "framework/types.h"
 
@@ -13,6 +14,13 @@ inline constexpr int kMaxJoints = 12;
 using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
 using JointMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxJoints>;
+
+/// "" if a block can hold `num_joints` joints in JointVector / JointMatrix, else the complaint.
+inline std::string JointCountProblem(int num_joints) {
+  return num_joints >= 1 && num_joints <= kMaxJoints
+             ? ""
+             : std::to_string(num_joints) + " joints; the control blocks take 1 to " + std::to_string(kMaxJoints);
+}
 
 /// M⁻¹ of a symmetric positive-definite mass matrix: for 2 joints the closed form (the same
 /// operations as Eigen's fixed-size 2×2 inverse), otherwise by Cholesky.

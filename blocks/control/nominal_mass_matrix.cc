@@ -8,9 +8,8 @@ NominalMassMatrix::NominalMassMatrix(std::shared_ptr<const NominalDynamics> mode
     : LeafSystem(std::move(name)) {
   if (!model) ThrowInvalid("no nominal model (NominalDynamics) given");
   n_ = model->num_joints();
-  if (n_ < 1 || n_ > kMaxJoints) {
-    ThrowInvalid("the nominal model has " + std::to_string(n_) +
-                 " joints; the control blocks take 1 to " + std::to_string(kMaxJoints));
+  if (const std::string problem = JointCountProblem(n_); !problem.empty()) {
+    ThrowInvalid("the nominal model has " + problem);
   }
   model_ = std::move(model);
   q_ = DeclareInputPort("q", n_).index();

@@ -10,6 +10,9 @@ SlidingSurface::SlidingSurface(const Vector& gamma1, const Vector& gamma2,
     : LeafSystem(std::move(name)), gamma1_(gamma1), gamma2_(gamma2) {
   motor.Validate(path());
   n_ = motor.num_joints();
+  if (const std::string problem = JointCountProblem(n_); !problem.empty()) {
+    ThrowInvalid("motor parameters for " + problem);
+  }
   CheckPerJoint(path(), "gamma1", gamma1_, n_, NonNegative, ">= 0");
   CheckPerJoint(path(), "gamma2", gamma2_, n_, NonNegative, ">= 0");
   torque_per_amp_ = motor.gear_ratio.cwiseProduct(motor.torque_constant);
@@ -24,6 +27,7 @@ SlidingSurface::SlidingSurface(const Vector& gamma1, const Vector& gamma2,
   DeclareOutputPort("phi", n_, &SlidingSurface::CalcPhi, DirectFeedthrough::All());
   s3_ = DeclareCacheEntry(n_, &SlidingSurface::CalcS3Entry);    // reads g_n, i, xi3
   chi_ = DeclareCacheEntry(n_, &SlidingSurface::CalcChiEntry);  // reads every input
+  s_ = DeclareCacheEntry(n_, &SlidingSurface::CalcSEntry);      // reads every input
 }
 
 void SlidingSurface::CalcS3Entry(const LeafContext& c, VectorRef s3) const {
@@ -40,14 +44,13 @@ void SlidingSurface::CalcChiEntry(const LeafContext& c, VectorRef chi) const {
   chi = gamma1_.cwiseProduct(c.input(s1_)) + gamma2_.cwiseProduct(c.input(s2_)) + c.cache(s3_);
 }
 
-void SlidingSurface::CalcS(const LeafContext& c, VectorRef y) const {
-  y = c.input(s2_) + gamma2_.cwiseProduct(c.cache(chi_));  // s = S2 + γ2 χ
+void SlidingSurface::CalcSEntry(const LeafContext& c, VectorRef s) const {
+  s = c.input(s2_) + gamma2_.cwiseProduct(c.cache(chi_));  // s = S2 + γ2 χ
 }
 
 void SlidingSurface::CalcPhi(const LeafContext& c, VectorRef y) const {
   const auto g_n = SquareMatrix(c.input(g_n_), n_);
-  const JointVector s = c.input(s2_) + gamma2_.cwiseProduct(c.cache(chi_));
-  y.noalias() = g_n.transpose().lazyProduct(s);  // φ = g_nᵀ s
+  y.noalias() = g_n.transpose().lazyProduct(c.cache(s_));  // φ = g_nᵀ s
 }
 
 }  // namespace blocksim

@@ -20,18 +20,19 @@ class SlidingSurface final : public LeafSystem {
                  std::string name = "sliding_surface");
 
  private:
-  // Cache entries, shared by the outputs: S3 and χ.
+  // Cache entries, shared by the outputs: S3, χ and s.
   void CalcS3Entry(const LeafContext& c, VectorRef s3) const;
   void CalcChiEntry(const LeafContext& c, VectorRef chi) const;
   void CalcS3(const LeafContext& c, VectorRef y) const { y = c.cache(s3_); }
   void CalcChi(const LeafContext& c, VectorRef y) const { y = c.cache(chi_); }
-  void CalcS(const LeafContext& c, VectorRef y) const;
+  void CalcSEntry(const LeafContext& c, VectorRef s) const;
+  void CalcS(const LeafContext& c, VectorRef y) const { y = c.cache(s_); }
   void CalcPhi(const LeafContext& c, VectorRef y) const;
 
   int n_;
   Vector gamma1_, gamma2_, torque_per_amp_;  // n k_t
   int g_n_, i_, xi3_, s1_, s2_;              // input ports
-  int s3_, chi_;                             // cache entries
+  int s3_, chi_, s_;                             // cache entries
 };
 
 }  // namespace blocksim

@@ -71,6 +71,12 @@ TEST(DscStep2, VirtualControlWithFrictionCompensation) {
   }
 }
 
+TEST(DscStep2, MoreJointsThanTheBlocksHoldAreRefused) {
+  EXPECT_THAT([] { DscStep2 s(Vector::Constant(13, 20.0), Vector::Constant(13, 0.01)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("step2: c2 for 13 joints; the control blocks take 1 to 12")));
+}
+
 TEST(SlidingSurface, CurrentGivesAccelerationAndChiWeighsTheErrors) {
   const auto motor = DcMotorParams::Paper();
   SlidingSurface surface(V2(0.2, 0.3), V2(0.4, 0.5), motor);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "framework/context.h"
+#include "framework/simulator.h"
 #include "framework/system.h"
 
 namespace blocksim {
@@ -32,6 +33,21 @@ inline double WorstRelativeDifference(const System& a, const System& b, unsigned
     worst = std::max(worst, (xa - xb).norm() / std::max(1.0, xb.norm()));
   }
   return worst;
+}
+
+/// The free arm (zero torque) from x0 for t seconds, integrated tightly (RK45, rtol 1e-10):
+/// the final state, for energy-conservation checks.
+inline Vector RunFree(const System& arm, const Vector& x0, double t) {
+  SimulatorConfig config;
+  config.scheme = IntegrationScheme::kRk45;
+  config.rk45.rtol = 1e-10;
+  config.rk45.atol = 1e-12;
+  Simulator sim(arm, config);
+  auto& ctx = sim.get_mutable_context();
+  ctx.upd_continuous_state() = x0;
+  ctx.FixInputPort(arm.get_input_port("tau"), Vector::Zero(arm.get_input_port("tau").size()));
+  sim.AdvanceTo(t);
+  return ctx.continuous_state();
 }
 
 }  // namespace blocksim

@@ -64,20 +64,11 @@ TEST(TwoLinkModel, GravityIsMinusGradientOfPotential) {
 
 template <class Arm>
 double EnergyDrift() {
-  Arm arm(ArmModel::ScorbotPaper());
+  const Arm arm(ArmModel::ScorbotPaper());
   const TwoLinkModel model(ArmModel::ScorbotPaper());
-  SimulatorConfig config;
-  config.scheme = IntegrationScheme::kRk45;
-  config.rk45.rtol = 1e-10;
-  config.rk45.atol = 1e-12;
-  Simulator sim(arm, config);
-  auto& ctx = sim.get_mutable_context();
-  ctx.upd_continuous_state() << 0.3, 0.5, 1.0, -1.0;
-  ctx.FixInputPort(arm.get_input_port("tau"), Vector::Zero(2));
-  const Vector x0 = ctx.continuous_state();
+  const Vector x0 = (Vector(4) << 0.3, 0.5, 1.0, -1.0).finished();
   const double e0 = model.Energy(x0.head<2>(), x0.tail<2>());
-  sim.AdvanceTo(10.0);
-  const Vector x1 = ctx.continuous_state();
+  const Vector x1 = RunFree(arm, x0, 10.0);
   return std::abs(model.Energy(x1.head<2>(), x1.tail<2>()) - e0) / std::abs(e0);
 }
 

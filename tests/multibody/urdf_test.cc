@@ -228,21 +228,13 @@ TEST(Urdf, ThreeLinkArmLoadsItsJointsLimitsAndToolFrame) {
 // Without friction or input, the free 3-joint arm keeps its energy (RK45, tight tolerances).
 TEST(Urdf, FreeThreeLinkArmConservesEnergy) {
   const SimbodyArm arm(LoadUrdf(kModels + "/three_link_arm.urdf"));
-  SimulatorConfig config;
-  config.scheme = IntegrationScheme::kRk45;
-  config.rk45.rtol = 1e-10;
-  config.rk45.atol = 1e-12;
-  Simulator sim(arm, config);
-  auto& ctx = sim.get_mutable_context();
-  ctx.upd_continuous_state() << 0.3, 0.5, -0.4, 1.0, -1.0, 2.0;
-  ctx.FixInputPort(arm.get_input_port("tau"), Vector::Zero(3));
   auto workspace = arm.engine().MakeWorkspace();
   auto energy = [&](const Vector& x) {
     return arm.engine().CalcEnergy(*workspace, x.data(), x.data() + 3);
   };
-  const double e0 = energy(ctx.continuous_state());
-  sim.AdvanceTo(5.0);
-  const Vector x1 = ctx.continuous_state();
+  const Vector x0 = (Vector(6) << 0.3, 0.5, -0.4, 1.0, -1.0, 2.0).finished();
+  const double e0 = energy(x0);
+  const Vector x1 = RunFree(arm, x0, 5.0);
   EXPECT_GT((x1.head(3) - Eigen::Vector3d(0.3, 0.5, -0.4)).norm(), 0.1);  // it swung
   EXPECT_LT(std::abs(energy(x1) - e0), 1e-8 * std::max(1.0, std::abs(e0)));
 }

@@ -224,7 +224,8 @@ TEST(LinearSystem, SecondOrderStepResponseMatchesTheClosedForm) {
                 (Matrix(2, 1) << 0, w * w).finished(), (Matrix(1, 2) << 1, 0).finished(),
                 Matrix::Zero(1, 1)};
   const LinearSystem sys(ss);
-  EXPECT_FALSE(sys.get_output_port("y").size() != 1);
+  EXPECT_EQ(sys.get_output_port("y").size(), 1);
+  EXPECT_TRUE(sys.feedthrough_inputs(0).empty());  // D = 0: no direct feedthrough
   const double wd = w * std::sqrt(1 - zeta * zeta), t = 1.3;
   const double expected =
       1 - std::exp(-zeta * w * t) *
