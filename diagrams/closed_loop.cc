@@ -37,12 +37,13 @@ struct Chain {
   const OutputPort *q, *qdot, *i;  // to the controller
   const InputPort* command;        // the controller's V goes here
   const OutputPort* held;          // the held voltage, before the disturbance
+  const DiscreteTimeDelay* delay;  // the computation delay, if any
 };
 
 Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, double period_s,
                 int n) {
   Chain c{&plant.get_output_port("q"), &plant.get_output_port("qdot"), &plant.get_output_port("i"),
-          nullptr, nullptr};
+          nullptr, nullptr, nullptr};
   if (s.encoders) {
     auto& encoder = b.AddSystem<RotaryEncoder>(s.counts_per_revolution, "encoder");
     b.Connect(*c.q, encoder.get_input_port("q"));
@@ -74,6 +75,7 @@ Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, 
     auto& delay = b.AddSystem<DiscreteTimeDelay>(period_s, 1, n, "computation_delay");
     c.command = &delay.get_input_port("u");
     c.held = &delay.get_output_port("y");
+    c.delay = &delay;
   } else {
     auto& zoh = b.AddSystem<ZeroOrderHold>(period_s, n, "zoh");
     c.command = &zoh.get_input_port("u");
@@ -126,6 +128,7 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
   auto& plant = b.AddSystem(std::move(plant_parts.diagram));
   loop.plant = std::move(plant_parts);
   const Chain chain = WireChain(b, plant, sensors, period_s, n);
+  loop.computation_delay = chain.delay;
   auto& volts = b.AddSystem<Adder>(std::vector<double>{1, 1}, n, "V_applied");
   const OutputPort& extra =
       disturbance ? b.AddSystem(std::move(disturbance)).get_output_port("y")
@@ -189,8 +192,14 @@ ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start
   auto context = loop.diagram->CreateDefaultContext();
   context->set_time(start.time_s);
   context->SetRandomSeed(start.random_seed);
-  context->SetRandomSeed(start.random_seed);
   loop.plant.SetState(*context, start.q, start.qdot, start.current);
+  if (loop.computation_delay) {
+    const DcMotorParams& motor = loop.plant.motor->params();
+    const Vector held = motor.resistance_ohm.cwiseProduct(start.current) +
+                        motor.back_emf_constant.cwiseProduct(motor.gear_ratio)
+                            .cwiseProduct(start.qdot);
+    context->SetDiscreteState(*loop.computation_delay, held.replicate(2, 1));
+  }
 
   Simulator sim(*loop.diagram, std::move(context), simulator);
   const LeafSystem& arm = *loop.plant.arm;

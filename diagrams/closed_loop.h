@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "blocks/primitives/discrete_time_delay.h"
 #include "blocks/primitives/log_sink.h"
 #include "blocks/trajectories/joint_trajectory.h"
 #include "diagrams/measurement_chain.h"
@@ -34,6 +35,8 @@ struct ClosedLoop {
   const LogSink* tracking_log = nullptr;   // q, qd, dq, V, i, chi, Tf_hat (n each)
   const LogSink* estimates_log = nullptr;  // rho2, rho3, sigma0..2, theta, B_*, m_* (n each)
   const LogSink* w2_log = nullptr;         // every fuzzy weight, joint by joint
+  /// The one-sample computation delay of the chain (SensorOptions::computation_delay), or null.
+  const DiscreteTimeDelay* computation_delay = nullptr;
 };
 
 /// `sensors` puts the measurement and actuation chain of measurement_chain.h between plant and
@@ -48,6 +51,9 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant,
                            const ClosedLoopLogging& logging,
                            const SensorOptions& sensors = SensorOptions::Ideal());
 
+/// With a computation delay, the voltage on the wire at the start (the delay's register) is the
+/// one that holds the start: V = R_m i + k_b n q̇, as a drive in a steady hold has written it;
+/// without a delay the controller's first sample drives the plant, as CONTROL.md says.
 struct ClosedLoopStart {
   double time_s = -2.0;  // the pre-roll starts here; the RMS counts from t = 0
   Vector q, qdot, current;

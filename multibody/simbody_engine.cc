@@ -1,5 +1,9 @@
 #include "multibody/simbody_engine.h"
 
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
 #include <vector>
 
 #include "multibody/simbody_model.h"
@@ -14,6 +18,25 @@ struct ModelWorkspace final : SimbodyEngine::Workspace {
 SimbodyModel::Workspace& Of(SimbodyEngine::Workspace& w) {
   return static_cast<ModelWorkspace&>(w).w;
 }
+
+bool AllFinite(const double* v, int n) {
+  for (int j = 0; j < n; ++j)
+    if (!std::isfinite(v[j])) return false;
+  return true;
+}
+
+// A state that is not finite (a diverged run) gives NaN, as the closed-form model does, and
+// never reaches Simbody, which throws from deep inside (a NaN inertia) instead.
+bool FillNanUnlessFinite(std::initializer_list<const double*> inputs, int n, double* out,
+                         int out_size) {
+  for (const double* v : inputs) {
+    if (!AllFinite(v, n)) {
+      std::fill(out, out + out_size, std::numeric_limits<double>::quiet_NaN());
+      return true;
+    }
+  }
+  return false;
+}
 }  // namespace
 
 SimbodyEngine::SimbodyEngine(const RobotDescription& robot)
@@ -27,25 +50,30 @@ std::unique_ptr<SimbodyEngine::Workspace> SimbodyEngine::MakeWorkspace() const {
 
 void SimbodyEngine::CalcAccelerations(Workspace& w, const double* q, const double* qdot,
                                       const double* tau, double* qddot) const {
+  if (FillNanUnlessFinite({q, qdot, tau}, num_joints_, qddot, num_joints_)) return;
   const SimTK::Vector& udot = model_->CalcAccelerations(Of(w), q, qdot, tau);
   for (int j = 0; j < num_joints_; ++j) qddot[j] = udot[j];
 }
 
 void SimbodyEngine::CalcMassMatrix(Workspace& w, const double* q, double* m) const {
+  if (FillNanUnlessFinite({q}, num_joints_, m, num_joints_ * num_joints_)) return;
   model_->CalcMassMatrix(Of(w), q, m);
 }
 
 void SimbodyEngine::CalcBias(Workspace& w, const double* q, const double* qdot,
                              double* bias) const {
+  if (FillNanUnlessFinite({q, qdot}, num_joints_, bias, num_joints_)) return;
   model_->CalcBias(Of(w), q, qdot, bias);
 }
 
 void SimbodyEngine::CalcGravity(Workspace& w, const double* q, double* g) const {
   const std::vector<double> at_rest(num_joints_, 0.0);
-  model_->CalcBias(Of(w), q, at_rest.data(), g);
+  CalcBias(w, q, at_rest.data(), g);
 }
 
 double SimbodyEngine::CalcEnergy(Workspace& w, const double* q, const double* qdot) const {
+  double energy;
+  if (FillNanUnlessFinite({q, qdot}, num_joints_, &energy, 1)) return energy;
   return model_->CalcEnergy(Of(w), q, qdot);
 }
 

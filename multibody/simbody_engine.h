@@ -21,6 +21,7 @@ class SimbodyEngine {
     virtual ~Workspace() = default;
   };
 
+  /// Every Calc gives NaN for a state or force that is not finite (never a Simbody exception).
   /// Validates `robot` and builds its Simbody system.
   explicit SimbodyEngine(const RobotDescription& robot);
   ~SimbodyEngine();

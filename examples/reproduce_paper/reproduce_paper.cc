@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "diagrams/experiment.h"
 #include "examples/reproduce_paper/paper_tables.h"
@@ -41,10 +42,30 @@ struct Settings {
 struct Job {
   const Scenario* scenario;
   Variant variant;
+  std::string sensors;  // its measurement chain, a SensorOptions::ByName name
+  bool main = true;     // a run of the tables; else a comparison (ideal, ablation) of them
+  /// The run's name in logs/ and the figures: SCENARIO_VARIANT, under SENSORS/ for a comparison.
+  std::string Name() const {
+    const std::string run = scenario->name + "_" + VariantName(variant);
+    return main ? run : sensors + "/" + run;
+  }
 };
 
-// The runs --only selects: "SCENARIO" or "SCENARIO,VARIANT"; empty selects all 20.
-std::vector<Job> SelectJobs(const std::string& only) {
+// The effects of the measurement chain one at a time, then all of them: the ablation's rows.
+const std::vector<std::pair<std::string, std::string>> kAblation = {
+    {"ideal", "none (ideal)"},
+    {"encoders", "encoders"},
+    {"velocity", "velocity estimate"},
+    {"current", "current noise and ADC"},
+    {"delay", "one sample of delay"},
+    {"output", "DAC and amplifier"},
+    {"realistic", "all (realistic)"}};
+const std::vector<std::string> kAblationVariants = {"AF_DSC", "AF_DSMC_DF"};
+
+// The runs --only selects: "SCENARIO" or "SCENARIO,VARIANT"; empty selects all 20. With a
+// measurement chain other than ideal, each is also run ideal (the tables show both), and the
+// sine AF_DSC and AF_DSMC_DF runs with each effect alone and all together (the ablation).
+std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors) {
   std::vector<Job> jobs;
   std::string scenario_name = only, variant_name;
   if (const auto comma = only.find(','); comma != std::string::npos) {
@@ -57,7 +78,27 @@ std::vector<Job> SelectJobs(const std::string& only) {
   for (const Scenario& s : AllScenarios()) {
     if (picked && picked != &s) continue;
     for (Variant v : AllVariants()) {
-      if (!one_variant || v == chosen) jobs.push_back({&s, v});
+      if (!one_variant || v == chosen) jobs.push_back({&s, v, sensors});
+    }
+  }
+  if (sensors != "ideal") {
+    auto has = [&](const Job& job) {
+      return std::any_of(jobs.begin(), jobs.end(), [&](const Job& j) {
+        return j.scenario == job.scenario && j.variant == job.variant && j.sensors == job.sensors;
+      });
+    };
+    const std::size_t num_main = jobs.size();
+    for (std::size_t k = 0; k < num_main; ++k) {
+      std::vector<std::string> chains{"ideal"};
+      const std::string variant = VariantName(jobs[k].variant);
+      if (jobs[k].scenario->name == "sine" &&
+          std::count(kAblationVariants.begin(), kAblationVariants.end(), variant)) {
+        for (const auto& [chain, label] : kAblation) chains.push_back(chain);
+      }
+      for (const std::string& chain : chains) {
+        const Job comparison{jobs[k].scenario, jobs[k].variant, chain, false};
+        if (!has(comparison)) jobs.push_back(comparison);
+      }
     }
   }
   // Longest runs first, so the threads finish together.
@@ -119,54 +160,119 @@ Log ReportLog(const RunResult& r, const TwoLinkKinematics& kinematics, int every
   return log;
 }
 
-const RunResult* Find(const std::vector<RunResult>& runs, const std::string& scenario,
-                      const std::string& variant) {
-  for (const RunResult& r : runs)
-    if (r.scenario == scenario && r.variant == variant) return &r;
-  return nullptr;
+// The finished runs, by measurement chain, scenario and variant.
+class Runs {
+ public:
+  Runs(const std::vector<Job>& jobs, const std::vector<RunResult>& results) {
+    for (std::size_t k = 0; k < jobs.size(); ++k)
+      runs_[{jobs[k].sensors, jobs[k].scenario->name, VariantName(jobs[k].variant)}] = &results[k];
+  }
+  const RunResult* Find(const std::string& sensors, const std::string& scenario,
+                        const std::string& variant) const {
+    const auto found = runs_.find({sensors, scenario, variant});
+    return found == runs_.end() ? nullptr : found->second;
+  }
+
+ private:
+  std::map<std::tuple<std::string, std::string, std::string>, const RunResult*> runs_;
+};
+
+std::string Diverged(const RunResult& r) {
+  char text[64];
+  std::snprintf(text, sizeof text, "diverged at t = %.3f s", r.stop_time_s);
+  return text;
 }
 
-// One of the paper's tables: our RMS and the paper's, each also in % of the reference row.
-std::string PaperTable(const std::vector<RunResult>& runs, const std::string& title,
+// One of the paper's tables: our RMS and the paper's, each also in % of the reference row; with
+// a measurement chain other than ideal, the ideal run's RMS beside it.
+std::string PaperTable(const Runs& runs, const std::string& sensors, const std::string& title,
                        const std::vector<std::pair<std::string, std::string>>& rows,
                        const std::pair<std::string, std::string>& reference) {
-  const RunResult* ref = Find(runs, reference.first, reference.second);
+  const RunResult* ref = runs.Find(sensors, reference.first, reference.second);
   const auto paper_ref = PaperRms(reference.first, reference.second);
+  const bool beside_ideal = sensors != "ideal";
   std::ostringstream md;
-  md << "### " << title << "\n\n"
-     << "| Control system | Link1 (rad) | Link2 (rad) | Link1 (%) | Link2 (%) | paper Link1 (rad) "
-        "| paper Link2 (rad) | paper Link1 (%) | paper Link2 (%) |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+  md << "### " << title << (beside_ideal ? ", sensors `" + sensors + "`" : "") << "\n\n"
+     << "| Control system | Link1 (rad) | Link2 (rad) | Link1 (%) | Link2 (%) | "
+     << (beside_ideal ? "ideal Link1 (rad) | ideal Link2 (rad) | " : "")
+     << "paper Link1 (rad) | paper Link2 (rad) | paper Link1 (%) | paper Link2 (%) |\n"
+     << (beside_ideal ? "|---|---|---|---|---|---|---|---|---|---|---|\n"
+                      : "|---|---|---|---|---|---|---|---|---|\n");
   bool any = false;
   for (const auto& [scenario, variant] : rows) {
-    const RunResult* r = Find(runs, scenario, variant);
+    const RunResult* r = runs.Find(sensors, scenario, variant);
     if (!r) continue;
     any = true;
     const auto paper = PaperRms(scenario, variant);
     const std::string label = variant + (scenario == "circle_dist" ? " (disturbance)" : "");
-    md << "| " << label << (r->diverged ? " (diverged)" : "");
+    md << "| " << label << (r->diverged ? " (" + Diverged(*r) + ")" : "");
     for (int j = 0; j < 2; ++j) md << " | " << Sci(r->rms_rad[j]);
-    for (int j = 0; j < 2; ++j) md << " | " << (ref ? Percent(100 * r->rms_rad[j] / ref->rms_rad[j]) : "");
+    for (int j = 0; j < 2; ++j)
+      md << " | " << (ref && ref->rms_rad[j] > 0 ? Percent(100 * r->rms_rad[j] / ref->rms_rad[j]) : "");
+    if (beside_ideal) {
+      const RunResult* ideal = runs.Find("ideal", scenario, variant);
+      for (int j = 0; j < 2; ++j) md << " | " << (ideal ? Sci(ideal->rms_rad[j]) : "");
+    }
     for (int j = 0; j < 2; ++j) md << " | " << (paper ? Sci((*paper)[j]) : "");
     for (int j = 0; j < 2; ++j) md << " | " << (paper && paper_ref ? Percent(100 * (*paper)[j] / (*paper_ref)[j]) : "");
     md << " |\n";
   }
-  md << "\n% columns are relative to " << reference.second << " on " << reference.first << ".\n\n";
+  md << "\n% columns are relative to " << reference.second << " on " << reference.first
+     << (beside_ideal ? " with the same sensors" : "") << ".";
+  if (beside_ideal) md << " A diverged run's RMS is over the samples before it stopped.";
+  md << "\n\n";
   return any ? md.str() : "";
 }
 
-std::string ExtraTable(const std::vector<RunResult>& runs) {
+std::string ExtraTable(const Runs& runs, const std::vector<Job>& jobs, const std::string& sensors) {
+  const bool beside_ideal = sensors != "ideal";
   std::ostringstream md;
   md << "### Runs the paper does not report\n\n"
-     << "| scenario | variant | Link1 (rad) | Link2 (rad) | note |\n|---|---|---|---|---|\n";
+     << "| scenario | variant | Link1 (rad) | Link2 (rad) | "
+     << (beside_ideal ? "ideal Link1 (rad) | ideal Link2 (rad) | note |\n|---|---|---|---|---|---|---|\n"
+                      : "note |\n|---|---|---|---|---|\n");
   bool any = false;
-  for (const RunResult& r : runs) {
-    if (PaperRms(r.scenario, r.variant)) continue;
+  for (const Job& job : jobs) {
+    const std::string variant = VariantName(job.variant);
+    if (!job.main || PaperRms(job.scenario->name, variant)) continue;
+    const RunResult& r = *runs.Find(job.sensors, job.scenario->name, variant);
     any = true;
     md << "| " << r.scenario << " | " << r.variant << " | " << Sci(r.rms_rad[0]) << " | "
-       << Sci(r.rms_rad[1]) << " | " << (r.diverged ? r.stop_reason : "") << " |\n";
+       << Sci(r.rms_rad[1]) << " | ";
+    if (beside_ideal) {
+      const RunResult* ideal = runs.Find("ideal", job.scenario->name, variant);
+      for (int j = 0; j < 2; ++j) md << (ideal ? Sci(ideal->rms_rad[j]) : "") << " | ";
+    }
+    md << (r.diverged ? r.stop_reason : "") << " |\n";
   }
   return any ? md.str() + "\n" : "";
+}
+
+// The sine's RMS with each effect of the measurement chain alone and all together: which
+// effect sets the error floor.
+std::string AblationTable(const Runs& runs, int seed) {
+  std::ostringstream md;
+  md << "### Ablation: the sine command, one effect of the measurement chain at a time\n\n"
+     << "| effects on |";
+  for (const auto& v : kAblationVariants) md << " " << v << " Link1 (rad) | " << v << " Link2 (rad) |";
+  md << "\n|---|";
+  for (std::size_t c = 0; c < 2 * kAblationVariants.size(); ++c) md << "---|";
+  md << "\n";
+  bool any = false;
+  for (const auto& [chain, label] : kAblation) {
+    md << "| " << label << " |";
+    for (const auto& v : kAblationVariants) {
+      const RunResult* r = runs.Find(chain, "sine", v);
+      any = any || r;
+      if (!r) md << " | |";
+      else if (r->diverged) md << " " << Diverged(*r) << " | |";
+      else md << " " << Sci(r->rms_rad[0]) << " | " << Sci(r->rms_rad[1]) << " |";
+    }
+    md << "\n";
+  }
+  md << "\nNoise seed " << seed << "; each effect's parameters and their sources are in "
+     << "`diagrams/measurement_chain.h`.\n\n";
+  return any ? md.str() : "";
 }
 
 // A gnuplot figure: panels of (title, y label, curves); a curve is (run, x column, y column, label).
@@ -185,6 +291,7 @@ struct Figure {
   std::string name, title;
   std::vector<Panel> panels;
   int columns;
+  double y_limit = 0;  // > 0: every panel's y range is ±y_limit, and the pre-roll is plotted
 };
 
 // The report logs of the runs, by run name ("sine_AF_DSC").
@@ -195,7 +302,7 @@ fs::path FigureScript(const fs::path& out, const Figure& figure) { return out / 
 
 // Writes the figure's data and gnuplot script; returns the script's path. The data
 // (`figures/NAME.csv`) holds exactly what the figure plots: t >= 0 only (the pre-roll is not
-// part of the experiment), one column per run and quantity, already divided by the curve's
+// part of the experiment; a figure with a y limit shows it), one column per run and quantity, already divided by the curve's
 // scale, so gnuplot reads a narrow file and evaluates no expression.
 fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& figure) {
   const std::string& name = figure.name;
@@ -236,7 +343,7 @@ fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& fig
   const auto first = [](const Log& log) {
     return static_cast<std::size_t>(std::lower_bound(log.times.begin(), log.times.end(), 0.0) - log.times.begin());
   };
-  for (std::size_t k = first(*longest); k < longest->num_samples(); ++k) {
+  for (std::size_t k = figure.y_limit > 0 ? 0 : first(*longest); k < longest->num_samples(); ++k) {
     data.times.push_back(longest->times[k]);
     for (std::size_t s = 0; s < sources.size(); ++s) {
       const Log& log = *sources[s].first;
@@ -252,6 +359,7 @@ fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& fig
      << "set output '" << FigurePng(out, figure).string() << "'\n"
      << "set datafile separator comma\nset datafile columnheaders\nset termoption noenhanced\n"
      << "set grid\nset key top right\nset format y \"%.7g\"\n"
+     << (figure.y_limit > 0 ? "set yrange [" + Sci(-figure.y_limit) + ":" + Sci(figure.y_limit) + "]\n" : "")
      << "set multiplot layout " << rows << "," << columns << " title '" << figure.title << "'\n"
      << plots.str() << "unset multiplot\n";
   WriteText(script, gp.str());
@@ -282,10 +390,12 @@ class FigurePipe {
     std::lock_guard<std::mutex> lock(mutex_);
     fs::remove(png);
     if (pipe_ == nullptr) return;
-    // Each script sets its own terminal and output; reset clears what a script leaves set.
+    // Each script sets its own terminal and output; reset clears what a script leaves set, and
+    // `unset multiplot` ends the multiplot of a script that failed inside it (else the next
+    // script could not set its output).
     std::fprintf(pipe_,
-                 "reset errors\nload '%s'\nunset output\n"
-                 "if (GPVAL_ERRNO != 0) { system \"rm -f '%s'\" }\nreset\n",
+                 "reset errors\nload '%s'\nfailed = GPVAL_ERRNO\nunset multiplot\nunset output\n"
+                 "if (failed != 0) { system \"rm -f '%s'\" }\nreset\n",
                  script.c_str(), png.c_str());
     std::fflush(pipe_);
   }
@@ -311,7 +421,9 @@ struct Diagrams {
 std::vector<Figure> PlanFigures(const std::vector<Job>& jobs) {
   auto have = [&](const std::string& s, const std::vector<std::string>& variants) {
     for (const auto& v : variants) {
-      const auto is_run = [&](const Job& j) { return j.scenario->name == s && VariantName(j.variant) == v; };
+      const auto is_run = [&](const Job& j) {
+        return j.main && j.scenario->name == s && VariantName(j.variant) == v;
+      };
       if (std::none_of(jobs.begin(), jobs.end(), is_run)) return false;
     }
     return true;
@@ -333,9 +445,8 @@ std::vector<Figure> PlanFigures(const std::vector<Job>& jobs) {
     return p;
   };
   std::vector<Figure> drawn;
-  auto draw = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
-    drawn.push_back({name, title, panels, cols});
-  };
+  auto draw = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols,
+                  double y_limit = 0) { drawn.push_back({name, title, panels, cols, y_limit}); };
   const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"};
   if (have("sine", fig3)) {
     draw("fig3_sine_dsc_vs_dsmc", "Fig. 3: sine command, AF_DSC and AF_DSMC",
@@ -380,6 +491,23 @@ std::vector<Figure> PlanFigures(const std::vector<Job>& jobs) {
   if (have("sine_nograv", all)) {
     draw("extra_sine_nograv", "sine without gravity: where deadzone compensation shows",
          {errors("sine_nograv", all, 1), errors("sine_nograv", all, 2)}, 2);
+  }
+  // With a measurement chain: the sine's errors beside the ideal run's, per variant and link,
+  // from the start of the pre-roll (a run may diverge there), clipped at the command's amplitude.
+  const std::string sensors = jobs.front().sensors;
+  if (sensors != "ideal" && have("sine", kAblationVariants)) {
+    std::vector<Panel> panels;
+    for (const auto& v : kAblationVariants) {
+      for (int joint = 1; joint <= 2; ++joint) {
+        const std::string e = "e" + std::to_string(joint);
+        panels.push_back({v + ": tracking error, link " + std::to_string(joint), "t [s]",
+                          "q - qd [rad]",
+                          {{"sine_" + v, "t", e, "sensors " + sensors},
+                           {"ideal/sine_" + v, "t", e, "ideal"}}});
+      }
+    }
+    draw("sine_ideal_vs_sensors", "sine command: ideal measurements against sensors " + sensors,
+         panels, 2, 0.005);
   }
   return drawn;
 }
@@ -439,7 +567,7 @@ int main(int argc, char** argv) {
   try {  // every argument is checked before anything is written
     if (settings.jobs < 1) throw std::invalid_argument("--jobs " + std::to_string(settings.jobs) + ": must be >= 1");
     if (settings.log_every < 1) throw std::invalid_argument("--log-every " + std::to_string(settings.log_every) + ": must be >= 1");
-    jobs = SelectJobs(settings.only);
+    jobs = SelectJobs(settings.only, settings.sensors);
     options.backend = ParseArmBackend(settings.plant);
     options.sensors = SensorOptions::ByName(settings.sensors);
     options.random_seed = settings.seed;
@@ -451,6 +579,7 @@ int main(int argc, char** argv) {
     Rk45Integrator check(options.simulator.rk45);  // rejects a non-positive tolerance now
     const fs::path out(settings.out);
     for (const char* sub : {"logs", "figures", "diagrams"}) fs::create_directories(out / sub);
+    for (const Job& job : jobs) fs::create_directories((out / "logs" / job.Name()).parent_path());
   } catch (const fs::filesystem_error& e) {
     std::cerr << "error: cannot create output folder '" << settings.out << "': " << e.code().message() << "\n";
     return 2;
@@ -480,7 +609,7 @@ int main(int argc, char** argv) {
   const std::vector<Figure> figures = PlanFigures(jobs);
   RunLogs logs;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    logs[jobs[k].scenario->name + "_" + VariantName(jobs[k].variant)] = &report_logs[k];
+    logs[jobs[k].Name()] = &report_logs[k];
   }
   std::vector<std::vector<std::size_t>> figures_of_run(jobs.size());
   std::vector<std::atomic<int>> runs_left(figures.size());
@@ -489,7 +618,7 @@ int main(int argc, char** argv) {
     for (const Panel& p : figures[f].panels)
       for (const Curve& c : p.curves) runs.insert(c.run);
     for (std::size_t k = 0; k < jobs.size(); ++k) {
-      if (runs.count(jobs[k].scenario->name + "_" + VariantName(jobs[k].variant))) figures_of_run[k].push_back(f);
+      if (runs.count(jobs[k].Name())) figures_of_run[k].push_back(f);
     }
     runs_left[f] = static_cast<int>(runs.size());
   }
@@ -503,14 +632,16 @@ int main(int argc, char** argv) {
   auto worker = [&] {
     for (std::size_t k = next++; k < jobs.size(); k = next++) {
       try {
-        results[k] = RunExperiment(*jobs[k].scenario, jobs[k].variant, options);
+        ExperimentOptions job_options = options;
+        job_options.sensors = SensorOptions::ByName(jobs[k].sensors);
+        results[k] = RunExperiment(*jobs[k].scenario, jobs[k].variant, job_options);
         const RunResult& r = results[k];
-        const std::string run = r.scenario + "_" + r.variant;
         report_logs[k] = ReportLog(r, kinematics, settings.log_every);
-        WriteCsv((out / "logs" / (run + ".csv")).string(), {&report_logs[k]});
+        WriteCsv((out / "logs" / (jobs[k].Name() + ".csv")).string(), {&report_logs[k]});
         std::lock_guard<std::mutex> lock(print);
-        std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s simulated %5.1f s in %6.2f s wall, %lld derivative evaluations%s\n",
-                     ++done, jobs.size(), r.scenario.c_str(), r.variant.c_str(),
+        const std::string chain = jobs[k].main ? "" : " (" + jobs[k].sensors + ")";
+        std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s%s simulated %5.1f s in %6.2f s wall, %lld derivative evaluations%s\n",
+                     ++done, jobs.size(), r.scenario.c_str(), r.variant.c_str(), chain.c_str(),
                      r.stop_time_s + options.preroll_s, r.wall_s,
                      static_cast<long long>(r.integrator.derivative_evaluations),
                      r.diverged ? (" - " + r.stop_reason).c_str() : "");
@@ -539,11 +670,14 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  const Runs runs(jobs, results);
   try {
-    std::ostringstream summary;
+    std::ostringstream summary;  // the runs of the tables only
     summary << "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s\n";
     summary.precision(17);
-    for (const RunResult& r : results) {
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      if (!jobs[k].main) continue;
+      const RunResult& r = results[k];
       const auto paper = PaperRms(r.scenario, r.variant);
       summary << r.scenario << ',' << r.variant << ',' << r.rms_rad[0] << ',' << r.rms_rad[1] << ',';
       if (paper) summary << (*paper)[0] << ',' << (*paper)[1];
@@ -564,15 +698,16 @@ int main(int argc, char** argv) {
     }
 
     const std::string table3 = PaperTable(
-        results, "Table 3: RMS tracking error, sine command",
+        runs, settings.sensors, "Table 3: RMS tracking error, sine command",
         {{"sine", "AF_DSC"}, {"sine", "AF_DSMC"}, {"sine", "AF_DSMC_D"}, {"sine", "AF_DSMC_DF"}},
         {"sine", "AF_DSC"});
     const std::string table4 = PaperTable(
-        results, "Table 4: RMS tracking error, circle command",
+        runs, settings.sensors, "Table 4: RMS tracking error, circle command",
         {{"circle", "AF_DSMC"}, {"circle", "AF_DSMC_D"}, {"circle", "AF_DSMC_DF"},
          {"circle_dist", "AF_DSC_DF"}, {"circle_dist", "AF_DSMC_DF"}},
         {"circle", "AF_DSMC"});
-    const std::string extra = ExtraTable(results);
+    const std::string extra = ExtraTable(runs, jobs, settings.sensors) +
+                              (settings.sensors == "ideal" ? "" : AblationTable(runs, settings.seed));
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::ostringstream report;
@@ -595,7 +730,9 @@ int main(int argc, char** argv) {
            << table3 << table4 << extra;
     for (const auto& f : drawn_figures) report << "![" << f << "](figures/" << f << ".png)\n\n";
     report << "Logs: `logs/SCENARIO_VARIANT.csv` (every " << settings.log_every
-           << "th sample of the 1 kHz controller); controller diagrams: `diagrams/VARIANT.svg`.\n";
+           << "th sample of the 1 kHz controller"
+           << (settings.sensors == "ideal" ? "" : "; the comparison runs under logs/SENSORS/")
+           << "); controller diagrams: `diagrams/VARIANT.svg`.\n";
     WriteText(out / "report.md", report.str());
 
     std::cout << table3 << table4 << extra;
@@ -605,7 +742,8 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  for (const RunResult& r : results)
-    if (r.diverged) return 1;
+  // The tables' runs set the exit code: a comparison run that diverges is a finding.
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    if (jobs[k].main && results[k].diverged) return 1;
   return 0;
 }

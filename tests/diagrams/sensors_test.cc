@@ -65,6 +65,20 @@ TEST(Sensors, EachEffectAloneChangesTheRun) {
   EXPECT_LT(encoders.rms_rad.maxCoeff(), 1e-3);
 }
 
+// With one sample of delay, the voltage on the wire at the start is the one that holds the start
+// current (R_m i0: the arm is at rest), as in a drive that was holding the arm: the current stays
+// at i0 over the first sample instead of decaying towards 0 under a zero register.
+TEST(Sensors, DelayStartsFromTheHoldingVoltage) {
+  const RunResult r = ShortSine(Variant::kAfDsc, SensorOptions::ByName("delay"), 0, 0.01);
+  const int i1 = r.tracking.ColumnIndex("i1");
+  ASSERT_GE(r.tracking.num_samples(), 2u);
+  for (int j = 0; j < 2; ++j) {
+    const double start = r.tracking.value(0, i1 + j), after_one_sample = r.tracking.value(1, i1 + j);
+    EXPECT_GT(std::abs(start), 10.0) << "joint " << j + 1;  // sine: (51.1, 12.3) A hold the arm
+    EXPECT_NEAR(after_one_sample, start, 1e-9 * std::abs(start)) << "joint " << j + 1;
+  }
+}
+
 TEST(Sensors, BadOptionsAreNamed) {
   EXPECT_THAT([] { SensorOptions::ByName("perfect"); },
               ::testing::ThrowsMessage<std::invalid_argument>(

@@ -51,8 +51,31 @@ if command -v gnuplot >/dev/null; then
   [ "$(head -1 "$data" | tr ',' '\n' | wc -l)" -eq 7 ] || fail "fig4 data columns: $(head -1 "$data")"
   [ "$(sed -n 2p "$data" | cut -d, -f1)" = "0" ] || fail "fig4 data does not start at t = 0: $(sed -n 2p "$data")"
 fi
+# With a measurement chain, each run is also run ideal and the sine AF_DSC and AF_DSMC_DF with
+# each effect alone (the ablation); summary.csv keeps the tables' runs only.
+"$bin" --only sine --plant analytic --integrator rk45 --sensors encoders --out "$scratch/chain" \
+  >/dev/null 2>&1 || fail "sine runs with encoders failed"
+report="$scratch/chain/report.md"
+grep -q "Table 3: RMS tracking error, sine command, sensors \`encoders\`" "$report" || fail "no Table 3 for the chain"
+grep -q "| ideal Link1 (rad) | ideal Link2 (rad) |" "$report" || fail "no ideal columns beside the chain's"
+[ "$(grep -c '^| \(none (ideal)\|encoders\|velocity estimate\|current noise and ADC\|one sample of delay\|DAC and amplifier\|all (realistic)\) |' "$report")" -eq 7 ] \
+  || fail "the ablation does not have its 7 rows"
+[ "$(wc -l <"$scratch/chain/summary.csv")" -eq 6 ] || fail "summary.csv holds more than the 5 sine runs"
+for f in logs/sine_AF_DSC.csv logs/ideal/sine_AF_DSMC.csv logs/delay/sine_AF_DSMC_DF.csv logs/realistic/sine_AF_DSC.csv; do
+  [ -s "$scratch/chain/$f" ] || fail "missing $f"
+done
+# The ablation's encoders row is the tables' run, and its ideal row the ideal column's.
+main=$(grep '^| AF_DSC |' "$report" | head -1 | cut -d'|' -f3,4)
+ideal=$(grep '^| AF_DSC |' "$report" | head -1 | cut -d'|' -f7,8)
+[ "$(grep '^| encoders |' "$report" | cut -d'|' -f3,4)" = "$main" ] || fail "ablation encoders row differs from Table 3"
+[ "$(grep '^| none (ideal) |' "$report" | cut -d'|' -f3,4)" = "$ideal" ] || fail "ablation ideal row differs from the ideal column"
+if command -v gnuplot >/dev/null; then
+  [ -s "$scratch/chain/figures/sine_ideal_vs_sensors.png" ] || fail "no figure of ideal against the chain"
+fi
+
 # A figure whose script fails in gnuplot is reported, and the others are still drawn: a gnuplot
-# that appends a failing plot to Fig. 3's script before loading it.
+# that adds a failing plot inside Fig. 3's multiplot before loading it (with one job, Fig. 3 is
+# queued first, so the figures after it show that the failed multiplot was closed).
 if command -v gnuplot >/dev/null; then
   real=$(command -v gnuplot)
   broken="$scratch/brokenbin"
@@ -61,13 +84,13 @@ if command -v gnuplot >/dev/null; then
 #!/bin/sh
 while IFS= read -r line; do
   case "\$line" in
-    "load '"*fig3_sine_dsc_vs_dsmc.gp"'") f=\${line#load \'}; echo "plot undefined_function(x)" >>"\${f%\'}" ;;
+    "load '"*fig3_sine_dsc_vs_dsmc.gp"'") f=\${line#load \'}; sed -i 's/^unset multiplot\$/plot undefined_function(x)\\nunset multiplot/' "\${f%\'}" ;;
   esac
   printf '%s\n' "\$line"
 done | "$real"
 EOS
   chmod +x "$broken/gnuplot"
-  PATH="$broken:$PATH" "$bin" --only sine --plant analytic --integrator rk45 --out "$scratch/broken" \
+  PATH="$broken:$PATH" "$bin" --only sine --plant analytic --integrator rk45 --jobs 1 --out "$scratch/broken" \
     >/dev/null 2>"$scratch/broken.err" || fail "sine runs with a failing figure script failed"
   grep -q "could not draw fig3_sine_dsc_vs_dsmc" "$scratch/broken.err" || fail "no warning for the failed figure"
   [ ! -e "$scratch/broken/figures/fig3_sine_dsc_vs_dsmc.png" ] || fail "the failed figure left a PNG"

@@ -76,6 +76,31 @@ TEST(Urdf, SimbodyNominalModelOfThePaperArmEqualsTheClosedForm) {
   }
 }
 
+// A diverged run's state (NaN, infinity) gives NaN like the closed form, never a Simbody
+// exception; and the next finite state is answered as before.
+TEST(Urdf, SimbodyGivesNanForAStateThatIsNotFinite) {
+  const RobotDescription robot = LoadUrdf(kModels + "/scorbot_2link.urdf");
+  const SimbodyEngine engine(robot);
+  auto workspace = engine.MakeWorkspace();
+  const double finite[2] = {0.3, -1.2}, tau[2] = {1, 2};
+  for (const double bad : {NAN, INFINITY, -INFINITY}) {
+    const double q[2] = {0.3, bad};
+    double qddot[2] = {0, 0}, m[4] = {0, 0, 0, 0}, bias[2] = {0, 0};
+    engine.CalcAccelerations(*workspace, q, finite, tau, qddot);
+    engine.CalcMassMatrix(*workspace, q, m);
+    engine.CalcBias(*workspace, finite, q, bias);  // q̇ not finite
+    EXPECT_TRUE(std::isnan(qddot[0]) && std::isnan(qddot[1])) << bad;
+    EXPECT_TRUE(std::isnan(m[0]) && std::isnan(m[3])) << bad;
+    EXPECT_TRUE(std::isnan(bias[0]) && std::isnan(bias[1])) << bad;
+    EXPECT_TRUE(std::isnan(engine.CalcEnergy(*workspace, q, finite))) << bad;
+  }
+  const SimbodyNominalDynamics nominal(robot);
+  const TwoLinkModel closed(ArmModel::ScorbotPaper());
+  const Eigen::Vector2d q(0.3, -1.2);
+  EXPECT_LT((nominal.MassMatrix(q) - closed.MassMatrix(q)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_TRUE(nominal.MassMatrix(Eigen::Vector2d(NAN, 0)).array().isNaN().all());
+}
+
 TEST(Urdf, NominalInterfaceOfTheClosedFormAgreesWithItsFixedSizeForm) {
   const TwoLinkModel closed(ArmModel::ScorbotPaper());
   const NominalDynamics& nominal = closed;
