@@ -35,15 +35,14 @@ namespace {
 // wires exactly what CONTROL.md describes: the plant's outputs and a ZOH.
 struct Chain {
   const OutputPort *q, *qdot, *i;  // to the controller
-  const InputPort* command;        // the controller's V goes here
-  const OutputPort* held;          // the held voltage, before the disturbance
-  const DiscreteTimeDelay* delay;  // the computation delay, if any
+  const InputPort* command = nullptr;        // the controller's V goes here
+  const OutputPort* held = nullptr;          // the held voltage, before the disturbance
+  const DiscreteTimeDelay* delay = nullptr;  // the computation delay, if any
 };
 
 Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, double period_s,
                 int n) {
-  Chain c{&plant.get_output_port("q"), &plant.get_output_port("qdot"), &plant.get_output_port("i"),
-          nullptr, nullptr, nullptr};
+  Chain c{&plant.get_output_port("q"), &plant.get_output_port("qdot"), &plant.get_output_port("i")};
   if (s.encoders) {
     auto& encoder = b.AddSystem<RotaryEncoder>(s.counts_per_revolution, "encoder");
     b.Connect(*c.q, encoder.get_input_port("q"));
@@ -195,9 +194,9 @@ ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start
   loop.plant.SetState(*context, start.q, start.qdot, start.current);
   if (loop.computation_delay) {
     const DcMotorParams& motor = loop.plant.motor->params();
-    const Vector held = motor.resistance_ohm.cwiseProduct(start.current) +
-                        motor.back_emf_constant.cwiseProduct(motor.gear_ratio)
-                            .cwiseProduct(start.qdot);
+    const Vector held =
+        motor.resistance_ohm.cwiseProduct(start.current) +
+        motor.back_emf_constant.cwiseProduct(motor.gear_ratio).cwiseProduct(start.qdot);
     context->SetDiscreteState(*loop.computation_delay, held.replicate(2, 1));
   }
 

@@ -53,13 +53,11 @@ struct Job {
 
 // The effects of the measurement chain one at a time, then all of them: the ablation's rows.
 const std::vector<std::pair<std::string, std::string>> kAblation = {
-    {"ideal", "none (ideal)"},
-    {"encoders", "encoders"},
-    {"velocity", "velocity estimate"},
-    {"current", "current noise and ADC"},
-    {"delay", "one sample of delay"},
-    {"output", "DAC and amplifier"},
-    {"realistic", "all (realistic)"}};
+    {"ideal", "none (ideal)"},         {"encoders", "encoders"},
+    {"velocity", "velocity estimate"}, {"current", "current noise and ADC"},
+    {"delay", "one sample of delay"},  {"output", "DAC and amplifier"},
+    {"realistic", "all (realistic)"},
+};
 const std::vector<std::string> kAblationVariants = {"AF_DSC", "AF_DSMC_DF"};
 
 // The runs --only selects: "SCENARIO" or "SCENARIO,VARIANT"; empty selects all 20. With a
@@ -208,7 +206,8 @@ std::string PaperTable(const Runs& runs, const std::string& sensors, const std::
     md << "| " << label << (r->diverged ? " (" + Diverged(*r) + ")" : "");
     for (int j = 0; j < 2; ++j) md << " | " << Sci(r->rms_rad[j]);
     for (int j = 0; j < 2; ++j)
-      md << " | " << (ref && ref->rms_rad[j] > 0 ? Percent(100 * r->rms_rad[j] / ref->rms_rad[j]) : "");
+      md << " | "
+         << (ref && ref->rms_rad[j] > 0 ? Percent(100 * r->rms_rad[j] / ref->rms_rad[j]) : "");
     if (beside_ideal) {
       const RunResult* ideal = runs.Find("ideal", scenario, variant);
       for (int j = 0; j < 2; ++j) md << " | " << (ideal ? Sci(ideal->rms_rad[j]) : "");
@@ -229,8 +228,9 @@ std::string ExtraTable(const Runs& runs, const std::vector<Job>& jobs, const std
   std::ostringstream md;
   md << "### Runs the paper does not report\n\n"
      << "| scenario | variant | Link1 (rad) | Link2 (rad) | "
-     << (beside_ideal ? "ideal Link1 (rad) | ideal Link2 (rad) | note |\n|---|---|---|---|---|---|---|\n"
-                      : "note |\n|---|---|---|---|---|\n");
+     << (beside_ideal
+             ? "ideal Link1 (rad) | ideal Link2 (rad) | note |\n|---|---|---|---|---|---|---|\n"
+             : "note |\n|---|---|---|---|---|\n");
   bool any = false;
   for (const Job& job : jobs) {
     const std::string variant = VariantName(job.variant);
@@ -254,7 +254,8 @@ std::string AblationTable(const Runs& runs, int seed) {
   std::ostringstream md;
   md << "### Ablation: the sine command, one effect of the measurement chain at a time\n\n"
      << "| effects on |";
-  for (const auto& v : kAblationVariants) md << " " << v << " Link1 (rad) | " << v << " Link2 (rad) |";
+  for (const auto& v : kAblationVariants)
+    md << " " << v << " Link1 (rad) | " << v << " Link2 (rad) |";
   md << "\n|---|";
   for (std::size_t c = 0; c < 2 * kAblationVariants.size(); ++c) md << "---|";
   md << "\n";
@@ -264,9 +265,12 @@ std::string AblationTable(const Runs& runs, int seed) {
     for (const auto& v : kAblationVariants) {
       const RunResult* r = runs.Find(chain, "sine", v);
       any = any || r;
-      if (!r) md << " | |";
-      else if (r->diverged) md << " " << Diverged(*r) << " | |";
-      else md << " " << Sci(r->rms_rad[0]) << " | " << Sci(r->rms_rad[1]) << " |";
+      if (!r)
+        md << " | |";
+      else if (r->diverged)
+        md << " " << Diverged(*r) << " | |";
+      else
+        md << " " << Sci(r->rms_rad[0]) << " | " << Sci(r->rms_rad[1]) << " |";
     }
     md << "\n";
   }
@@ -291,7 +295,7 @@ struct Figure {
   std::string name, title;
   std::vector<Panel> panels;
   int columns;
-  double y_limit = 0;  // > 0: every panel's y range is ±y_limit, and the pre-roll is plotted
+  double clip = 0;  // > 0: the pre-roll is plotted, and |y| > clip is left out (a diverging run)
 };
 
 // The report logs of the runs, by run name ("sine_AF_DSC").
@@ -302,8 +306,9 @@ fs::path FigureScript(const fs::path& out, const Figure& figure) { return out / 
 
 // Writes the figure's data and gnuplot script; returns the script's path. The data
 // (`figures/NAME.csv`) holds exactly what the figure plots: t >= 0 only (the pre-roll is not
-// part of the experiment; a figure with a y limit shows it), one column per run and quantity, already divided by the curve's
-// scale, so gnuplot reads a narrow file and evaluates no expression.
+// part of the experiment; a figure that clips shows it), one column per run and quantity,
+// already divided by the curve's scale, so gnuplot reads a narrow file and evaluates no
+// expression.
 fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& figure) {
   const std::string& name = figure.name;
   const std::vector<Panel>& panels = figure.panels;
@@ -343,11 +348,12 @@ fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& fig
   const auto first = [](const Log& log) {
     return static_cast<std::size_t>(std::lower_bound(log.times.begin(), log.times.end(), 0.0) - log.times.begin());
   };
-  for (std::size_t k = figure.y_limit > 0 ? 0 : first(*longest); k < longest->num_samples(); ++k) {
+  for (std::size_t k = figure.clip > 0 ? 0 : first(*longest); k < longest->num_samples(); ++k) {
     data.times.push_back(longest->times[k]);
     for (std::size_t s = 0; s < sources.size(); ++s) {
       const Log& log = *sources[s].first;
-      data.values.push_back(k < log.num_samples() ? log.value(k, sources[s].second) / scales[s] : NAN);
+      const double y = k < log.num_samples() ? log.value(k, sources[s].second) / scales[s] : NAN;
+      data.values.push_back(figure.clip > 0 && !(std::abs(y) <= figure.clip) ? NAN : y);
     }
   }
   WriteCsv((out / "figures" / (name + ".csv")).string(), {&data});
@@ -359,7 +365,6 @@ fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& fig
      << "set output '" << FigurePng(out, figure).string() << "'\n"
      << "set datafile separator comma\nset datafile columnheaders\nset termoption noenhanced\n"
      << "set grid\nset key top right\nset format y \"%.7g\"\n"
-     << (figure.y_limit > 0 ? "set yrange [" + Sci(-figure.y_limit) + ":" + Sci(figure.y_limit) + "]\n" : "")
      << "set multiplot layout " << rows << "," << columns << " title '" << figure.title << "'\n"
      << plots.str() << "unset multiplot\n";
   WriteText(script, gp.str());
@@ -445,8 +450,10 @@ std::vector<Figure> PlanFigures(const std::vector<Job>& jobs) {
     return p;
   };
   std::vector<Figure> drawn;
-  auto draw = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols,
-                  double y_limit = 0) { drawn.push_back({name, title, panels, cols, y_limit}); };
+  auto draw = [&](const std::string& name, const std::string& title,
+                  const std::vector<Panel>& panels, int cols, double clip = 0) {
+    drawn.push_back({name, title, panels, cols, clip});
+  };
   const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"};
   if (have("sine", fig3)) {
     draw("fig3_sine_dsc_vs_dsmc", "Fig. 3: sine command, AF_DSC and AF_DSMC",
@@ -493,17 +500,19 @@ std::vector<Figure> PlanFigures(const std::vector<Job>& jobs) {
          {errors("sine_nograv", all, 1), errors("sine_nograv", all, 2)}, 2);
   }
   // With a measurement chain: the sine's errors beside the ideal run's, per variant and link,
-  // from the start of the pre-roll (a run may diverge there), clipped at the command's amplitude.
+  // from the start of the pre-roll (a run may diverge there); errors beyond the command's
+  // amplitude are left out, so that a diverging run does not set the scale.
   const std::string sensors = jobs.front().sensors;
   if (sensors != "ideal" && have("sine", kAblationVariants)) {
     std::vector<Panel> panels;
     for (const auto& v : kAblationVariants) {
       for (int joint = 1; joint <= 2; ++joint) {
         const std::string e = "e" + std::to_string(joint);
-        panels.push_back({v + ": tracking error, link " + std::to_string(joint), "t [s]",
-                          "q - qd [rad]",
-                          {{"sine_" + v, "t", e, "sensors " + sensors},
-                           {"ideal/sine_" + v, "t", e, "ideal"}}});
+        panels.push_back(
+            {v + ": tracking error, link " + std::to_string(joint),
+             "t [s]",
+             "q - qd [rad]",
+             {{"sine_" + v, "t", e, "sensors " + sensors}, {"ideal/sine_" + v, "t", e, "ideal"}}});
       }
     }
     draw("sine_ideal_vs_sensors", "sine command: ideal measurements against sensors " + sensors,
@@ -640,7 +649,9 @@ int main(int argc, char** argv) {
         WriteCsv((out / "logs" / (jobs[k].Name() + ".csv")).string(), {&report_logs[k]});
         std::lock_guard<std::mutex> lock(print);
         const std::string chain = jobs[k].main ? "" : " (" + jobs[k].sensors + ")";
-        std::fprintf(stderr, "[%2zu/%zu] %-11s %-10s%s simulated %5.1f s in %6.2f s wall, %lld derivative evaluations%s\n",
+        std::fprintf(stderr,
+                     "[%2zu/%zu] %-11s %-10s%s simulated %5.1f s in %6.2f s wall, %lld derivative "
+                     "evaluations%s\n",
                      ++done, jobs.size(), r.scenario.c_str(), r.variant.c_str(), chain.c_str(),
                      r.stop_time_s + options.preroll_s, r.wall_s,
                      static_cast<long long>(r.integrator.derivative_evaluations),
@@ -701,13 +712,17 @@ int main(int argc, char** argv) {
         runs, settings.sensors, "Table 3: RMS tracking error, sine command",
         {{"sine", "AF_DSC"}, {"sine", "AF_DSMC"}, {"sine", "AF_DSMC_D"}, {"sine", "AF_DSMC_DF"}},
         {"sine", "AF_DSC"});
-    const std::string table4 = PaperTable(
-        runs, settings.sensors, "Table 4: RMS tracking error, circle command",
-        {{"circle", "AF_DSMC"}, {"circle", "AF_DSMC_D"}, {"circle", "AF_DSMC_DF"},
-         {"circle_dist", "AF_DSC_DF"}, {"circle_dist", "AF_DSMC_DF"}},
-        {"circle", "AF_DSMC"});
-    const std::string extra = ExtraTable(runs, jobs, settings.sensors) +
-                              (settings.sensors == "ideal" ? "" : AblationTable(runs, settings.seed));
+    const std::string table4 =
+        PaperTable(runs, settings.sensors, "Table 4: RMS tracking error, circle command",
+                   {{"circle", "AF_DSMC"},
+                    {"circle", "AF_DSMC_D"},
+                    {"circle", "AF_DSMC_DF"},
+                    {"circle_dist", "AF_DSC_DF"},
+                    {"circle_dist", "AF_DSMC_DF"}},
+                   {"circle", "AF_DSMC"});
+    const std::string extra =
+        ExtraTable(runs, jobs, settings.sensors) +
+        (settings.sensors == "ideal" ? "" : AblationTable(runs, settings.seed));
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::ostringstream report;

@@ -43,8 +43,8 @@ TEST(Sensors, RealisticRunIsRepeatableForASeedAndDiffersAcrossSeeds) {
   const RunResult a = ShortSine(Variant::kAfDsc, SensorOptions::Realistic(), 1);
   const RunResult b = ShortSine(Variant::kAfDsc, SensorOptions::Realistic(), 1);
   const RunResult c = ShortSine(Variant::kAfDsc, SensorOptions::Realistic(), 2);
-  // (Realistic runs may diverge — README "Towards the experiment"; a diverged run is repeatable
-  // too.)
+  // (Realistic sine runs diverge — README "How close to the experiment"; a diverged run is
+  // repeatable too.)
   ASSERT_GT(a.tracking.num_samples(), 100u);
   EXPECT_EQ(a.tracking.values, b.tracking.values);
   EXPECT_EQ(a.stop_reason, b.stop_reason);
@@ -73,7 +73,8 @@ TEST(Sensors, DelayStartsFromTheHoldingVoltage) {
   const int i1 = r.tracking.ColumnIndex("i1");
   ASSERT_GE(r.tracking.num_samples(), 2u);
   for (int j = 0; j < 2; ++j) {
-    const double start = r.tracking.value(0, i1 + j), after_one_sample = r.tracking.value(1, i1 + j);
+    const double start = r.tracking.value(0, i1 + j),
+                 after_one_sample = r.tracking.value(1, i1 + j);
     EXPECT_GT(std::abs(start), 10.0) << "joint " << j + 1;  // sine: (51.1, 12.3) A hold the arm
     EXPECT_NEAR(after_one_sample, start, 1e-9 * std::abs(start)) << "joint " << j + 1;
   }
