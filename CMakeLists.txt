@@ -64,10 +64,11 @@ target_link_libraries(blocksim INTERFACE blocksim_diagrams blocksim_blocks block
                       blocksim_framework)
 install(TARGETS blocksim EXPORT blocksimTargets)
 
-foreach(dir framework blocks multibody diagrams)
+foreach(dir framework blocks multibody diagrams)  # framework/analysis/ included
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/blocksim/${dir}
           FILES_MATCHING PATTERN "*.h"
-          PATTERN "simbody_model.h" EXCLUDE)  # Simbody's headers stay out of blocksim's
+          PATTERN "simbody_model.h" EXCLUDE  # Simbody's headers stay out of blocksim's
+          PATTERN "study.h" EXCLUDE PATTERN "study_database.h" EXCLUDE)  # not installed
 endforeach()
 
 include(CMakePackageConfigHelpers)

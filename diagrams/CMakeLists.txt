@@ -1,3 +1,10 @@
 blocksim_add_library(blocksim_diagrams
-  SOURCES scorbot_plant.cc controller_params.cc controllers.cc measurement_chain.cc closed_loop.cc experiment.cc robot_experiment.cc
+  SOURCES scorbot_plant.cc controller_params.cc controllers.cc measurement_chain.cc closed_loop.cc experiment.cc robot_experiment.cc plant_uncertainty.cc
   PUBLIC_DEPS blocksim_blocks blocksim_multibody blocksim_framework)
+
+# Robustness studies: the YAML study file and the SQLite results store (not part of the
+# installed package, whose users need neither).
+find_package(yaml-cpp REQUIRED)
+find_package(SQLite3 REQUIRED)
+add_library(blocksim_study study.cc study_database.cc)
+target_link_libraries(blocksim_study PUBLIC blocksim_diagrams PRIVATE yaml-cpp SQLite::SQLite3 blocksim_warnings)

@@ -41,7 +41,7 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   e.plant_params.arm.payload_kg += scenario.payload_kg;
   if (!scenario.gravity) e.plant_params.arm.gravity_m_s2 = 0;
   ControllerParams controller = options.controller;
-  const ArmModel& arm = options.plant.arm;
+  const ArmModel& arm = options.reference_arm ? *options.reference_arm : options.plant.arm;
 
   // The reference, holding qd(0) before t = 0.
   std::unique_ptr<JointTrajectory> reference;
@@ -98,6 +98,7 @@ RunResult RunExperiment(const Scenario& preset, Variant variant, const Experimen
   r.scenario = e.scenario.name;
   r.variant = VariantName(variant);
   r.rms_rad = run.rms_rad;
+  r.max_abs_error_rad = run.max_abs_error_rad;
   r.diverged = run.diverged;
   r.stop_time_s = run.stop_time_s;
   r.stop_reason = std::move(run.stop_reason);

@@ -9,6 +9,7 @@
 // the initialisation of section 6 (pre-roll, holding current, W2 warm start), the divergence
 // stop and the RMS metric.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct ExperimentOptions {
   /// A user's joint reference (CSV: t, q1, q2, optionally dq1, dq2) in place of the scenario's
   /// trajectory; the run then lasts until the file's last time. Empty: the built-in one.
   std::string reference_csv;
+  /// The arm whose kinematics turn the circle into joint angles; empty: the plant's. A
+  /// robustness study perturbs `plant` and keeps the reference of the nominal arm here.
+  std::optional<ArmModel> reference_arm;
   /// The measurement and actuation chain between plant and controller (measurement_chain.h);
   /// Ideal() is CONTROL.md exactly. `random_seed` seeds its noise.
   SensorOptions sensors = SensorOptions::Ideal();
@@ -69,6 +73,7 @@ struct RunResult {
   std::string scenario;
   std::string variant;
   Vector rms_rad = Vector::Zero(2);  // per joint, over the samples in [0, min(T, stop))
+  Vector max_abs_error_rad = Vector::Zero(2);  // per joint, over the same samples
   bool diverged = false;
   double stop_time_s = 0;   // the end time, or when the run was stopped
   std::string stop_reason;  // empty unless diverged

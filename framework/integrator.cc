@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "framework/format.h"
+
 namespace blocksim {
 
 Rk4Integrator::Rk4Integrator(double step_s) : step_(step_s) {
@@ -42,8 +44,11 @@ Rk45Integrator::Rk45Integrator(Rk45Settings settings) : s_(settings), h_(setting
   auto require = [](bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("Rk45Integrator: " + what);
   };
-  require(s_.rtol > 0, "rtol = " + std::to_string(s_.rtol) + ", must be > 0");
-  require(s_.atol > 0, "atol = " + std::to_string(s_.atol) + ", must be > 0");
+  // A tolerance must be finite: 1e309 parses as infinity, which would accept any step.
+  require(s_.rtol > 0 && std::isfinite(s_.rtol),
+          "rtol = " + FormatNumber(s_.rtol) + ", must be > 0 and finite");
+  require(s_.atol > 0 && std::isfinite(s_.atol),
+          "atol = " + FormatNumber(s_.atol) + ", must be > 0 and finite");
   require(s_.min_step_s > 0, "min_step_s must be > 0");
   require(s_.max_step_s >= s_.min_step_s, "max_step_s must be >= min_step_s");
   require(s_.initial_step_s > 0, "initial_step_s must be > 0");

@@ -21,9 +21,10 @@ expect_error "jobs -1" --jobs -1 --out "$scratch/c"
 expect_error "unknown plant 'mujoco'" --plant mujoco --out "$scratch/d"
 expect_error "unknown integrator 'euler'" --integrator euler --out "$scratch/e"
 expect_error "unknown sensors 'perfect'" --sensors perfect --out "$scratch/f"
+expect_error "atol = inf, must be > 0 and finite" --integrator rk45 --atol 1e309 --out "$scratch/g"
 touch "$scratch/file"
 expect_error "cannot create output folder '$scratch/file/out'" --out "$scratch/file/out"
-for d in a b c d e f; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
+for d in a b c d e f g; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
 
 # A good run of one scenario and variant writes the files the README promises.
 "$bin" --only sine,AF_DSC --plant analytic --out "$scratch/ok" >/dev/null 2>"$scratch/progress" || fail "good run failed"

@@ -1,0 +1,262 @@
+#include "diagrams/study.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "framework/format.h"
+
+namespace blocksim {
+
+namespace {
+
+// Errors name the file, the line (1-based) and the key.
+class StudyReader {
+ public:
+  explicit StudyReader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
+                         const std::string& what) const {
+    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+    throw std::invalid_argument(source_ + (line > 0 ? ":" + std::to_string(line) : "") +
+                                ": key '" + key + "': " + what);
+  }
+
+  // A map's keys must all be among `known`.
+  void CheckKeys(const YAML::Node& map, const std::string& where,
+                 const std::vector<std::string>& known) const {
+    if (!map.IsMap()) Fail(map, where, "must be a map");
+    for (const auto& entry : map) {
+      const std::string key = entry.first.Scalar();
+      bool ok = false;
+      for (const auto& k : known) ok = ok || k == key;
+      if (ok) continue;
+      std::string valid;
+      for (const auto& k : known) valid += (valid.empty() ? "" : ", ") + k;
+      Fail(entry.first, where.empty() ? key : where + "." + key,
+           "unknown key (valid: " + valid + ")");
+    }
+  }
+
+  template <typename T>
+  T Scalar(const YAML::Node& node, const std::string& key, const char* type) const {
+    if (!node.IsScalar()) Fail(node, key, std::string("must be ") + type);
+    try {
+      return node.as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(node, key, std::string("'") + node.Scalar() + "' is not " + type);
+    }
+  }
+
+  double Number(const YAML::Node& node, const std::string& key) const {
+    const double v = Scalar<double>(node, key, "a number");
+    if (!std::isfinite(v)) Fail(node, key, "'" + node.Scalar() + "' is not finite");
+    return v;
+  }
+
+  std::vector<std::string> Names(const YAML::Node& node, const std::string& key) const {
+    std::vector<std::string> names;
+    if (node.IsScalar()) return {node.Scalar()};
+    if (!node.IsSequence() || node.size() == 0) Fail(node, key, "must be a non-empty list");
+    std::set<std::string> seen;
+    for (const auto& item : node) {
+      const std::string name = Scalar<std::string>(item, key, "a name");
+      if (!seen.insert(name).second) Fail(item, key, "'" + name + "' is listed twice");
+      names.push_back(name);
+    }
+    return names;
+  }
+
+  Distribution ReadDistribution(const YAML::Node& node, const std::string& key) const {
+    CheckKeys(node, key, {"fixed", "uniform_percent", "uniform", "normal_percent", "truncate_percent"});
+    const bool normal = bool(node["normal_percent"]);
+    const int kinds = bool(node["fixed"]) + bool(node["uniform_percent"]) + bool(node["uniform"]) +
+                      normal;
+    if (kinds != 1)
+      Fail(node, key, "needs exactly one of fixed, uniform_percent, uniform, normal_percent");
+    if (node["truncate_percent"] && !normal)
+      Fail(node["truncate_percent"], key + ".truncate_percent", "only with normal_percent");
+    Distribution d;
+    if (node["fixed"]) d = Distribution::Fixed(Number(node["fixed"], key + ".fixed"));
+    if (node["uniform_percent"])
+      d = Distribution::UniformPercent(Number(node["uniform_percent"], key + ".uniform_percent"));
+    if (node["uniform"]) {
+      const YAML::Node range = node["uniform"];
+      if (!range.IsSequence() || range.size() != 2) Fail(range, key + ".uniform", "must be [low, high]");
+      d = Distribution::Uniform(Number(range[0], key + ".uniform"), Number(range[1], key + ".uniform"));
+    }
+    if (normal) {
+      d = Distribution::NormalPercent(
+          Number(node["normal_percent"], key + ".normal_percent"),
+          node["truncate_percent"] ? Number(node["truncate_percent"], key + ".truncate_percent") : 0);
+    }
+    try {
+      d.Validate(key);
+    } catch (const std::invalid_argument& e) {
+      Fail(node, key, e.what());
+    }
+    return d;
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+std::vector<StudyCell> Study::Cells() const {
+  std::vector<StudyCell> cells;
+  for (const auto& s : scenarios)
+    for (Variant v : variants) cells.push_back({&ScenarioByName(s), v});
+  return cells;
+}
+
+std::vector<std::string> Study::OutcomeNames() {
+  return {"rms_q1_rad", "rms_q2_rad", "max_abs_error_rad", "diverged"};
+}
+
+std::vector<std::pair<std::string, std::string>> Study::Identity() const {
+  auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  };
+  std::vector<std::string> variant_names;
+  for (Variant v : variants) variant_names.push_back(VariantName(v));
+  std::ostringstream integrator;
+  if (simulator.scheme == IntegrationScheme::kRk4) {
+    integrator << "rk4 step_s " << FormatNumber(simulator.rk4_step_s);
+  } else {
+    integrator << "rk45 rtol " << FormatNumber(simulator.rk45.rtol) << " atol "
+               << FormatNumber(simulator.rk45.atol);
+  }
+  return {{"scenarios", join(scenarios)},
+          {"variants", join(variant_names)},
+          {"seed", std::to_string(seed)},
+          {"plant", backend == ArmBackend::kAnalytic ? "analytic" : "simbody"},
+          {"integrator", integrator.str()},
+          {"uncertainty", uncertainty.Describe()}};
+}
+
+Study ParseStudy(const std::string& text, const std::string& source) {
+  const StudyReader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) +
+                                ": YAML syntax: " + e.msg);
+  }
+  if (!root.IsMap()) throw std::invalid_argument(source + ": a study is a YAML map of settings");
+  r.CheckKeys(root, "", {"scenarios", "variants", "samples_per_cell", "seed", "plant",
+                         "integrator", "uncertainty", "database"});
+  for (const char* required : {"scenarios", "variants", "samples_per_cell", "database"}) {
+    if (!root[required])
+      throw std::invalid_argument(source + ": key '" + required + "': missing");
+  }
+  Study s;
+  s.source = source;
+  for (const auto& name : r.Names(root["scenarios"], "scenarios")) {
+    try {
+      ScenarioByName(name);
+    } catch (const std::invalid_argument& e) {
+      r.Fail(root["scenarios"], "scenarios", e.what());
+    }
+    s.scenarios.push_back(name);
+  }
+  const std::vector<std::string> variants = r.Names(root["variants"], "variants");
+  if (variants == std::vector<std::string>{"all"}) {
+    s.variants = AllVariants();
+  } else {
+    for (const auto& name : variants) {
+      try {
+        s.variants.push_back(ParseVariant(name));
+      } catch (const std::invalid_argument& e) {
+        r.Fail(root["variants"], "variants", e.what());
+      }
+    }
+  }
+  const YAML::Node samples = root["samples_per_cell"];
+  s.samples_per_cell = r.Scalar<std::int64_t>(samples, "samples_per_cell", "an integer");
+  if (s.samples_per_cell < 1) r.Fail(samples, "samples_per_cell", "must be >= 1");
+  if (root["seed"]) s.seed = r.Scalar<std::uint64_t>(root["seed"], "seed", "an integer >= 0");
+  if (root["plant"]) {
+    const std::string plant = r.Scalar<std::string>(root["plant"], "plant", "a name");
+    try {
+      s.backend = ParseArmBackend(plant);
+    } catch (const std::invalid_argument& e) {
+      r.Fail(root["plant"], "plant", e.what());
+    }
+  }
+  if (const YAML::Node integrator = root["integrator"]) {
+    r.CheckKeys(integrator, "integrator", {"scheme", "step_s", "rtol", "atol"});
+    if (integrator["scheme"]) {
+      const std::string scheme = r.Scalar<std::string>(integrator["scheme"], "integrator.scheme", "a name");
+      try {
+        s.simulator.scheme = ParseIntegrationScheme(scheme);
+      } catch (const std::invalid_argument& e) {
+        r.Fail(integrator["scheme"], "integrator.scheme", e.what());
+      }
+    }
+    auto positive = [&](const char* key, double& value) {
+      if (!integrator[key]) return;
+      value = r.Number(integrator[key], std::string("integrator.") + key);
+      if (!(value > 0)) r.Fail(integrator[key], std::string("integrator.") + key, "must be > 0");
+    };
+    positive("step_s", s.simulator.rk4_step_s);
+    positive("rtol", s.simulator.rk45.rtol);
+    positive("atol", s.simulator.rk45.atol);
+  }
+  if (const YAML::Node uncertainty = root["uncertainty"]) {
+    r.CheckKeys(uncertainty, "uncertainty", PlantUncertainty::ParameterNames());
+    for (const auto& entry : uncertainty) {
+      const std::string key = "uncertainty." + entry.first.Scalar();
+      s.uncertainty.Set(entry.first.Scalar(), r.ReadDistribution(entry.second, key));
+    }
+    try {  // around Table 1; a payload distribution adds to the scenario's (circle_dist: 1.8 kg)
+      s.uncertainty.Validate(ScorbotParams::Paper());
+    } catch (const std::invalid_argument& e) {
+      r.Fail(uncertainty, "uncertainty", e.what());
+    }
+  }
+  s.database = r.Scalar<std::string>(root["database"], "database", "a path");
+  if (s.database.empty()) r.Fail(root["database"], "database", "must not be empty");
+  return s;
+}
+
+Study LoadStudy(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot open study file '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseStudy(text.str(), path);
+}
+
+SampleOutput RunStudySample(const Study& study, const StudyCell& cell, std::uint64_t seed) {
+  ExperimentOptions options;
+  options.backend = study.backend;
+  options.simulator = study.simulator;
+  options.reference_arm = options.plant.arm;  // the reference of the nominal arm
+  options.estimates_log_period_s = 0;
+  options.w2_log_period_s = 0;
+  // The scenario's payload is added by the experiment; the uncertainty perturbs the rest.
+  const SampledPlant sampled = study.uncertainty.Sample(options.plant, seed);
+  options.plant = sampled.plant;
+  const RunResult r = RunExperiment(*cell.scenario, cell.variant, options);
+  SampleOutput out;
+  for (const auto& [name, value] : sampled.values) out.values.push_back(value);
+  out.values.push_back(r.rms_rad[0]);
+  out.values.push_back(r.rms_rad[1]);
+  out.values.push_back(r.max_abs_error_rad.size() ? r.max_abs_error_rad.maxCoeff()
+                                                  : std::numeric_limits<double>::quiet_NaN());
+  out.values.push_back(r.diverged ? 1 : 0);
+  out.note = r.stop_reason;
+  return out;
+}
+
+}  // namespace blocksim

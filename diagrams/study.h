@@ -1,0 +1,54 @@
+#pragma once
+// A robustness study of the paper's experiment (a YAML file, e.g. studies/robustness.yaml): the
+// variants and scenarios whose cells are run, the plant's uncertainty, samples per cell, the base
+// seed, the plant backend, the integrator and the results database. Sample i of every cell runs
+// on the same perturbed plant (SampleSeed(seed, i)), so variants are compared on equal plants;
+// the controller keeps its nominal model.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "diagrams/experiment.h"
+#include "diagrams/plant_uncertainty.h"
+#include "framework/analysis/monte_carlo.h"
+
+namespace blocksim {
+
+struct StudyCell {
+  const Scenario* scenario;
+  Variant variant;
+  std::string Name() const { return scenario->name + "/" + VariantName(variant); }
+};
+
+struct Study {
+  std::string source;  // the file it was read from (for messages)
+  std::vector<std::string> scenarios;
+  std::vector<Variant> variants;
+  std::int64_t samples_per_cell = 0;
+  std::uint64_t seed = 0;
+  ArmBackend backend = ArmBackend::kAnalytic;
+  SimulatorConfig simulator;
+  PlantUncertainty uncertainty;
+  std::string database;
+
+  /// Scenario-major: every variant of the first scenario, then of the next.
+  std::vector<StudyCell> Cells() const;
+  /// What makes two studies the same (their samples comparable): every setting but the samples
+  /// per cell and the database path, as (key, value) text.
+  std::vector<std::pair<std::string, std::string>> Identity() const;
+  /// The result columns after the sampled parameters: rms per joint, largest |e|, diverged.
+  static std::vector<std::string> OutcomeNames();
+};
+
+/// Reads a study file. Unknown keys, wrong types, bad values and YAML syntax errors throw
+/// std::invalid_argument "FILE:LINE: key 'KEY': what is wrong".
+Study LoadStudy(const std::string& path);
+/// The same from text (`source` names it in messages).
+Study ParseStudy(const std::string& text, const std::string& source);
+
+/// Runs sample `index` of `cell` with `seed`: the sampled parameter values (as
+/// uncertainty.ColumnNames), then OutcomeNames()'s values; the note is why it diverged.
+SampleOutput RunStudySample(const Study& study, const StudyCell& cell, std::uint64_t seed);
+
+}  // namespace blocksim

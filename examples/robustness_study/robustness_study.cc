@@ -1,0 +1,316 @@
+// Runs a robustness study (a YAML file, e.g. studies/robustness.yaml): every cell (scenario ×
+// variant) on samples_per_cell perturbed plants, the results in SQLite, one row per sample,
+// committed as each finishes. Run it again on the same database to resume; under `mpirun -n K`
+// the samples are spread over the ranks. Then prints and writes the summary per cell and draws
+// box plots of the RMS.
+//   build/examples/robustness_study studies/robustness.yaml --samples 20 --db /tmp/s.sqlite
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "diagrams/study_database.h"
+#include "examples/robustness_study/study_runner.h"
+
+#ifdef BLOCKSIM_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace fs = std::filesystem;
+using namespace blocksim;
+
+namespace {
+
+// Linear interpolation between order statistics (the "type 7" quantile); NaN if empty.
+double Quantile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double h = (static_cast<double>(v.size()) - 1) * p;
+  const std::size_t lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+std::string Sci(double v) {
+  if (std::isnan(v)) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", v);
+  return text;
+}
+
+struct CellSummary {
+  std::string cell;
+  int samples = 0, diverged = 0;
+  std::vector<double> rms[2];  // of the samples that did not diverge
+};
+
+std::vector<CellSummary> Summarize(const Study& study, const std::vector<StudyRow>& rows,
+                                   const std::vector<std::string>& columns) {
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  const std::size_t q1 = column("rms_q1_rad"), q2 = column("rms_q2_rad"), div = column("diverged");
+  std::vector<CellSummary> cells;
+  for (const StudyCell& c : study.Cells()) cells.push_back({c.Name(), 0, 0, {}});
+  for (const StudyRow& row : rows) {
+    for (CellSummary& s : cells) {
+      if (s.cell != row.cell) continue;
+      ++s.samples;
+      if (row.values[div] != 0) {
+        ++s.diverged;
+      } else {
+        s.rms[0].push_back(row.values[q1]);
+        s.rms[1].push_back(row.values[q2]);
+      }
+    }
+  }
+  return cells;
+}
+
+std::string SummaryTable(const std::vector<CellSummary>& cells) {
+  std::ostringstream md;
+  md << "| cell | samples | diverged | link 1 median | p95 | max | link 2 median | p95 | max |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const CellSummary& s : cells) {
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.1f %%", s.samples ? 100.0 * s.diverged / s.samples : 0.0);
+    md << "| " << s.cell << " | " << s.samples << " | " << rate;
+    for (int j = 0; j < 2; ++j) {
+      md << " | " << Sci(Quantile(s.rms[j], 0.5)) << " | " << Sci(Quantile(s.rms[j], 0.95))
+         << " | " << Sci(s.rms[j].empty() ? NAN : *std::max_element(s.rms[j].begin(), s.rms[j].end()));
+    }
+    md << " |\n";
+  }
+  return md.str();
+}
+
+void WriteSummaryCsv(const fs::path& path, const std::vector<CellSummary>& cells) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "cell,samples,diverged,divergence_rate,rms_q1_median_rad,rms_q1_p95_rad,rms_q1_max_rad,"
+         "rms_q2_median_rad,rms_q2_p95_rad,rms_q2_max_rad\n";
+  for (const CellSummary& s : cells) {
+    out << s.cell << ',' << s.samples << ',' << s.diverged << ','
+        << (s.samples ? static_cast<double>(s.diverged) / s.samples : 0.0);
+    for (int j = 0; j < 2; ++j) {
+      const auto& v = s.rms[j];
+      out << ',' << Quantile(v, 0.5) << ',' << Quantile(v, 0.95) << ','
+          << (v.empty() ? NAN : *std::max_element(v.begin(), v.end()));
+    }
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+// Box plots of the RMS per variant, one panel per scenario and link (gnuplot; log scale).
+bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<CellSummary>& cells) {
+  const fs::path data = out / "rms_boxplots.csv", script = out / "rms_boxplots.gp",
+                 png = out / "rms_boxplots.png";
+  std::size_t rows = 0;
+  for (const auto& c : cells) rows = std::max({rows, c.rms[0].size(), c.rms[1].size()});
+  {
+    std::ofstream csv(data);
+    csv.precision(17);
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      csv << (k ? "," : "") << cells[k].cell << " q1," << cells[k].cell << " q2";
+    csv << "\n";
+    for (std::size_t r = 0; r < rows; ++r) {
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        for (int j = 0; j < 2; ++j) {
+          csv << (k || j ? "," : "");
+          if (r < cells[k].rms[j].size()) csv << cells[k].rms[j][r];
+          else csv << "NaN";
+        }
+      }
+      csv << "\n";
+    }
+  }
+  const int variants = static_cast<int>(study.variants.size());
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 1100," << 330 * study.scenarios.size() << " font 'Sans,9'\n"
+     << "set output '" << png.string() << "'\nset datafile separator comma\nset datafile missing 'NaN'\n"
+     << "set style data boxplot\nset style boxplot outliers pointtype 7\nset pointsize 0.3\n"
+     << "set logscale y\nset format y '%.0e'\nset grid y\nunset key\nset border 2\n"
+     << "set xtics (";
+  for (int v = 0; v < variants; ++v)
+    gp << (v ? ", " : "") << "'" << VariantName(study.variants[v]) << "' " << v + 1;
+  gp << ") scale 0.0 nomirror\nset xrange [0.3:" << variants + 0.7 << "]\n"
+     << "set multiplot layout " << study.scenarios.size() << ",2 title 'RMS tracking error over "
+     << "the perturbed plants (diverged samples left out)'\n";
+  for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
+    for (int j = 0; j < 2; ++j) {
+      gp << "set title '" << study.scenarios[s] << ", link " << j + 1 << "'\nset ylabel 'RMS [rad]'\nplot ";
+      for (int v = 0; v < variants; ++v) {
+        const std::size_t k = s * variants + v;
+        gp << (v ? ", " : "") << "'" << data.string() << "' using (" << v + 1 << "):"
+           << 2 * k + j + 1 << " lc " << v + 1;
+      }
+      gp << "\n";
+    }
+  }
+  gp << "unset multiplot\n";
+  { std::ofstream(script) << gp.str(); }
+  fs::remove(png);
+  const std::string command = "gnuplot '" + script.string() + "' 2>/dev/null";
+  return std::system(command.c_str()) == 0 && fs::exists(png);
+}
+
+// "[ 120/3000] 8.1 samples/s, 5 min 55 s left" on stderr, at most every 2 s and at the end.
+class Progress {
+ public:
+  Progress(std::int64_t total, std::int64_t done) : total_(total), done_(done), start_done_(done) {}
+  void Count() {
+    ++done_;
+    const auto now = std::chrono::steady_clock::now();
+    if (done_ < total_ && now - last_ < std::chrono::seconds(2)) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done_ - start_done_) / elapsed : 0;
+    const double left = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0;
+    std::fprintf(stderr, "[%5lld/%lld] %.1f samples/s, %d min %02d s left\n",
+                 static_cast<long long>(done_), static_cast<long long>(total_), rate,
+                 static_cast<int>(left) / 60, static_cast<int>(left) % 60);
+  }
+  double rate() const {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return elapsed > 0 ? static_cast<double>(done_ - start_done_) / elapsed : 0;
+  }
+
+ private:
+  std::int64_t total_, done_, start_done_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+};
+
+int Main(int argc, char** argv, bool mpi, int rank, int size) {
+  std::string study_path, db, out = "out/robustness";
+  std::int64_t samples = 0;
+  int jobs = 0;
+  CLI::App app("Runs a robustness study: the paper's controllers on perturbed plants");
+  app.add_option("study", study_path, "the study file (YAML)")->required();
+  app.add_option("--samples", samples, "samples per cell (overrides the file's)");
+  app.add_option("--db", db, "the results database (overrides the file's)");
+  app.add_option("--jobs", jobs, "threads per process (default: every core; under mpirun: 1)");
+  app.add_option("--out", out, "folder for summary.csv and the box plots")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  const bool owner = rank == 0;
+  Study study;
+  try {
+    if (app.count("--samples") && samples < 1)
+      throw std::invalid_argument("--samples " + std::to_string(samples) + ": must be >= 1");
+    if (jobs < 0) throw std::invalid_argument("--jobs " + std::to_string(jobs) + ": must be >= 0");
+    study = LoadStudy(study_path);
+    if (samples > 0) study.samples_per_cell = samples;
+    if (!db.empty()) study.database = db;
+  } catch (const std::exception& e) {
+    if (owner) std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  const int threads = jobs > 0 ? jobs
+                      : mpi    ? 1
+                               : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::vector<StudyCell> cells = study.Cells();
+
+  std::unique_ptr<StudyDatabase> database;
+  std::vector<StudyItem> items;
+  int status = 0;
+  if (owner) {
+    try {
+      database = std::make_unique<StudyDatabase>(study.database, study);
+      fs::create_directories(out);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      status = 2;
+    }
+  }
+#ifdef BLOCKSIM_HAVE_MPI
+  if (mpi) MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+#endif
+  if (status) return status;
+
+  std::int64_t already = 0;
+  if (owner) {
+    const auto finished = database->Finished();
+    for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
+      for (std::int64_t i = 0; i < study.samples_per_cell; ++i) {
+        if (finished.count({cells[c].Name(), i})) ++already;
+        else items.push_back({c, i});
+      }
+    }
+    std::fprintf(stderr, "%s: %zu cells × %lld samples, %lld already in %s, %zu to run on %d %s\n",
+                 study_path.c_str(), cells.size(), static_cast<long long>(study.samples_per_cell),
+                 static_cast<long long>(already), study.database.c_str(), items.size(),
+                 mpi ? size : threads, mpi ? "ranks" : "threads");
+  }
+  Progress progress(static_cast<std::int64_t>(cells.size()) * study.samples_per_cell, already);
+  const auto start = std::chrono::steady_clock::now();
+  double sink_s = 0;  // the database's share of the time
+  const StudyResultSink sink = [&](int cell, const MonteCarloResult& r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    database->Insert(cells[cell].Name(), r);
+    sink_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    progress.Count();
+  };
+  try {
+#ifdef BLOCKSIM_HAVE_MPI
+    if (mpi) RunStudyOnMpi(study, items, threads, sink);
+#endif
+    if (!mpi) RunStudyOnThreads(study, items, threads, sink);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+#ifdef BLOCKSIM_HAVE_MPI
+    if (mpi) MPI_Abort(MPI_COMM_WORLD, 1);
+#endif
+    return 1;
+  }
+  if (!owner) return 0;
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  try {
+    const std::vector<CellSummary> summary = Summarize(study, database->Rows(), database->value_columns());
+    const std::string table = SummaryTable(summary);
+    std::cout << table;
+    WriteSummaryCsv(fs::path(out) / "summary.csv", summary);
+    const bool drawn = DrawBoxPlots(out, study, summary);
+    std::fprintf(stderr,
+                 "%zu samples in %.1f s (%.2f samples/s; database %.2f s, %.2f %%); wrote %s/summary.csv%s\n",
+                 items.size(), run_s, items.empty() ? 0.0 : items.size() / run_s, sink_s,
+                 run_s > 0 ? 100 * sink_s / run_s : 0.0, out.c_str(),
+                 drawn ? (", " + out + "/rms_boxplots.png").c_str() : " (no figure: gnuplot failed)");
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool mpi = LaunchedByMpi();
+  int rank = 0, size = 1;
+#ifdef BLOCKSIM_HAVE_MPI
+  if (mpi) {
+    int provided = 0;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+#endif
+  const int status = Main(argc, argv, mpi, rank, size);
+#ifdef BLOCKSIM_HAVE_MPI
+  if (mpi) MPI_Finalize();
+#endif
+  return status;
+}
