@@ -14,7 +14,7 @@ endfunction()
 
 blocksim_add_test(framework_tests
   SOURCES framework/builder_test.cc framework/integrator_test.cc framework/simulator_test.cc
-          framework/allocation_test.cc framework/cache_entry_test.cc
+          framework/allocation_test.cc framework/cache_entry_test.cc analysis/monte_carlo_test.cc
   LIBS blocksim LABELS unit)
 blocksim_add_test(primitives_tests
   SOURCES primitives/primitives_test.cc primitives/csv_test.cc primitives/library_test.cc primitives/random_test.cc
@@ -45,7 +45,8 @@ add_test(NAME reproduce_paper_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examp
 set_tests_properties(reproduce_paper_cli PROPERTIES LABELS "examples" TIMEOUT 300)
 blocksim_add_test(bench_tests SOURCES bench/fused_baseline_test.cc LIBS blocksim_fused_baseline LABELS unit)
 target_sources(diagrams_tests PRIVATE diagrams/reference_test.cc diagrams/determinism_test.cc diagrams/robot_test.cc
-                                     diagrams/sensors_test.cc)
+                                     diagrams/sensors_test.cc diagrams/study_test.cc)
+target_link_libraries(diagrams_tests PRIVATE blocksim_study)
 target_compile_definitions(diagrams_tests PRIVATE BLOCKSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 # Soak: labelled so it can be run apart (ctest -L soak), and run in CI.
@@ -56,3 +57,6 @@ set_tests_properties(soak PROPERTIES LABELS "soak" TIMEOUT 1800)
 add_test(NAME urdf_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/urdf_cli.sh $<TARGET_FILE:urdf_info>
                                    $<TARGET_FILE:urdf_tracking> ${PROJECT_SOURCE_DIR}/models)
 set_tests_properties(urdf_cli PROPERTIES LABELS "examples" TIMEOUT 300)
+add_test(NAME robustness_study_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/robustness_study_cli.sh
+                                               $<TARGET_FILE:robustness_study>)
+set_tests_properties(robustness_study_cli PROPERTIES LABELS "examples" TIMEOUT 600)

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# robustness_study end to end: bad input (exit 2, nothing written), a threaded study, a study
+# killed with SIGKILL and resumed (nothing lost, the database intact and equal to an
+# uninterrupted run's), another study refused on the same database, and 2 MPI ranks giving the
+# same database, number for number, as threads.
+set -u
+bin=$1
+scratch=$(mktemp -d)
+trap 'kill -9 "${pid:-}" 2>/dev/null; rm -rf "$scratch"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+command -v sqlite3 >/dev/null || fail "sqlite3 is not installed (scripts/setup.sh installs it)"
+
+study="$scratch/study.yaml"
+cat >"$study" <<'YAML'
+scenarios: [circle]
+variants: [AF_DSMC, AF_DSMC_DF]
+samples_per_cell: 6
+seed: 5
+plant: analytic
+integrator: {scheme: rk4, step_s: 1.0e-4}
+database: unused.sqlite
+uncertainty:
+  friction_sigma0: {uniform_percent: 20}
+  motor_resistance: {normal_percent: 5, truncate_percent: 15}
+YAML
+
+expect_error() {  # expect_error PATTERN ARGS...
+  local pattern=$1; shift
+  local err rc
+  err=$("$bin" "$@" 2>&1 >/dev/null); rc=$?
+  [ "$rc" -eq 2 ] || fail "$* exited $rc, expected 2 ($err)"
+  printf '%s\n' "$err" | grep -q -- "$pattern" || fail "$*: '$err' does not name '$pattern'"
+}
+expect_error "--samples 0: must be >= 1" "$study" --samples 0 --db "$scratch/a.sqlite" --out "$scratch/a"
+expect_error "cannot open database '/nonexistent/x.sqlite'" "$study" --db /nonexistent/x.sqlite --out "$scratch/b"
+expect_error "cannot open study file" "$scratch/missing.yaml" --db "$scratch/c.sqlite" --out "$scratch/c"
+sed 's/samples_per_cell: 6/samples_per_cel: 6/' "$study" >"$scratch/typo.yaml"
+expect_error "typo.yaml:3: key 'samples_per_cel': unknown key" "$scratch/typo.yaml" --db "$scratch/d.sqlite" --out "$scratch/d"
+sed 's/uniform_percent: 20/uniform_percent: 120/' "$study" >"$scratch/negative.yaml"
+expect_error "friction_sigma0_1: uniform_percent 120 around 5400 can reach -1080" "$scratch/negative.yaml" --db "$scratch/e.sqlite" --out "$scratch/e"
+for f in a b c d e; do
+  [ ! -e "$scratch/$f.sqlite" ] && [ ! -e "$scratch/$f" ] || fail "something was written for bad input ($f)"
+done
+
+# The samples of two databases, every column but the wall time, compared inside SQLite (REALs
+# compare as the doubles they are): prints the number of rows that differ or are missing.
+differing() {
+  local cols where
+  cols=$(sqlite3 "$1" "SELECT name FROM pragma_table_info('samples') WHERE name != 'wall_s'")
+  where=$(for c in $cols; do printf ' OR a."%s" IS NOT b."%s"' "$c" "$c"; done)
+  sqlite3 "$1" "ATTACH '$2' AS other;
+    SELECT (SELECT count(*) FROM samples a LEFT JOIN other.samples b USING (cell, sample_index)
+            WHERE b.cell IS NULL $where)
+         + (SELECT count(*) FROM other.samples b LEFT JOIN samples a USING (cell, sample_index)
+            WHERE a.cell IS NULL);"
+}
+
+# A threaded study: 2 cells × 6 samples, the summary and the box plots.
+"$bin" "$study" --db "$scratch/threads.sqlite" --out "$scratch/threads" --jobs 2 \
+  >"$scratch/threads.out" 2>"$scratch/threads.err" || fail "threaded study failed: $(cat "$scratch/threads.err")"
+[ "$(sqlite3 "$scratch/threads.sqlite" 'SELECT count(*) FROM samples')" -eq 12 ] || fail "expected 12 samples"
+[ "$(sqlite3 "$scratch/threads.sqlite" "SELECT count(DISTINCT seed) FROM samples")" -eq 6 ] \
+  || fail "sample i of each cell should share its seed (6 seeds)"
+[ "$(sqlite3 "$scratch/threads.sqlite" "SELECT count(*) FROM samples WHERE friction_sigma0_1 < 4320 OR friction_sigma0_1 > 6480")" -eq 0 ] \
+  || fail "a sampled sigma0 left its ±20 % band"
+[ "$(wc -l <"$scratch/threads/summary.csv")" -eq 3 ] || fail "summary.csv: header and 2 cells"
+grep -q "circle/AF_DSMC_DF | 6 |" "$scratch/threads.out" || fail "no summary row for circle/AF_DSMC_DF"
+grep -q "samples/s" "$scratch/threads.err" || fail "no progress line"
+if command -v gnuplot >/dev/null; then
+  [ -s "$scratch/threads/rms_boxplots.png" ] || fail "no box plots"
+fi
+# Run again: nothing left to do, nothing changes.
+"$bin" "$study" --db "$scratch/threads.sqlite" --out "$scratch/threads" >/dev/null 2>"$scratch/again.err" || fail "rerun failed"
+grep -q "12 already in" "$scratch/again.err" || fail "the rerun did not see the 12 finished samples: $(cat "$scratch/again.err")"
+
+# Another study on the same database is refused, saying what differs.
+sed 's/seed: 5/seed: 6/' "$study" >"$scratch/other.yaml"
+expect_error "seed: database '5', study '6'" "$scratch/other.yaml" --db "$scratch/threads.sqlite" --out "$scratch/f"
+
+# SIGKILL in the middle of a longer study, then resume: nothing finished is lost, the file is
+# intact, and the end result equals an uninterrupted run.
+"$bin" "$study" --samples 30 --db "$scratch/whole.sqlite" --out "$scratch/whole" >/dev/null 2>&1 \
+  || fail "uninterrupted 30-sample study failed"
+"$bin" "$study" --samples 30 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  n=$(sqlite3 "$scratch/killed.sqlite" 'SELECT count(*) FROM samples' 2>/dev/null || echo 0)
+  [ "${n:-0}" -ge 8 ] && break
+  sleep 0.05
+done
+kill -9 "$pid"; wait "$pid" 2>/dev/null
+before=$(sqlite3 "$scratch/killed.sqlite" 'SELECT count(*) FROM samples')
+[ "$before" -ge 8 ] && [ "$before" -lt 60 ] || fail "the kill did not land mid-study ($before of 60 samples)"
+[ "$(sqlite3 "$scratch/killed.sqlite" 'PRAGMA integrity_check')" = "ok" ] || fail "database corrupt after SIGKILL"
+"$bin" "$study" --samples 30 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>"$scratch/resume.err" \
+  || fail "resume failed: $(cat "$scratch/resume.err")"
+after_kill=$(sqlite3 "$scratch/killed.sqlite" 'SELECT count(*) FROM samples')
+grep -q "$before already in" "$scratch/resume.err" || fail "resume did not skip the $before finished samples"
+[ "$after_kill" -eq 60 ] || fail "resumed study has $after_kill samples, expected 60"
+[ "$(differing "$scratch/killed.sqlite" "$scratch/whole.sqlite")" -eq 0 ] || fail "killed and resumed study differs from the uninterrupted one"
+
+# Two MPI ranks: the same database as threads (OpenMPI refuses root unless told; told here only).
+if command -v mpirun >/dev/null && ldd "$bin" | grep -q libmpi; then
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+    mpirun -n 2 --oversubscribe "$bin" "$study" --samples 30 --db "$scratch/mpi.sqlite" --out "$scratch/mpi" \
+    >/dev/null 2>"$scratch/mpi.err" || fail "mpirun -n 2 failed: $(cat "$scratch/mpi.err")"
+  grep -q "on 2 ranks" "$scratch/mpi.err" || fail "the MPI run did not use 2 ranks: $(cat "$scratch/mpi.err")"
+  [ "$(differing "$scratch/mpi.sqlite" "$scratch/whole.sqlite")" -eq 0 ] || fail "2 MPI ranks differ from threads"
+  echo "mpi: 2 ranks give the threaded database"
+else
+  echo "mpi: skipped (no mpirun or built without MPI)"
+fi
+echo "1 passed, 0 failed"
