@@ -4,10 +4,11 @@
 #   sanitize  — the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer and with
 #               the internal asserts on (build-asan/, BLOCKSIM_ASSERTS); any report fails the run
 #   thread    — ThreadSanitizer (build-tsan/) on what runs threads: the determinism tests (runs in
-#               parallel threads) and reproduce_paper's run threads and figure pipe; any report fails
+#               parallel threads), the Monte Carlo tests, reproduce_paper's run threads and figure
+#               pipe, and a small robustness study on 2 threads; any report fails
 #   fuzz      — the libFuzzer targets (clang, build-fuzz/), 60 s each: the CSV reader from the
-#               committed seeds in tests/fuzz/corpus, the URDF loader from models/*.urdf; any
-#               crash fails the run
+#               committed seeds in tests/fuzz/corpus, the URDF loader from models/*.urdf, the
+#               study loader from studies/*.yaml; any crash fails the run
 # Name stages to run only those: scripts/test.sh release, scripts/test.sh sanitize fuzz.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -36,15 +37,19 @@ run_sanitize() {
 run_thread() {
   BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=thread >/dev/null
-  cmake --build build-tsan -j "$jobs" --target diagrams_tests reproduce_paper
+  cmake --build build-tsan -j "$jobs" --target diagrams_tests framework_tests reproduce_paper robustness_study
   local out
   out=$(mktemp -d)
   export TSAN_OPTIONS=halt_on_error=1
   build-tsan/tests/diagrams_tests --gtest_filter='Determinism.*'
+  build-tsan/tests/framework_tests --gtest_filter='MonteCarlo.*'
   build-tsan/examples/reproduce_paper --only sine --plant analytic --integrator rk45 --out "$out" >/dev/null
+  sed -e 's/samples_per_cell: 200/samples_per_cell: 2/' -e 's/scenarios: .*/scenarios: [circle]/' \
+    -e 's/rk4, step_s: 1.0e-4/rk45, rtol: 1.0e-6, atol: 1.0e-12/' studies/robustness.yaml >"$out/study.yaml"
+  build-tsan/examples/robustness_study "$out/study.yaml" --db "$out/study.sqlite" --out "$out/study" --jobs 2 >/dev/null
   rm -rf "$out"
   unset TSAN_OPTIONS
-  echo "thread: 2 passed, 0 failed"
+  echo "thread: 4 passed, 0 failed"
 }
 
 run_fuzz() {
@@ -52,15 +57,17 @@ run_fuzz() {
   CXX=clang++ cmake -S tests/fuzz -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
   cmake --build build-fuzz -j "$jobs"
   local target seeds corpus
-  for target in csv urdf; do
-    case "$target" in csv) seeds=(tests/fuzz/corpus/*) ;; urdf) seeds=(models/*.urdf) ;; esac
+  for target in csv urdf study; do
+    case "$target" in
+      csv) seeds=(tests/fuzz/corpus/*) ;; urdf) seeds=(models/*.urdf) ;; study) seeds=(studies/*.yaml) ;;
+    esac
     corpus=$(mktemp -d)
     cp "${seeds[@]}" "$corpus"/
     # New inputs go to the scratch copy; seeds stay as committed. Crash artifacts land in build-fuzz/.
     (cd build-fuzz && "./${target}_fuzzer" -max_total_time=60 -print_final_stats=1 "$corpus")
     rm -rf "$corpus"
   done
-  echo "fuzz: 2 passed, 0 failed"
+  echo "fuzz: 3 passed, 0 failed"
 }
 
 for s in "${stages[@]}"; do

@@ -136,7 +136,7 @@ bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<Cel
   std::ostringstream gp;
   gp << "set terminal pngcairo size 1100," << 330 * study.scenarios.size() << " font 'Sans,9'\n"
      << "set output '" << png.string() << "'\nset datafile separator comma\nset datafile missing 'NaN'\n"
-     << "set style data boxplot\nset style boxplot outliers pointtype 7\nset pointsize 0.3\n"
+     << "set termoption noenhanced\nset style data boxplot\nset style boxplot outliers pointtype 7\nset pointsize 0.3\n"
      << "set logscale y\nset format y '%.0e'\nset grid y\nunset key\nset border 2\n"
      << "set xtics (";
   for (int v = 0; v < variants; ++v)
@@ -255,11 +255,13 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
   }
   Progress progress(static_cast<std::int64_t>(cells.size()) * study.samples_per_cell, already);
   const auto start = std::chrono::steady_clock::now();
-  double sink_s = 0;  // the database's share of the time
+  double sink_s = 0;    // the database's share of the time
+  double sample_s = 0;  // the samples' own time, summed over the workers
   const StudyResultSink sink = [&](int cell, const MonteCarloResult& r) {
     const auto t0 = std::chrono::steady_clock::now();
     database->Insert(cells[cell].Name(), r);
     sink_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    sample_s += r.wall_s;
     progress.Count();
   };
   try {
@@ -283,10 +285,14 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
     std::cout << table;
     WriteSummaryCsv(fs::path(out) / "summary.csv", summary);
     const bool drawn = DrawBoxPlots(out, study, summary);
+    // What the workers did not spend inside samples: scheduling, the database, idle ends.
+    const int workers = threads * size;
+    const double machinery = !items.empty() && run_s > 0 ? 1 - sample_s / (workers * run_s) : 0;
     std::fprintf(stderr,
-                 "%zu samples in %.1f s (%.2f samples/s; database %.2f s, %.2f %%); wrote %s/summary.csv%s\n",
-                 items.size(), run_s, items.empty() ? 0.0 : items.size() / run_s, sink_s,
-                 run_s > 0 ? 100 * sink_s / run_s : 0.0, out.c_str(),
+                 "%zu samples in %.1f s on %d workers (%.2f samples/s; database %.2f s; machinery "
+                 "and idle %.1f %% of the workers' time); wrote %s/summary.csv%s\n",
+                 items.size(), run_s, workers, items.empty() ? 0.0 : items.size() / run_s, sink_s,
+                 100 * machinery, out.c_str(),
                  drawn ? (", " + out + "/rms_boxplots.png").c_str() : " (no figure: gnuplot failed)");
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -101,7 +101,8 @@ grep -q "$before already in" "$scratch/resume.err" || fail "resume did not skip 
 
 # Two MPI ranks: the same database as threads (OpenMPI refuses root unless told; told here only).
 if command -v mpirun >/dev/null && ldd "$bin" | grep -q libmpi; then
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+  # (and OpenMPI's own allocations at exit are not ours to report under AddressSanitizer)
+  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
     mpirun -n 2 --oversubscribe "$bin" "$study" --samples 30 --db "$scratch/mpi.sqlite" --out "$scratch/mpi" \
     >/dev/null 2>"$scratch/mpi.err" || fail "mpirun -n 2 failed: $(cat "$scratch/mpi.err")"
   grep -q "on 2 ranks" "$scratch/mpi.err" || fail "the MPI run did not use 2 ranks: $(cat "$scratch/mpi.err")"

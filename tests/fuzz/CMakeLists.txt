@@ -2,6 +2,8 @@
 #   CXX=clang++ cmake -S tests/fuzz -B build-fuzz && cmake --build build-fuzz
 #   csv_fuzzer   the CSV reader (seeds: tests/fuzz/corpus)
 #   urdf_fuzzer  the URDF loader (seeds: models/*.urdf)
+#   study_fuzzer the study file loader (seeds: studies/*.yaml); it links the library, built
+#                here with clang and coverage instrumentation (no tests, examples or benchmarks)
 cmake_minimum_required(VERSION 3.22)
 project(blocksim_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -23,3 +25,15 @@ target_compile_options(urdf_fuzzer PRIVATE ${fuzz_flags})
 target_link_options(urdf_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(urdf_fuzzer PRIVATE Eigen3::Eigen urdfdom::urdfdom_model console_bridge::console_bridge tinyxml
                       Threads::Threads)
+
+# The study loader needs the scenarios, variants and plant parameters: the library itself.
+set(BLOCKSIM_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+set(BLOCKSIM_BUILD_EXAMPLES OFF CACHE BOOL "" FORCE)
+set(BLOCKSIM_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+set(BLOCKSIM_SANITIZE "address,undefined" CACHE STRING "" FORCE)
+add_compile_options(-fsanitize=fuzzer-no-link)
+add_subdirectory(${root} blocksim)
+add_executable(study_fuzzer study_fuzzer.cc)
+target_compile_options(study_fuzzer PRIVATE ${fuzz_flags})
+target_link_options(study_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(study_fuzzer PRIVATE blocksim_study)
