@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 packages=(build-essential cmake libeigen3-dev libsimbody-dev libboost-graph-dev libgtest-dev
-          libgmock-dev libbenchmark-dev libfccp-dev libcli11-dev graphviz gnuplot-nox
+          libgmock-dev libbenchmark-dev libcli11-dev graphviz gnuplot-nox
           liburdfdom-dev libyaml-cpp-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin
           ${BLOCKSIM_EXTRA_PACKAGES:-})
 missing=()

@@ -1,13 +1,13 @@
 #include "blocks/primitives/csv_table.h"
 
-// Reference files are small: read them in this thread (no reader thread per file).
-#define CSV_IO_NO_THREAD
-#include <libfccp/csv.h>
-
+#include <algorithm>
 #include <cerrno>
-#include <memory>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,19 +22,34 @@ std::string Trim(const std::string& s) {
   return s.substr(first, last - first + 1);
 }
 
-std::vector<std::string> SplitCells(const char* line) {
+std::vector<std::string> SplitCells(std::string_view line) {
   std::vector<std::string> cells;
   std::string cell;
-  for (const char* p = line; *p != '\0'; ++p) {
-    if (*p == ',') {
+  for (const char c : line) {
+    if (c == ',') {
       cells.push_back(Trim(cell));
       cell.clear();
     } else {
-      cell += *p;
+      cell += c;
     }
   }
   cells.push_back(Trim(cell));
   return cells;
+}
+
+// A cell as a message shows it: control bytes (a NUL would end the message) as \xNN.
+std::string Printable(const std::string& cell) {
+  std::string out;
+  for (const unsigned char c : cell) {
+    if (c >= 0x20 && c != 0x7F) {
+      out += static_cast<char>(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    }
+  }
+  return out;
 }
 
 std::string Where(const std::string& path, unsigned line) {
@@ -72,10 +87,15 @@ void CsvTable::CheckIncreasing(int c) const {
 
 namespace {
 
-void ParseLines(io::LineReader& in, CsvTable& table) {
+// The whole text at once, line by line (reference files are small: reading them into memory
+// first costs less than a streaming reader's buffer, and files and texts take one path).
+void ParseLines(std::string_view text, CsvTable& table) {
   const std::string& path = table.path;
   unsigned line_no = 0;
-  while (const char* line = in.next_line()) {
+  for (std::size_t begin = 0; begin < text.size();) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    const std::string_view line = text.substr(begin, end - begin);
+    begin = end + 1;
     ++line_no;
     std::vector<std::string> cells = SplitCells(line);
     if (cells.size() == 1 && cells[0].empty()) continue;  // blank line
@@ -105,9 +125,10 @@ void ParseLines(io::LineReader& in, CsvTable& table) {
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || *end != '\0' || !std::isfinite(v)) {
+      // (the whole cell: a NUL byte inside it is not the end of the number)
+      if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(v)) {
         throw std::invalid_argument(Where(path, line_no) + ", column " + std::to_string(c + 1) + " ('" +
-                                    table.header[c] + "'): '" + cell + "' is not a finite number");
+                                    table.header[c] + "'): '" + Printable(cell) + "' is not a finite number");
       }
       table.columns[c].push_back(v);
     }
@@ -120,31 +141,22 @@ void ParseLines(io::LineReader& in, CsvTable& table) {
 }  // namespace
 
 CsvTable ReadCsvTable(const std::string& path) {
-  CsvTable table;
-  table.path = path;
-  std::unique_ptr<io::LineReader> in;
-  try {
-    in = std::make_unique<io::LineReader>(path);
-  } catch (const io::error::base& e) {
-    throw std::invalid_argument("cannot read CSV file '" + path + "': " + e.what());
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw std::invalid_argument("cannot read CSV file '" + path + "': it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) {
+    throw std::invalid_argument("cannot read CSV file '" + path + "': " + std::strerror(errno));
   }
-  try {
-    ParseLines(*in, table);
-  } catch (const io::error::base& e) {
-    throw std::invalid_argument("'" + path + "': " + e.what());
-  }
-  return table;
+  return ParseCsvTable(path, text.str());
 }
 
 CsvTable ParseCsvTable(const std::string& name, std::string_view text) {
   CsvTable table;
   table.path = name;
-  try {
-    io::LineReader in(name, text.data(), text.data() + text.size());
-    ParseLines(in, table);
-  } catch (const io::error::base& e) {
-    throw std::invalid_argument("'" + name + "': " + e.what());
-  }
+  ParseLines(text, table);
   return table;
 }
 

@@ -84,6 +84,20 @@ TEST_F(CsvTest, EmptyFileAndNoRowsRejected) {
   EXPECT_THAT(ErrorOf(Write("e.csv", "t,q1,q2\n")), AllOf(HasSubstr("e.csv"), HasSubstr("no data rows")));
 }
 
+TEST_F(CsvTest, UnreadableFileIsNamed) {
+  for (const std::string& path : {std::string("/nonexistent/q.csv"), dir_.string()}) {
+    EXPECT_THAT([&] { ReadCsvTable(path); },
+                ::testing::ThrowsMessage<std::invalid_argument>(
+                    HasSubstr("cannot read CSV file '" + path + "'")));
+  }
+}
+
+// A NUL byte inside a cell is not the end of its number.
+TEST_F(CsvTest, NulByteInACellIsRejected) {
+  EXPECT_THAT([] { ParseCsvTable("n.csv", std::string_view("t,q\n0,1\0x\n", 11)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("'1\\x00x' is not a finite number")));
+}
+
 TEST_F(CsvTest, RaggedRowNamesLine) {
   EXPECT_THAT(ErrorOf(Write("f.csv", "t,q1,q2\n0,1\n")),
               AllOf(HasSubstr("f.csv' line 2"), HasSubstr("2 cells, but the header has 3")));
