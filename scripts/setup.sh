@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
 # Installs the Debian packages blocksim needs (when missing), then configures and builds
-# Release into build/ (or $BLOCKSIM_BUILD_DIR). Sourced by run.sh and test.sh.
+# Release into build/ (or $BLOCKSIM_BUILD_DIR). Sourced by run.sh (BLOCKSIM_MAIN_JOB=1) and test.sh.
 # BLOCKSIM_EXTRA_PACKAGES adds packages; BLOCKSIM_SKIP_BUILD=1 installs only;
 # BLOCKSIM_CMAKE_ARGS adds configure arguments.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-packages=(build-essential cmake libeigen3-dev libsimbody-dev libboost-graph-dev libgtest-dev
-          libgmock-dev libbenchmark-dev libcli11-dev graphviz gnuplot-nox
-          liburdfdom-dev libyaml-cpp-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin
-          ${BLOCKSIM_EXTRA_PACKAGES:-})
+# What the library, the examples and the main job need; the suite adds its test, benchmark and
+# MPI packages. BLOCKSIM_MAIN_JOB=1 (scripts/run.sh) installs the first set only, configures
+# without tests and benchmarks and builds reproduce_paper alone: a first run compiles what it runs.
+packages=(build-essential cmake libeigen3-dev libsimbody-dev libboost-graph-dev libcli11-dev
+          liburdfdom-dev libyaml-cpp-dev libsqlite3-dev graphviz gnuplot-nox)
+if [ -z "${BLOCKSIM_MAIN_JOB:-}" ]; then
+  packages+=(libgtest-dev libgmock-dev libbenchmark-dev sqlite3 libopenmpi-dev openmpi-bin)
+fi
+packages+=(${BLOCKSIM_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -24,5 +29,12 @@ fi
 [ -n "${BLOCKSIM_SKIP_BUILD:-}" ] && return 0
 BUILD_DIR=${BLOCKSIM_BUILD_DIR:-build}
 # Release unless BLOCKSIM_CMAKE_ARGS says otherwise (it comes last, so it wins).
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
-cmake --build "$BUILD_DIR" -j "$(nproc)"
+if [ -n "${BLOCKSIM_MAIN_JOB:-}" ]; then
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
+    -DBLOCKSIM_BUILD_BENCH=OFF ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
+  cmake --build "$BUILD_DIR" -j "$(nproc)" --target reproduce_paper
+else
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=ON \
+    -DBLOCKSIM_BUILD_BENCH=ON ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
+  cmake --build "$BUILD_DIR" -j "$(nproc)"
+fi

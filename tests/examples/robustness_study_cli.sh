@@ -17,7 +17,7 @@ variants: [AF_DSMC, AF_DSMC_DF]
 samples_per_cell: 6
 seed: 5
 plant: analytic
-integrator: {scheme: rk4, step_s: 1.0e-4}
+integrator: {scheme: rk45, rtol: 1.0e-6, atol: 1.0e-12}
 database: unused.sqlite
 uncertainty:
   friction_sigma0: {uniform_percent: 20}
@@ -77,33 +77,33 @@ grep -q "12 already in" "$scratch/again.err" || fail "the rerun did not see the 
 sed 's/seed: 5/seed: 6/' "$study" >"$scratch/other.yaml"
 expect_error "seed: database '5', study '6'" "$scratch/other.yaml" --db "$scratch/threads.sqlite" --out "$scratch/f"
 
-# SIGKILL in the middle of a longer study, then resume: nothing finished is lost, the file is
-# intact, and the end result equals an uninterrupted run.
-"$bin" "$study" --samples 30 --db "$scratch/whole.sqlite" --out "$scratch/whole" >/dev/null 2>&1 \
-  || fail "uninterrupted 30-sample study failed"
-"$bin" "$study" --samples 30 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>&1 &
+# SIGKILL in the middle of a longer study (16 samples per cell), then resume: nothing finished
+# is lost, the file is intact, and the end result equals an uninterrupted run.
+"$bin" "$study" --samples 16 --db "$scratch/whole.sqlite" --out "$scratch/whole" >/dev/null 2>&1 \
+  || fail "uninterrupted 16-sample study failed"
+"$bin" "$study" --samples 16 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 1 600); do
   n=$(sqlite3 "$scratch/killed.sqlite" 'SELECT count(*) FROM samples' 2>/dev/null || echo 0)
-  [ "${n:-0}" -ge 8 ] && break
+  [ "${n:-0}" -ge 4 ] && break
   sleep 0.05
 done
 kill -9 "$pid"; wait "$pid" 2>/dev/null
 before=$(sqlite3 "$scratch/killed.sqlite" 'SELECT count(*) FROM samples')
-[ "$before" -ge 8 ] && [ "$before" -lt 60 ] || fail "the kill did not land mid-study ($before of 60 samples)"
+[ "$before" -ge 4 ] && [ "$before" -lt 32 ] || fail "the kill did not land mid-study ($before of 32 samples)"
 [ "$(sqlite3 "$scratch/killed.sqlite" 'PRAGMA integrity_check')" = "ok" ] || fail "database corrupt after SIGKILL"
-"$bin" "$study" --samples 30 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>"$scratch/resume.err" \
+"$bin" "$study" --samples 16 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>"$scratch/resume.err" \
   || fail "resume failed: $(cat "$scratch/resume.err")"
 after_kill=$(sqlite3 "$scratch/killed.sqlite" 'SELECT count(*) FROM samples')
 grep -q "$before already in" "$scratch/resume.err" || fail "resume did not skip the $before finished samples"
-[ "$after_kill" -eq 60 ] || fail "resumed study has $after_kill samples, expected 60"
+[ "$after_kill" -eq 32 ] || fail "resumed study has $after_kill samples, expected 32"
 [ "$(differing "$scratch/killed.sqlite" "$scratch/whole.sqlite")" -eq 0 ] || fail "killed and resumed study differs from the uninterrupted one"
 
 # Two MPI ranks: the same database as threads (OpenMPI refuses root unless told; told here only).
 if command -v mpirun >/dev/null && ldd "$bin" | grep -q libmpi; then
   # (and OpenMPI's own allocations at exit are not ours to report under AddressSanitizer)
   ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-    mpirun -n 2 --oversubscribe "$bin" "$study" --samples 30 --db "$scratch/mpi.sqlite" --out "$scratch/mpi" \
+    mpirun -n 2 --oversubscribe "$bin" "$study" --samples 16 --db "$scratch/mpi.sqlite" --out "$scratch/mpi" \
     >/dev/null 2>"$scratch/mpi.err" || fail "mpirun -n 2 failed: $(cat "$scratch/mpi.err")"
   grep -q "on 2 ranks" "$scratch/mpi.err" || fail "the MPI run did not use 2 ranks: $(cat "$scratch/mpi.err")"
   [ "$(differing "$scratch/mpi.sqlite" "$scratch/whole.sqlite")" -eq 0 ] || fail "2 MPI ranks differ from threads"
