@@ -178,11 +178,6 @@ class Progress {
                  static_cast<long long>(done_), static_cast<long long>(total_), rate,
                  static_cast<int>(left) / 60, static_cast<int>(left) % 60);
   }
-  double rate() const {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    return elapsed > 0 ? static_cast<double>(done_ - start_done_) / elapsed : 0;
-  }
 
  private:
   std::int64_t total_, done_, start_done_;
