@@ -16,6 +16,13 @@ TwoLinkModel::TwoLinkModel(const ArmModel& arm) {
   l1_ = arm.links[0].length_m;
   l2_ = arm.links[1].length_m;
   g_ = arm.gravity_m_s2;
+  a_ = m2_ * l1_ * l2_;
+  m22_ = m2_ * l2_ * l2_;
+  m11_base_ = (m1_ + m2_) * l1_ * l1_ + m22_;
+  g1_coeff_ = (m1_ + m2_) * g_ * l1_;
+  g2_coeff_ = m2_ * g_ * l2_;
+  det_base_ = m1_ * m2_ * l1_ * l1_ * l2_ * l2_;
+  det_coeff_ = a_ * a_;
 }
 
 Eigen::Matrix2d TwoLinkModel::MassMatrix(const Eigen::Vector2d& q) const {
@@ -36,25 +43,6 @@ Eigen::Vector2d TwoLinkModel::CoriolisTimesVelocity(const Eigen::Vector2d& q,
 Eigen::Vector2d TwoLinkModel::Gravity(const Eigen::Vector2d& q) const {
   const double c12 = std::cos(q[0] + q[1]);
   return {(m1_ + m2_) * g_ * l1_ * std::cos(q[0]) + m2_ * g_ * l2_ * c12, m2_ * g_ * l2_ * c12};
-}
-
-// Hot path of the closed-form plant: the three terms of eq. 67 fused, with two sin/cos pairs
-// (cos(q1+q2) from the angle-sum identity) and the 2×2 inverse written out.
-Eigen::Vector2d TwoLinkModel::Acceleration(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot,
-                                           const Eigen::Vector2d& tau) const {
-  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
-  const double c12 = c1 * c2 - s1 * s2;
-  const double a = m2_ * l1_ * l2_;
-  const double m22 = m2_ * l2_ * l2_;
-  const double m12 = m22 + a * c2;
-  const double m11 = (m1_ + m2_) * l1_ * l1_ + m22 + 2 * a * c2;
-  const double g2 = m2_ * g_ * l2_ * c12;
-  const double g1 = (m1_ + m2_) * g_ * l1_ * c1 + g2;
-  const double r1 = tau[0] + a * s2 * (qdot[1] * qdot[1] + 2 * qdot[0] * qdot[1]) - g1;  // τ − Cq̇ − G
-  const double r2 = tau[1] - a * s2 * qdot[0] * qdot[0] - g2;
-  const double det = m11 * m22 - m12 * m12;
-  return {(m22 * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det};  // M⁻¹ r
 }
 
 double TwoLinkModel::Energy(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot) const {

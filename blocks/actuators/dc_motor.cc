@@ -39,17 +39,18 @@ DcMotor::DcMotor(const DcMotorParams& params, std::string name)
 
 // Scalar loops: Eigen's dynamic-size expressions cost more than the arithmetic on 2 joints.
 void DcMotor::CalcTorque(const LeafContext& c, VectorRef torque) const {
-  const auto i = c.continuous_state();
-  for (Eigen::Index j = 0; j < torque.size(); ++j) torque[j] = torque_per_amp_[j] * i[j];
+  const double* i = c.continuous_state().data();
+  ForEachIndex(torque.size(), [&](Eigen::Index j) { torque[j] = torque_per_amp_[j] * i[j]; });
 }
 
 void DcMotor::DoCalcTimeDerivatives(const LeafContext& c, VectorRef di) const {
-  const auto i = c.continuous_state();
-  const auto v = c.input(0), qdot = c.input(1);
-  for (Eigen::Index j = 0; j < di.size(); ++j) {
+  const double* i = c.continuous_state().data();
+  const double* v = c.input(0).data();
+  const double* qdot = c.input(1).data();
+  ForEachIndex(di.size(), [&](Eigen::Index j) {
     // eq. (2) with back-EMF through the gear: L di/dt = V − R i − k_b n q̇
     di[j] = (v[j] - p_.resistance_ohm[j] * i[j] - back_emf_gear_[j] * qdot[j]) / p_.inductance_h[j];
-  }
+  });
 }
 
 }  // namespace blocksim

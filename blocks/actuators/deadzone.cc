@@ -44,8 +44,9 @@ Deadzone::Deadzone(const DeadzoneParams& params, std::string name)
 }
 
 void Deadzone::CalcTau(const LeafContext& c, VectorRef tau) const {
-  const auto u = c.input(0);
-  for (int j = 0; j < p_.num_joints(); ++j) tau[j] = p_.Apply(j, u[j]);  // eq. (6)
+  const double* u = c.input(0).data();
+  ForEachIndex(tau.size(),
+               [&](Eigen::Index j) { tau[j] = p_.Apply(static_cast<int>(j), u[j]); });  // eq. (6)
 }
 
 }  // namespace blocksim

@@ -46,28 +46,29 @@ ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::
 
 // Scalar loops: Eigen's dynamic-size expressions cost more than the arithmetic on 2 joints.
 void ElastoplasticFriction::CalcZDot(const LeafContext& c, VectorRef zdot) const {
-  const auto z = c.continuous_state();
-  const auto v = c.input(0);
-  for (int j = 0; j < p_.num_joints(); ++j) {
+  const double* z = c.continuous_state().data();
+  const double* v = c.input(0).data();
+  ForEachIndex(zdot.size(), [&](Eigen::Index j) {
     // eq. (10) with h = |v|/g(v), arranged so that one division follows the exp: the
     // numerator is ready by then.
     const double r = v[j] * inverse_stribeck_[j];
     const double g = p_.coulomb_nm[j] + static_minus_coulomb_[j] * std::exp(-r * r);
     zdot[j] = v[j] - theta_sigma0_[j] * std::abs(v[j]) * z[j] / g;
-  }
+  });
 }
 
 void ElastoplasticFriction::CalcTorque(const LeafContext& c, VectorRef torque) const {
-  const auto zdot = c.cache(zdot_);
-  const auto z = c.continuous_state();
-  const auto v = c.input(0);
-  for (int j = 0; j < p_.num_joints(); ++j) {
+  const double* zdot = c.cache(zdot_).data();
+  const double* z = c.continuous_state().data();
+  const double* v = c.input(0).data();
+  ForEachIndex(torque.size(), [&](Eigen::Index j) {
     torque[j] = p_.sigma0[j] * z[j] + p_.sigma1[j] * zdot[j] + p_.sigma2[j] * v[j];  // eq. (12)
-  }
+  });
 }
 
 void ElastoplasticFriction::DoCalcTimeDerivatives(const LeafContext& c, VectorRef zdot) const {
-  zdot = c.cache(zdot_);
+  const double* value = c.cache(zdot_).data();
+  ForEachIndex(zdot.size(), [&](Eigen::Index j) { zdot[j] = value[j]; });
 }
 
 }  // namespace blocksim

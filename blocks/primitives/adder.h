@@ -28,11 +28,11 @@ class Adder final : public LeafSystem {
     double* out = y.data();
     const double first_sign = signs_[0];
     const double* first = c.input(0).data();
-    for (Eigen::Index k = 0; k < n; ++k) out[k] = first_sign * first[k];
+    ForEachIndex(n, [&](Eigen::Index k) { out[k] = first_sign * first[k]; });
     for (std::size_t i = 1; i < signs_.size(); ++i) {
       const double sign = signs_[i];
       const double* u = c.input(static_cast<int>(i)).data();
-      for (Eigen::Index k = 0; k < n; ++k) out[k] += sign * u[k];
+      ForEachIndex(n, [&](Eigen::Index k) { out[k] += sign * u[k]; });
     }
   }
   std::vector<double> signs_;

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <vector>
 
 #include "framework/leaf_system.h"
@@ -24,11 +25,10 @@ class Multiplexer final : public LeafSystem {
 
  private:
   void CalcY(const LeafContext& c, VectorRef y) const {
-    Eigen::Index at = 0;
+    double* out = y.data();  // plain copies: a dynamic-size segment costs more than 2 values
     for (int i = 0; i < num_input_ports(); ++i) {
       const auto u = c.input(i);
-      y.segment(at, u.size()) = u;
-      at += u.size();
+      out = std::copy_n(u.data(), u.size(), out);
     }
   }
 };

@@ -217,5 +217,72 @@ TEST(ElastoplasticFriction, RejectsNonPositiveSigma0) {
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("f: sigma0[0] = 0")));
 }
 
+// Three joints take the blocks' general loop (two take a straight-line path): each joint must
+// still follow its own one-joint closed form, with its own parameters.
+Vector Three(double a, double b, double c) { return (Vector(3) << a, b, c).finished(); }
+
+TEST(Actuators, ThreeJointsFollowTheClosedFormPerJoint) {
+  DcMotorParams mp;
+  mp.gear_ratio = Three(65.5, 50, 20);
+  mp.inductance_h = Three(6.3e-4, 5e-4, 1e-3);
+  mp.resistance_ohm = Three(0.83, 1.2, 2.0);
+  mp.torque_constant = Three(0.018, 0.02, 0.05);
+  mp.back_emf_constant = Three(0.018, 0.021, 0.049);
+  const DcMotor motor(mp);
+  auto mc = motor.CreateDefaultContext();
+  const Vector i = Three(1.5, -2, 0.25), volts = Three(3, -1, 2), qdot = Three(0.1, -0.3, 0.7);
+  mc->upd_continuous_state() = i;
+  mc->FixInputPort(motor.get_input_port("V"), volts);
+  mc->FixInputPort(motor.get_input_port("qdot"), qdot);
+  Vector di(3);
+  motor.program().CalcDerivatives(*mc, di.data());
+  const Vector torque = motor.EvalOutput(*mc, "torque");
+
+  DeadzoneParams dp;
+  dp.slope_right = Three(1, 1.5, 0.8);
+  dp.slope_left = Three(1, 0.5, 1.2);
+  dp.break_right = Three(0.28, 0.25, 0.1);
+  dp.break_left = Three(-0.28, -0.2, -0.3);
+  const Deadzone dz(dp);
+  auto dc = dz.CreateDefaultContext();
+  const Vector u = Three(1.28, 0.1, -2.3);  // right of, inside, left of the band
+  dc->FixInputPort(0, u);
+  const Vector tau = dz.EvalOutput(*dc, "tau");
+
+  FrictionParams fp = FrictionParams::Paper();
+  for (Vector* v : {&fp.static_nm, &fp.coulomb_nm, &fp.stribeck_rad_s, &fp.sigma0, &fp.sigma1,
+                    &fp.sigma2, &fp.theta}) {
+    *v = Three((*v)[0], (*v)[1], 1.5 * (*v)[0]);
+  }
+  const ElastoplasticFriction friction(fp);
+  auto fc = friction.CreateDefaultContext();
+  const Vector z = Three(1e-5, -2e-5, 4e-6), v = Three(0.001, -0.0004, 0.02);
+  fc->upd_continuous_state() = z;
+  fc->FixInputPort(0, v);
+  Vector zdot(3);
+  friction.program().CalcDerivatives(*fc, zdot.data());
+  const Vector tf = friction.EvalOutput(*fc, "torque");
+
+  for (int j = 0; j < 3; ++j) {
+    SCOPED_TRACE("joint " + std::to_string(j));
+    const double n_kt = mp.gear_ratio[j] * mp.torque_constant[j];
+    EXPECT_DOUBLE_EQ(torque[j], n_kt * i[j]);  // eq. (3)
+    EXPECT_DOUBLE_EQ(di[j], (volts[j] - mp.resistance_ohm[j] * i[j] -
+                             mp.back_emf_constant[j] * mp.gear_ratio[j] * qdot[j]) /
+                                mp.inductance_h[j]);  // eq. (2)
+    const double expected_tau = u[j] >= dp.break_right[j] ? dp.slope_right[j] * (u[j] - dp.break_right[j])
+                                : u[j] <= dp.break_left[j] ? dp.slope_left[j] * (u[j] - dp.break_left[j])
+                                                           : 0.0;
+    EXPECT_DOUBLE_EQ(tau[j], expected_tau);  // eq. (6)
+    const double g = fp.coulomb_nm[j] + (fp.static_nm[j] - fp.coulomb_nm[j]) *
+                                            std::exp(-std::pow(v[j] / fp.stribeck_rad_s[j], 2));
+    const double expected_zdot = v[j] - fp.theta[j] * fp.sigma0[j] * std::abs(v[j]) / g * z[j];
+    EXPECT_NEAR(zdot[j], expected_zdot, 1e-12 * std::abs(v[j]));  // eq. (10)
+    EXPECT_NEAR(tf[j], fp.sigma0[j] * z[j] + fp.sigma1[j] * expected_zdot + fp.sigma2[j] * v[j],
+                1e-12);  // eq. (12)
+  }
+  EXPECT_NE(tau[1], tau[0]);  // the joints did not share one parameter set
+}
+
 }  // namespace
 }  // namespace blocksim

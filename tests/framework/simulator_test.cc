@@ -325,5 +325,16 @@ TEST(Simulator, UnknownIntegratorNameListsValidOnes) {
               ::testing::ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("euler"), HasSubstr("rk4, rk45"))));
 }
 
+TEST(ForEachIndex, VisitsEveryIndexOnceInOrderForAnyLength) {
+  // n = 2 takes the straight-line branch; the others the loop.
+  for (int n = 0; n <= 5; ++n) {
+    std::vector<Eigen::Index> visited;
+    ForEachIndex(n, [&](Eigen::Index j) { visited.push_back(j); });
+    std::vector<Eigen::Index> expected(n);
+    for (int j = 0; j < n; ++j) expected[j] = j;
+    EXPECT_EQ(visited, expected) << "n = " << n;
+  }
+}
+
 }  // namespace
 }  // namespace blocksim

@@ -42,11 +42,21 @@ TEST(TwoLinkModel, MassMatrixIsSymmetricPositiveDefinite) {
 }
 
 TEST(TwoLinkModel, FusedAccelerationEqualsTheSeparateTerms) {
-  const TwoLinkModel model(ArmModel::ScorbotPaper());
-  const Eigen::Vector2d q(0.7, -2.1), qdot(1.5, -0.4), tau(20, -3);
-  const Eigen::Vector2d expected = model.MassMatrix(q).inverse() *
-                                   (tau - model.CoriolisTimesVelocity(q, qdot) - model.Gravity(q));
-  EXPECT_LT((model.Acceleration(q, qdot, tau) - expected).norm(), 1e-12 * expected.norm());
+  // Acceleration forms det M from sin² q2 and precomputed products: against M⁻¹ from the
+  // matrix itself, over a full turn of q2 (det M is smallest at q2 = 0, π), with a payload.
+  ArmModel loaded = ArmModel::ScorbotPaper();
+  loaded.payload_kg = 1.8;
+  for (const ArmModel& arm : {ArmModel::ScorbotPaper(), loaded}) {
+    const TwoLinkModel model(arm);
+    for (double q2 = -M_PI; q2 <= M_PI; q2 += 0.05) {
+      const Eigen::Vector2d q(0.7, q2), qdot(1.5, -0.4), tau(20, -3);
+      const Eigen::Vector2d expected =
+          model.MassMatrix(q).inverse() *
+          (tau - model.CoriolisTimesVelocity(q, qdot) - model.Gravity(q));
+      EXPECT_LT((model.Acceleration(q, qdot, tau) - expected).norm(), 1e-12 * expected.norm())
+          << "q2 = " << q2 << ", payload " << arm.payload_kg << " kg";
+    }
+  }
 }
 
 TEST(TwoLinkModel, GravityIsMinusGradientOfPotential) {
