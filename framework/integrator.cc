@@ -24,19 +24,31 @@ void Rk4Integrator::Integrate(OdeRhs& f, double t0, double t1, Vector& x) {
   // 1e-9 slack: an interval of 10.000000001 steps is 10 steps, not 11.
   const auto n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(span / step_ - 1e-9)));
   const double h = span / static_cast<double>(n);
+  // Plain loops over the state: Eigen's dynamic-size expressions add a vector prologue and
+  // remainder per expression, which for the paper's 8 states cost as much as the arithmetic.
+  const Eigen::Index size = n_state;
+  Vector* buffer = f.stage_buffer();
+  Vector& stage_vector = buffer != nullptr && buffer->size() == n_state ? *buffer : stage_;
+  double* xs = x.data();
+  double* stage = stage_vector.data();
+  const double *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();
   for (std::int64_t i = 0; i < n; ++i) {
     const double t = (i == 0) ? t0 : t0 + span * static_cast<double>(i) / static_cast<double>(n);
     f(t, x, k1_);
-    stage_ = x + (0.5 * h) * k1_;
-    f(t + 0.5 * h, stage_, k2_);
-    stage_ = x + (0.5 * h) * k2_;
-    f(t + 0.5 * h, stage_, k3_);
-    stage_ = x + h * k3_;
-    f(t + h, stage_, k4_);
-    x += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);  // x ← x + h/6 (k1 + 2k2 + 2k3 + k4)
+    for (Eigen::Index j = 0; j < size; ++j) stage[j] = xs[j] + (0.5 * h) * k1[j];
+    f(t + 0.5 * h, stage_vector, k2_);
+    for (Eigen::Index j = 0; j < size; ++j) stage[j] = xs[j] + (0.5 * h) * k2[j];
+    f(t + 0.5 * h, stage_vector, k3_);
+    for (Eigen::Index j = 0; j < size; ++j) stage[j] = xs[j] + h * k3[j];
+    f(t + h, stage_vector, k4_);
+    bool finite = true;
+    for (Eigen::Index j = 0; j < size; ++j) {  // x ← x + h/6 (k1 + 2k2 + 2k3 + k4)
+      xs[j] += (h / 6.0) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+      finite &= std::isfinite(xs[j]);
+    }
     stats_.derivative_evaluations += 4;
     ++stats_.steps;
-    if (!x.allFinite()) throw NonFiniteStateError(t + h, x);
+    if (!finite) throw NonFiniteStateError(t + h, x);
   }
 }
 

@@ -17,6 +17,9 @@ class OdeRhs {
  public:
   virtual ~OdeRhs() = default;
   virtual void operator()(double t, const Vector& x, Vector& xdot) = 0;
+  /// Where f reads x from, if it keeps its own copy (nullptr otherwise): an integrator may
+  /// build its stages there, so that f need not copy them in. Its contents are scratch.
+  virtual Vector* stage_buffer() { return nullptr; }
 };
 
 struct IntegratorStats {

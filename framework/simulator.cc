@@ -63,7 +63,7 @@ Simulator::Simulator(const System& system, std::unique_ptr<Context> context, Sim
 
 void Simulator::Rhs::operator()(double t, const Vector& x, Vector& xdot) {
   context_.time_ = t;
-  context_.xc_ = x;
+  if (&x != &context_.xc_) context_.xc_ = x;  // an integrator's stage built in place needs no copy
   program_.CalcDerivatives(context_, xdot.data());
 }
 

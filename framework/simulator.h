@@ -59,6 +59,9 @@ class Simulator {
    public:
     Rhs(const Program& program, Context& context) : program_(program), context_(context) {}
     void operator()(double t, const Vector& x, Vector& xdot) override;
+    // The context's continuous state, which the derivatives read: between events it holds
+    // no value of its own (the Simulator keeps x and writes it back at events and at the end).
+    Vector* stage_buffer() override { return &context_.xc_; }
 
    private:
     const Program& program_;

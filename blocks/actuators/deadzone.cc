@@ -29,12 +29,6 @@ void DeadzoneParams::Validate(const std::string& who) const {
   }
 }
 
-double DeadzoneParams::Apply(int j, double u) const {
-  if (u >= break_right[j]) return slope_right[j] * (u - break_right[j]);
-  if (u <= break_left[j]) return slope_left[j] * (u - break_left[j]);
-  return 0.0;
-}
-
 Deadzone::Deadzone(const DeadzoneParams& params, std::string name)
     : LeafSystem(std::move(name)), p_(params) {
   p_.Validate(path());

@@ -16,8 +16,12 @@ struct DeadzoneParams {
   static DeadzoneParams Paper();
   int num_joints() const { return static_cast<int>(slope_right.size()); }
   void Validate(const std::string& who) const;
-  /// τ = D(u) of eq. 6 for joint j.
-  double Apply(int j, double u) const;
+  /// τ = D(u) of eq. 6 for joint j. Inline: the plant's deadzone calls it every evaluation.
+  double Apply(int j, double u) const {
+    if (u >= break_right[j]) return slope_right[j] * (u - break_right[j]);
+    if (u <= break_left[j]) return slope_left[j] * (u - break_left[j]);
+    return 0.0;
+  }
 };
 
 /// Deadzone   τ = m_r (u − B_r) if u ≥ B_r ;  0 if B_l < u < B_r ;  m_l (u − B_l) if u ≤ B_l
