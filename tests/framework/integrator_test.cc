@@ -36,6 +36,36 @@ double Rk4OscillatorError(double h) {
   return std::abs(x[0] - std::cos(f.w * 3.0)) + std::abs(x[1] + f.w * std::sin(f.w * 3.0));
 }
 
+// An OdeRhs that keeps its own copy of x, as the Simulator's does: RK4 builds its stages there.
+struct BufferedOscillator final : OdeRhs {
+  Oscillator f;
+  Vector own = Vector::Zero(2);
+  int copies = 0;
+  Vector* stage_buffer() override { return &own; }
+  void operator()(double t, const Vector& x, Vector& xdot) override {
+    if (&x != &own) {
+      own = x;
+      ++copies;
+    }
+    f(t, own, xdot);
+  }
+};
+
+TEST(Rk4, StagesBuiltInTheRhsBufferGiveTheSameStepsBitForBit) {
+  Oscillator plain;
+  BufferedOscillator buffered;
+  Rk4Integrator a(0.01), b(0.01);
+  Vector xa(2), xb(2);
+  xa << 1.0, 0.3;
+  xb = xa;
+  a.Integrate(plain, 0.0, 2.0, xa);
+  b.Integrate(buffered, 0.0, 2.0, xb);
+  EXPECT_EQ(xa[0], xb[0]);
+  EXPECT_EQ(xa[1], xb[1]);
+  EXPECT_EQ(buffered.copies, 200);  // only each step's first stage, which reads x itself
+  EXPECT_EQ(b.stats().derivative_evaluations, 800);
+}
+
 TEST(Rk4, GlobalErrorFallsSixteenfoldWhenStepHalvesOnDecay) {
   const double ratio = Rk4DecayError(0.1) / Rk4DecayError(0.05);
   EXPECT_NEAR(ratio, 16.0, 1.0);
