@@ -20,6 +20,20 @@ struct Arm {
         m2 * l2 * l2 + m2 * l1 * l2 * c2, m2 * l2 * l2;
     return m;
   }
+  // q̈ = M⁻¹ (τ − C q̇ − G) written out as the closed-form plant block computes it: two sin/cos
+  // pairs, cos(q1+q2) by the angle sum, det M = m2 L1² L2² (m1 + m2 sin² q2), one division.
+  V2 Acceleration(const V2& q, const V2& qd, const V2& tau) const {
+    const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
+    const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+    const double c12 = c1 * c2 - s1 * s2;
+    const double a = m2 * l1 * l2, m22 = m2 * l2 * l2;
+    const double m12 = m22 + a * c2, m11 = (m1 + m2) * l1 * l1 + m22 + 2 * a * c2;
+    const double g2 = m2 * g * l2 * c12, g1 = (m1 + m2) * g * l1 * c1 + g2;
+    const double r1 = tau[0] + a * s2 * (qd[1] * qd[1] + 2 * qd[0] * qd[1]) - g1;
+    const double r2 = tau[1] - a * s2 * qd[0] * qd[0] - g2;
+    const double inverse_det = 1.0 / (m1 * m2 * l1 * l1 * l2 * l2 + a * a * s2 * s2);
+    return {(m22 * r1 - m12 * r2) * inverse_det, (m11 * r2 - m12 * r1) * inverse_det};
+  }
   V2 Bias(const V2& q, const V2& qd) const {  // C q̇ + G
     const double h = m2 * l1 * l2 * std::sin(q[1]);
     const double c12 = std::cos(q[0] + q[1]);
@@ -75,7 +89,7 @@ FusedResult RunSine(FusedVariant variant, const ScorbotParams& p, const Controll
       tf[j] = fr.sigma0[j] * z[j] + fr.sigma1[j] * zdot[j] + fr.sigma2[j] * qd[j];
     }
     dx.segment<2>(0) = qd;
-    dx.segment<2>(2) = arm.Mass(q).inverse() * (tau - tf - arm.Bias(q, qd));
+    dx.segment<2>(2) = arm.Acceleration(q, qd, tau - tf);
     dx.segment<2>(4) = (volts - rm.cwiseProduct(i) - kb.cwiseProduct(n).cwiseProduct(qd)).cwiseQuotient(lm);
     dx.segment<2>(6) = zdot;
     ++result.derivative_evaluations;

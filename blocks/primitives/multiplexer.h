@@ -1,5 +1,4 @@
 #pragma once
-#include <algorithm>
 #include <vector>
 
 #include "framework/leaf_system.h"
@@ -25,10 +24,14 @@ class Multiplexer final : public LeafSystem {
 
  private:
   void CalcY(const LeafContext& c, VectorRef y) const {
-    double* out = y.data();  // plain copies: a dynamic-size segment costs more than 2 values
+    // Plain loops: a dynamic-size segment or std::copy_n (a memmove call) costs more than
+    // copying the 2 values of a joint vector.
+    double* out = y.data();
     for (int i = 0; i < num_input_ports(); ++i) {
       const auto u = c.input(i);
-      out = std::copy_n(u.data(), u.size(), out);
+      const double* in = u.data();
+      ForEachIndex(u.size(), [&](Eigen::Index k) { out[k] = in[k]; });
+      out += u.size();
     }
   }
 };
