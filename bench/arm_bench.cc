@@ -1,9 +1,11 @@
 // Arm derivative evaluation: the SimbodyArm block through the framework, on the paper's arm and on
-// spatial chains of 2, 3, 6 and 7 joints, the closed-form AnalyticTwoLinkArm, and the plant
-// diagram. The same Simbody models driven by a bare loop (no framework) are in
+// spatial chains of 2, 3, 6 and 7 joints, the closed-form AnalyticTwoLinkArm with its libm floor,
+// and the plant diagram. The same Simbody models driven by a bare loop (no framework) are in
 // bare_simbody_bench.cc, in the same program:
 //   taskset -c 0 build/bench/arm_bench
 #include <benchmark/benchmark.h>
+
+#include <cmath>
 
 #include "bench/serial_chain.h"
 #include "diagrams/scorbot_plant.h"
@@ -51,6 +53,21 @@ void BM_SimbodyArmChain(benchmark::State& state) {
   }
 }
 
+// The floor of eq. 67 in glibc: the two sin/cos pairs the closed form needs, on the same
+// changing state (BM_AnalyticTwoLinkArm minus this is the arithmetic and the framework).
+void BM_TwoSinCos(benchmark::State& state) {
+  double x[4] = {0.1, -0.2, 0.3, -0.4};
+  double phase = 0;
+  for (auto _ : state) {
+    bench::PerturbState(x, 2, phase);
+    double s1 = std::sin(x[0]), c1 = std::cos(x[0]), s2 = std::sin(x[1]), c2 = std::cos(x[1]);
+    benchmark::DoNotOptimize(s1);
+    benchmark::DoNotOptimize(c1);
+    benchmark::DoNotOptimize(s2);
+    benchmark::DoNotOptimize(c2);
+  }
+}
+
 // The whole Scorbot plant diagram (motor, deadzone, friction, adder, arm): one derivative.
 void BM_PlantDiagramAnalytic(benchmark::State& state) {
   const ArmPlant plant = MakeScorbotPlant(ScorbotParams::Paper(), ArmBackend::kAnalytic);
@@ -70,6 +87,7 @@ void BM_PlantDiagramAnalytic(benchmark::State& state) {
 BENCHMARK(BM_PlantDiagramAnalytic);
 BENCHMARK(BM_SimbodyArm);
 BENCHMARK(BM_AnalyticTwoLinkArm);
+BENCHMARK(BM_TwoSinCos);
 BENCHMARK(BM_SimbodyArmChain)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
 
 }  // namespace

@@ -69,8 +69,9 @@ std::unique_ptr<Program> LeafSystem::Compile() const {
     p->outputs.push_back(slot.outputs.back());
     signal += get_output_port(i).size();
     p->output_order.emplace_back(0, i);
-    (output_reads_time_or_state(i) ? p->derivative_order : p->refresh_order).emplace_back(0, i);
   }
+  // Nothing reads a lone leaf's outputs while it runs (its hooks read inputs and states, never
+  // its outputs): the derivative, refresh and event orders stay empty; EvalOutput computes them.
   slot.xc = {0, num_continuous_states()};
   slot.xd = {0, num_discrete_states()};
   p->num_signals = signal;

@@ -228,6 +228,16 @@ TEST(Simulator, EventTimesComputeOnlyWhatTheEventsRead) {
   EXPECT_EQ(d->EvalOutput(sim.get_mutable_context(), "y")[0], sim.get_context().continuous_state()[0]);
 }
 
+TEST(Simulator, ALoneLeafComputesNoOutputWhileItRuns) {
+  // Its hooks read inputs and states only: its outputs wait for EvalOutput.
+  testing::CountingDecay decay;
+  Simulator sim(decay);
+  sim.AdvanceTo(0.1);
+  EXPECT_EQ(decay.evaluations, 0);
+  EXPECT_NEAR(decay.EvalOutput(sim.get_mutable_context(), "y")[0], std::exp(-0.1), 1e-12);
+  EXPECT_EQ(decay.evaluations, 1);
+}
+
 TEST(Simulator, EventsOfDifferentRatesEachFireOnTheirOwnSchedule) {
   DiagramBuilder b("rates");
   auto& time = b.AddSystem<testing::TimeSource>();

@@ -33,6 +33,25 @@ class CountingPassThrough final : public LeafSystem {
   }
 };
 
+/// ẋ = −x, y = x, counting the evaluations of y (test-only, as above).
+class CountingDecay final : public LeafSystem {
+ public:
+  CountingDecay() : LeafSystem("decay") {
+    DeclareContinuousState(Vector::Ones(1));
+    DeclareOutputPort("y", 1, &CountingDecay::CalcY, DirectFeedthrough::None());
+  }
+  mutable long evaluations = 0;
+
+ private:
+  void CalcY(const LeafContext& c, VectorRef y) const {
+    ++evaluations;
+    y = c.continuous_state();
+  }
+  void DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const override {
+    xdot = -c.continuous_state();
+  }
+};
+
 /// ẋ = −x + u until t_bad, then ẋ = sqrt(−1): a block that goes bad on purpose.
 class GoesBad final : public LeafSystem {
  public:
