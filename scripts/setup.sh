@@ -21,13 +21,16 @@ for p in "${packages[@]}"; do
 done
 if ((${#missing[@]})); then
   echo "installing: ${missing[*]}" >&2
+  install_start=$SECONDS
   sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
   $sudo_cmd apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}" >/dev/null
+  echo "setup: installed ${#missing[@]} packages in $((SECONDS - install_start)) s" >&2
 fi
 
 [ -n "${BLOCKSIM_SKIP_BUILD:-}" ] && return 0
 BUILD_DIR=${BLOCKSIM_BUILD_DIR:-build}
+build_start=$SECONDS
 # Release unless BLOCKSIM_CMAKE_ARGS says otherwise (it comes last, so it wins).
 if [ -n "${BLOCKSIM_MAIN_JOB:-}" ]; then
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
@@ -38,3 +41,4 @@ else
     -DBLOCKSIM_BUILD_BENCH=ON ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 fi
+echo "setup: configured and built $BUILD_DIR in $((SECONDS - build_start)) s" >&2
