@@ -221,12 +221,23 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
   std::vector<StudyItem> items;
   int status = 0;
   if (owner) {
+    // Bad input writes nothing: a database this call created is removed again when --out
+    // cannot be made (a file in its path, no permission).
+    std::error_code ignored;
+    const bool database_existed = fs::exists(study.database, ignored);
     try {
       database = std::make_unique<StudyDatabase>(study.database, study);
-      fs::create_directories(out);
+      try {
+        fs::create_directories(out);
+      } catch (const fs::filesystem_error& e) {
+        throw std::runtime_error("cannot create the output folder '" + out +
+                                 "': " + e.code().message());
+      }
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
       status = 2;
+      database.reset();
+      if (!database_existed) fs::remove(study.database, ignored);
     }
   }
 #ifdef BLOCKSIM_HAVE_MPI

@@ -38,7 +38,9 @@ sed 's/samples_per_cell: 6/samples_per_cel: 6/' "$study" >"$scratch/typo.yaml"
 expect_error "typo.yaml:3: key 'samples_per_cel': unknown key" "$scratch/typo.yaml" --db "$scratch/d.sqlite" --out "$scratch/d"
 sed 's/uniform_percent: 20/uniform_percent: 120/' "$study" >"$scratch/negative.yaml"
 expect_error "friction_sigma0_1: uniform_percent 120 around 5400 can reach -1080" "$scratch/negative.yaml" --db "$scratch/e.sqlite" --out "$scratch/e"
-for f in a b c d e; do
+touch "$scratch/afile"  # an output folder below a file cannot be made, even as root
+expect_error "cannot create the output folder '$scratch/afile/f'" "$study" --db "$scratch/f.sqlite" --out "$scratch/afile/f"
+for f in a b c d e f; do
   [ ! -e "$scratch/$f.sqlite" ] && [ ! -e "$scratch/$f" ] || fail "something was written for bad input ($f)"
 done
 
