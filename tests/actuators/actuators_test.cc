@@ -270,9 +270,10 @@ TEST(Actuators, ThreeJointsFollowTheClosedFormPerJoint) {
     EXPECT_DOUBLE_EQ(di[j], (volts[j] - mp.resistance_ohm[j] * i[j] -
                              mp.back_emf_constant[j] * mp.gear_ratio[j] * qdot[j]) /
                                 mp.inductance_h[j]);  // eq. (2)
-    const double expected_tau = u[j] >= dp.break_right[j] ? dp.slope_right[j] * (u[j] - dp.break_right[j])
-                                : u[j] <= dp.break_left[j] ? dp.slope_left[j] * (u[j] - dp.break_left[j])
-                                                           : 0.0;
+    const double expected_tau =
+        u[j] >= dp.break_right[j]  ? dp.slope_right[j] * (u[j] - dp.break_right[j])
+        : u[j] <= dp.break_left[j] ? dp.slope_left[j] * (u[j] - dp.break_left[j])
+                                   : 0.0;
     EXPECT_DOUBLE_EQ(tau[j], expected_tau);  // eq. (6)
     const double g = fp.coulomb_nm[j] + (fp.static_nm[j] - fp.coulomb_nm[j]) *
                                             std::exp(-std::pow(v[j] / fp.stribeck_rad_s[j], 2));
