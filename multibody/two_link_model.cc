@@ -28,21 +28,21 @@ TwoLinkModel::TwoLinkModel(const ArmModel& arm) {
 Eigen::Matrix2d TwoLinkModel::MassMatrix(const Eigen::Vector2d& q) const {
   const double c2 = std::cos(q[1]);
   Eigen::Matrix2d m;
-  m(0, 0) = (m1_ + m2_) * l1_ * l1_ + m2_ * l2_ * l2_ + 2 * m2_ * l1_ * l2_ * c2;
-  m(0, 1) = m(1, 0) = m2_ * l2_ * l2_ + m2_ * l1_ * l2_ * c2;
-  m(1, 1) = m2_ * l2_ * l2_;
+  m(0, 0) = m11_base_ + 2 * a_ * c2;
+  m(0, 1) = m(1, 0) = m22_ + a_ * c2;
+  m(1, 1) = m22_;
   return m;
 }
 
 Eigen::Vector2d TwoLinkModel::CoriolisTimesVelocity(const Eigen::Vector2d& q,
                                                     const Eigen::Vector2d& qdot) const {
-  const double h = m2_ * l1_ * l2_ * std::sin(q[1]);
+  const double h = a_ * std::sin(q[1]);
   return {-h * (qdot[1] * qdot[1] + 2 * qdot[0] * qdot[1]), h * qdot[0] * qdot[0]};
 }
 
 Eigen::Vector2d TwoLinkModel::Gravity(const Eigen::Vector2d& q) const {
   const double c12 = std::cos(q[0] + q[1]);
-  return {(m1_ + m2_) * g_ * l1_ * std::cos(q[0]) + m2_ * g_ * l2_ * c12, m2_ * g_ * l2_ * c12};
+  return {g1_coeff_ * std::cos(q[0]) + g2_coeff_ * c12, g2_coeff_ * c12};
 }
 
 double TwoLinkModel::Energy(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot) const {
@@ -52,10 +52,7 @@ double TwoLinkModel::Energy(const Eigen::Vector2d& q, const Eigen::Vector2d& qdo
 }
 
 void TwoLinkModel::CalcMassMatrix(const ConstVectorView& q, Eigen::Ref<Eigen::MatrixXd> m) const {
-  const double c2 = std::cos(q[1]);  // as MassMatrix, written in place
-  m(0, 0) = (m1_ + m2_) * l1_ * l1_ + m2_ * l2_ * l2_ + 2 * m2_ * l1_ * l2_ * c2;
-  m(0, 1) = m(1, 0) = m2_ * l2_ * l2_ + m2_ * l1_ * l2_ * c2;
-  m(1, 1) = m2_ * l2_ * l2_;
+  m = MassMatrix(q.head<2>());
 }
 
 void TwoLinkModel::CalcBias(const ConstVectorView& q, const ConstVectorView& qdot,

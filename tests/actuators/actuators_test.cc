@@ -282,7 +282,10 @@ TEST(Actuators, ThreeJointsFollowTheClosedFormPerJoint) {
     EXPECT_NEAR(tf[j], fp.sigma0[j] * z[j] + fp.sigma1[j] * expected_zdot + fp.sigma2[j] * v[j],
                 1e-12);  // eq. (12)
   }
-  EXPECT_NE(tau[1], tau[0]);  // the joints did not share one parameter set
+  // The premise: joint 3's parameters are its own, so a loop reading joint 1's would fail above.
+  EXPECT_NE(fp.sigma0[2], fp.sigma0[0]);
+  EXPECT_NE(mp.inductance_h[2], mp.inductance_h[0]);
+  EXPECT_NE(dp.slope_left[2], dp.slope_left[0]);
 }
 
 }  // namespace
