@@ -12,6 +12,10 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(BLOCKSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BLOCKSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(BLOCKSIM_BUILD_EXAMPLES "Build the examples" ON)
+# The Python package (python/, pybind11). Not with sanitizers: an instrumented extension cannot
+# be loaded by an uninstrumented interpreter.
+option(BLOCKSIM_BUILD_PYTHON "Build the Python package" ON)
+set(BLOCKSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH "The interpreter the Python package is built for")
 set(BLOCKSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 # Internal invariants are assert()s; ON keeps them in an optimised build (no NDEBUG), as the
 # sanitizer stage of scripts/test.sh does.
@@ -84,6 +88,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/blocksimConfig.cmake
 
 if(BLOCKSIM_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(BLOCKSIM_BUILD_PYTHON AND NOT BLOCKSIM_SANITIZE)
+  set(PYTHON_EXECUTABLE ${BLOCKSIM_PYTHON})
+  add_subdirectory(python)
 endif()
 if(BLOCKSIM_BUILD_TESTS)
   enable_testing()

@@ -104,7 +104,7 @@ Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, 
 
 ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
                            std::unique_ptr<Diagram> controller,
-                           std::unique_ptr<JointTrajectory> reference,
+                           std::shared_ptr<JointTrajectory> reference,
                            std::unique_ptr<LeafSystem> disturbance, double period_s,
                            const ClosedLoopLogging& logging, const SensorOptions& sensors) {
   for (const auto& [field, period] :

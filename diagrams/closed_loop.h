@@ -46,7 +46,7 @@ struct ClosedLoop {
 /// (its ports) for the plant's number of joints: Build() names both ports when sizes differ.
 ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant,
                            std::unique_ptr<Diagram> controller,
-                           std::unique_ptr<JointTrajectory> reference,
+                           std::shared_ptr<JointTrajectory> reference,
                            std::unique_ptr<LeafSystem> disturbance, double period_s,
                            const ClosedLoopLogging& logging,
                            const SensorOptions& sensors = SensorOptions::Ideal());

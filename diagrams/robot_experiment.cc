@@ -101,7 +101,7 @@ RobotSetup ThreeLinkArmSetup(const RobotDescription& plant, const RobotDescripti
 }
 
 ClosedLoopRun RunRobotTracking(const RobotSetup& setup, Variant variant,
-                               std::unique_ptr<JointTrajectory> reference, double duration_s,
+                               std::shared_ptr<JointTrajectory> reference, double duration_s,
                                const RobotRunOptions& options) {
   if (!reference) throw std::invalid_argument("RunRobotTracking: no reference trajectory");
   ControllerParams controller = setup.controller;

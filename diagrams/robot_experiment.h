@@ -42,7 +42,7 @@ struct RobotRunOptions {
 /// Builds the loop for `variant` (W2 warm-started from the nominal gravity at qd(0)), starts it at
 /// rest at qd(0) at t = −preroll and runs it to `duration_s`. Never throws for divergence.
 ClosedLoopRun RunRobotTracking(const RobotSetup& setup, Variant variant,
-                               std::unique_ptr<JointTrajectory> reference, double duration_s,
+                               std::shared_ptr<JointTrajectory> reference, double duration_s,
                                const RobotRunOptions& options);
 
 }  // namespace blocksim

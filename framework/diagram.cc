@@ -12,6 +12,10 @@
 
 namespace blocksim {
 
+Diagram::~Diagram() {
+  for (const auto& s : subsystems_) s->parent_ = nullptr;
+}
+
 const System& Diagram::GetSubsystemByName(std::string_view name) const {
   std::string names;
   for (const auto& s : subsystems_) {

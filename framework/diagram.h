@@ -13,9 +13,11 @@ namespace blocksim {
 
 class Diagram : public System {
  public:
+  /// Subsystems that outlive the diagram (shared elsewhere) forget it as their parent.
+  ~Diagram() override;
   bool is_diagram() const final { return true; }
 
-  const std::vector<std::unique_ptr<System>>& subsystems() const { return subsystems_; }
+  const std::vector<std::shared_ptr<System>>& subsystems() const { return subsystems_; }
   /// A direct subsystem by name; an unknown name throws listing the names there are.
   const System& GetSubsystemByName(std::string_view name) const;
   /// The output port that drives `input` inside this diagram, or nullptr when `input` is
@@ -31,7 +33,7 @@ class Diagram : public System {
   explicit Diagram(std::string name) : System(std::move(name)) {}
   std::unique_ptr<Program> Compile() const override;
 
-  std::vector<std::unique_ptr<System>> subsystems_;
+  std::vector<std::shared_ptr<System>> subsystems_;
   std::unordered_map<const InputPort*, const OutputPort*> connections_;
   std::unordered_map<const InputPort*, int> exporting_input_;
   std::vector<const OutputPort*> exported_outputs_;

@@ -9,13 +9,19 @@ void DiagramBuilder::CheckNotBuilt() const {
   if (built_) throw std::logic_error("DiagramBuilder '" + name_ + "': already built");
 }
 
-void DiagramBuilder::Add(std::unique_ptr<System> system) {
+void DiagramBuilder::Add(std::shared_ptr<System> system) {
   CheckNotBuilt();
   if (system == nullptr) throw std::invalid_argument("DiagramBuilder '" + name_ + "': AddSystem(nullptr)");
   if (system->parent() != nullptr) {
     throw std::invalid_argument("DiagramBuilder '" + name_ + "': " + system->path() +
                                 " already belongs to a diagram");
   }
+  if (system->added_to_builder_) {
+    throw std::invalid_argument("DiagramBuilder '" + name_ + "': system '" + system->name() +
+                                "' was already added to a DiagramBuilder; a system belongs to one "
+                                "diagram (make another block)");
+  }
+  system->added_to_builder_ = true;
   systems_.push_back(std::move(system));
 }
 

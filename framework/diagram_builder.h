@@ -22,6 +22,12 @@ class DiagramBuilder {
   }
   template <class S>
   S& AddSystem(std::unique_ptr<S> system) {
+    return AddSystem(std::shared_ptr<S>(std::move(system)));
+  }
+  /// Shared ownership, for owners besides the diagram (the Python bindings keep a Python block's
+  /// object alive through its pointer's deleter). A system joins one builder in its life.
+  template <class S>
+  S& AddSystem(std::shared_ptr<S> system) {
     S& ref = *system;
     Add(std::move(system));
     return ref;
@@ -40,13 +46,13 @@ class DiagramBuilder {
   std::unique_ptr<Diagram> Build();
 
  private:
-  void Add(std::unique_ptr<System> system);
+  void Add(std::shared_ptr<System> system);
   void CheckOwned(const System& system, const std::string& what) const;
   void CheckNotBuilt() const;
 
   std::string name_;
   bool built_ = false;
-  std::vector<std::unique_ptr<System>> systems_;
+  std::vector<std::shared_ptr<System>> systems_;
   std::unordered_map<const InputPort*, const OutputPort*> connections_;
   struct ExportedInput {
     std::string name;

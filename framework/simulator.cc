@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <sstream>
 
@@ -176,6 +177,20 @@ void Simulator::AdvanceTo(double t_final) {
     }
   }
   double t = context_->time_;
+  x_reached_ = x_;
+  // Whatever stops the run (a block's or the monitor's exception, a non-finite state), the
+  // context keeps the last time and state the run reached whole — the start of the interval
+  // being integrated, or the event time — not an integrator's stage.
+  struct KeepReachedStateOnThrow {
+    Simulator& sim;
+    const double& t;
+    const int exceptions_before = std::uncaught_exceptions();
+    ~KeepReachedStateOnThrow() {
+      if (std::uncaught_exceptions() == exceptions_before) return;
+      sim.context_->time_ = t;
+      sim.context_->xc_ = sim.x_reached_;
+    }
+  } keep_on_throw{*this, t};
   try {
     while (t < t_final) {
       const double t_event = next_event_time_;
@@ -185,6 +200,7 @@ void Simulator::AdvanceTo(double t_final) {
       }
       const double t_stop = std::min(t_event, t_final);
       if (program_.num_continuous > 0) integrator_->Integrate(rhs_, t, t_stop, x_);
+      x_reached_ = x_;
       t = t_stop;
     }
   } catch (const NonFiniteStateError& e) {

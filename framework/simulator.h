@@ -44,6 +44,8 @@ class Simulator {
 
   /// Checks inputs and states and applies initialization updates; AdvanceTo calls it once.
   void Initialize();
+  /// If the run stops with an exception (a SimulationError, or one a block or the monitor
+  /// threw), the context holds the last time and state the run reached whole.
   void AdvanceTo(double t_final);
 
   /// Called after the events of every event time are committed (e.g. to stop on divergence by
@@ -89,6 +91,7 @@ class Simulator {
   std::unique_ptr<IntegratorBase> integrator_;
   Rhs rhs_;
   Vector x_;
+  Vector x_reached_;  // x at the last time the run reached whole (kept if it throws)
   std::vector<EventGroup> groups_;
   std::vector<std::int64_t> next_k_;  // per event group: the next k to fire
   double next_event_time_ = 0;        // min over groups of k·period + offset at next_k_

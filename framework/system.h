@@ -68,6 +68,7 @@ class System {
 
   std::string name_;
   const Diagram* parent_ = nullptr;
+  bool added_to_builder_ = false;  // a system belongs to one diagram in its life
   std::vector<std::unique_ptr<InputPort>> inputs_;
   std::vector<std::unique_ptr<OutputPort>> outputs_;
   mutable std::once_flag compile_once_;
