@@ -31,6 +31,30 @@ TEST(DiagramBuilder, UnconnectedInputIsNamed) {
   EXPECT_THAT(ErrorOf([&] { b.Build(); }), AllOf(HasSubstr("lonely.u"), HasSubstr("neither connected")));
 }
 
+TEST(DiagramBuilder, ASystemJoinsOneBuilderInItsLife) {
+  auto gain = std::make_shared<Gain>(2.0, 1, "g");
+  DiagramBuilder first("first");
+  first.AddSystem(gain);
+  DiagramBuilder second("second");
+  EXPECT_THAT([&] { second.AddSystem(gain); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  AllOf(HasSubstr("second"), HasSubstr("'g'"), HasSubstr("already added"))));
+}
+
+TEST(Diagram, ASubsystemThatOutlivesItsDiagramForgetsIt) {
+  auto gain = std::make_shared<Gain>(2.0, 1, "g");
+  {
+    DiagramBuilder b("outer");
+    b.AddSystem(gain);
+    b.ExportInput(gain->get_input_port("u"));
+    auto d = b.Build();
+    EXPECT_EQ(gain->path(), "outer/g");
+    EXPECT_EQ(gain->parent(), d.get());
+  }
+  EXPECT_EQ(gain->parent(), nullptr);
+  EXPECT_EQ(gain->path(), "g");
+}
+
 TEST(DiagramBuilder, SizeMismatchNamesBothPortsAndSizes) {
   DiagramBuilder b("d");
   auto& src = b.AddSystem<ConstantSource>(Vector::Ones(3), "src");

@@ -305,6 +305,53 @@ TEST(Simulator, MonitorCanStopTheRun) {
   EXPECT_THROW(sim.AdvanceTo(1.0), SimulationError);
 }
 
+// The state of ẋ = −x at the time a stopped run's context was left at: the same diagram run to
+// that time without trouble.
+double UndisturbedDecay(double t) {
+  DiagramBuilder b("decay");
+  b.AddSystem<testing::CountingDecay>();
+  auto d = b.Build();
+  Simulator sim(*d);
+  sim.AdvanceTo(t);
+  return sim.get_context().continuous_state()[0];
+}
+
+TEST(Simulator, AMonitorThatThrowsLeavesTheContextAtItsEventTime) {
+  DiagramBuilder b("decay");
+  auto& decay = b.AddSystem<testing::CountingDecay>();
+  auto& zoh = b.AddSystem<ZeroOrderHold>(0.1, 1, "zoh");
+  b.Connect(decay.get_output_port("y"), zoh.get_input_port("u"));
+  auto d = b.Build();
+  Simulator sim(*d);
+  sim.set_monitor([](const Context& c) {
+    if (c.time() > 0.25) throw std::runtime_error("stop");
+  });
+  EXPECT_THROW(sim.AdvanceTo(1.0), std::runtime_error);
+  EXPECT_NEAR(sim.get_context().time(), 0.3, 1e-12);
+  EXPECT_EQ(sim.get_context().continuous_state()[0], UndisturbedDecay(0.3));
+}
+
+TEST(Simulator, AnExceptionInsideTheDerivativesLeavesTheLastStateReachedWhole) {
+  // NaN at t > 0.5 inside an RK4 interval [0.5, 0.6) of a 10 Hz ZOH: the context keeps t = 0.5
+  // and its state (not an integrator stage), for both integrators.
+  for (auto scheme : {IntegrationScheme::kRk4, IntegrationScheme::kRk45}) {
+    DiagramBuilder b("sick");
+    auto& bad = b.AddSystem<testing::GoesBad>(0.55);
+    auto& zoh = b.AddSystem<ZeroOrderHold>(0.1, 2, "zoh");
+    b.Connect(bad.get_output_port("y"), zoh.get_input_port("u"));
+    auto d = b.Build();
+    SimulatorConfig config;
+    config.scheme = scheme;
+    Simulator sim(*d, config);
+    EXPECT_THROW(sim.AdvanceTo(1.0), SimulationError);
+    EXPECT_NEAR(sim.get_context().time(), 0.5, 1e-12);
+    const Vector x = sim.get_context().continuous_state();
+    EXPECT_TRUE(x.allFinite());
+    EXPECT_NEAR(x[0], std::exp(-0.5), 1e-9);
+    EXPECT_NEAR(x[1], std::exp(-0.5), 1e-9);
+  }
+}
+
 TEST(Simulator, LogSinkRecordsAtItsSampleTimesBeforeTheFinalTime) {
   DiagramBuilder b("logged");
   auto& one = b.AddSystem<ConstantSource>(Vector::Constant(1, 2.0), "one");
