@@ -68,8 +68,11 @@ void BindPrimitives(py::module_& m) {
       .def(py::init<int, std::string>(), "size"_a, "name"_a = "integrator");
 
   py::class_<StateSpace>(m, "StateSpace")
-      .def(py::init([](Matrix A, Matrix B, Matrix C, Matrix D) { return StateSpace{A, B, C, D}; }), "A"_a, "B"_a, "C"_a,
-           "D"_a = Matrix())
+      .def(py::init([](Matrix A, Matrix B, Matrix C, Matrix D) {
+             if (D.size() == 0) D = Matrix::Zero(C.rows(), B.cols());
+             return StateSpace{A, B, C, D};
+           }),
+           "A"_a, "B"_a, "C"_a, "D"_a = Matrix(), "D defaults to zeros (no feedthrough)")
       .def_readwrite("A", &StateSpace::A)
       .def_readwrite("B", &StateSpace::B)
       .def_readwrite("C", &StateSpace::C)
