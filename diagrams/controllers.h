@@ -10,7 +10,7 @@
 //   AF_DSC_DF    no                        yes                       yes
 //
 // Every variant has the same ports, for n = params.num_joints() joints:
-//   inputs:  q, qd, qd_dot, qdot, i   [n each]
+//   inputs:  qd, qd_dot, q, qdot, i   [n each]
 //   outputs: V [n] (terminal voltage, to a ZOH), chi [n], friction_hat [n] (T̂f), and the
 //            estimates rho2, rho3, sigma0, sigma1, sigma2, theta, B_right, B_left, m_right,
 //            m_left [n each] and W2 [49 n] (joint 1's 49 weights, then joint 2's, …). Estimates

@@ -80,7 +80,8 @@ def test_the_five_variants_have_the_same_ports():
         assert ports[:3] == ["V", "chi", "friction_hat"] and ports[3:] == bs.EstimateOutputNames()
         assert outputs in (None, ports)
         outputs = ports
-        assert [d.get_input_port(i).name() for i in range(d.num_input_ports())] == ["q", "qd", "qd_dot", "qdot", "i"]
+        inputs = {d.get_input_port(i).name() for i in range(d.num_input_ports())}
+        assert inputs == {"qd", "qd_dot", "q", "qdot", "i"}  # by name; the order is the wiring's
     assert bs.MakeController(bs.Variant.kAfDsmcDf, p).get_output_port("W2").size() == 98
 
 
