@@ -6,5 +6,6 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BUILD = pathlib.Path(os.environ.get("BLOCKSIM_BUILD_DIR", ROOT / "build"))
-sys.path.insert(0, str(pathlib.Path(os.environ.get("BLOCKSIM_PYTHON_DIR", BUILD / "python"))))
+PACKAGE_DIR = pathlib.Path(os.environ.get("BLOCKSIM_PYTHON_DIR", BUILD / "python"))
+sys.path.insert(0, str(PACKAGE_DIR))
 os.environ.setdefault("MPLBACKEND", "Agg")
