@@ -11,11 +11,15 @@ set_target_properties(_blocksim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_di
 configure_file(blocksim/__init__.py ${package_dir}/__init__.py COPYONLY)
 
 if(NOT DEFINED BLOCKSIM_PYTHON_INSTALL_DIR)
-  # The interpreter's own site directory under the prefix (Debian: /usr/local/lib/python3.X/dist-packages).
+  # The interpreter's own site directory under the prefix (Debian: lib/python3.X/dist-packages
+  # of /usr/local), relative so that `cmake --install --prefix P` puts it under P.
   execute_process(
     COMMAND ${PYTHON_EXECUTABLE} -c
       "import site; d = site.getsitepackages(); print(next((p for p in d if p.startswith('${CMAKE_INSTALL_PREFIX}/')), d[0]))"
     OUTPUT_VARIABLE site_dir OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+  if(site_dir MATCHES "^${CMAKE_INSTALL_PREFIX}/")
+    file(RELATIVE_PATH site_dir ${CMAKE_INSTALL_PREFIX} ${site_dir})
+  endif()
   set(BLOCKSIM_PYTHON_INSTALL_DIR ${site_dir} CACHE PATH "Where `cmake --install` puts the blocksim package")
 endif()
 install(TARGETS _blocksim LIBRARY DESTINATION ${BLOCKSIM_PYTHON_INSTALL_DIR}/blocksim COMPONENT python)

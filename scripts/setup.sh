@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages blocksim needs (when missing), then configures and builds
-# Release into build/ (or $BLOCKSIM_BUILD_DIR). Sourced by run.sh (BLOCKSIM_MAIN_JOB=1) and test.sh.
+# Release into build/ (or $BLOCKSIM_BUILD_DIR). Sourced by run.sh (BLOCKSIM_MAIN_JOB=1),
+# setup_python.sh (BLOCKSIM_PYTHON_JOB=1) and test.sh.
 # BLOCKSIM_EXTRA_PACKAGES adds packages; BLOCKSIM_SKIP_BUILD=1 installs only;
 # BLOCKSIM_CMAKE_ARGS adds configure arguments.
 set -euo pipefail
@@ -11,8 +12,12 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # without tests and benchmarks and builds reproduce_paper alone: a first run compiles what it runs.
 packages=(build-essential cmake libeigen3-dev libsimbody-dev libboost-graph-dev libcli11-dev
           liburdfdom-dev libyaml-cpp-dev libsqlite3-dev graphviz gnuplot-nox)
-if [ -z "${BLOCKSIM_MAIN_JOB:-}" ]; then
-  packages+=(libgtest-dev libgmock-dev libbenchmark-dev sqlite3 libopenmpi-dev openmpi-bin)
+# The Python package: pybind11 and Debian's python3 with numpy (matplotlib for the examples).
+python_packages=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest)
+if [ -n "${BLOCKSIM_PYTHON_JOB:-}" ]; then
+  packages+=("${python_packages[@]}")
+elif [ -z "${BLOCKSIM_MAIN_JOB:-}" ]; then
+  packages+=(libgtest-dev libgmock-dev libbenchmark-dev sqlite3 libopenmpi-dev openmpi-bin "${python_packages[@]}")
 fi
 packages+=(${BLOCKSIM_EXTRA_PACKAGES:-})
 missing=()
@@ -36,9 +41,20 @@ if [ -n "${BLOCKSIM_MAIN_JOB:-}" ]; then
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
     -DBLOCKSIM_BUILD_BENCH=OFF ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
   cmake --build "$BUILD_DIR" -j "$(nproc)" --target reproduce_paper
+elif [ -n "${BLOCKSIM_PYTHON_JOB:-}" ]; then
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
+    -DBLOCKSIM_BUILD_BENCH=OFF ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
+  cmake --build "$BUILD_DIR" -j "$(nproc)" --target _blocksim
 else
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=ON \
     -DBLOCKSIM_BUILD_BENCH=ON ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 fi
 echo "setup: configured and built $BUILD_DIR in $((SECONDS - build_start)) s" >&2
+# Where the Python package was built (not with sanitizers), install it where python3 finds it:
+# `python3 -c "import blocksim"` then works from any folder.
+if [ -z "${BLOCKSIM_MAIN_JOB:-}" ] && ls "$BUILD_DIR"/python/blocksim/_blocksim*.so >/dev/null 2>&1; then
+  sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd cmake --install "$BUILD_DIR" --component python >/dev/null
+  echo "setup: installed the Python package blocksim for $(grep '^BLOCKSIM_PYTHON:' "$BUILD_DIR/CMakeCache.txt" | cut -d= -f2)" >&2
+fi

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # The whole suite, as CI runs it: installs and builds what it needs, then
 #   release   — every test (unit, regression, soak, examples, install) on the Release build
+#   python    — the Python package's pytest suite (tests/python) against the Release build, the
+#               examples/python scripts included, and the installed package imported from
+#               outside the checkout
 #   sanitize  — the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer and with
 #               the internal asserts on (build-asan/, BLOCKSIM_ASSERTS); any report fails the run
 #   thread    — ThreadSanitizer (build-tsan/) on what runs threads: the determinism tests (runs in
@@ -13,15 +16,23 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 stages=("$@")
-[ ${#stages[@]} -gt 0 ] || stages=(release sanitize thread fuzz)
+[ ${#stages[@]} -gt 0 ] || stages=(release python sanitize thread fuzz)
 for s in "${stages[@]}"; do
-  case "$s" in release|sanitize|thread|fuzz) ;; *) echo "error: unknown stage '$s' (valid: release, sanitize, thread, fuzz)" >&2; exit 2 ;; esac
+  case "$s" in release|python|sanitize|thread|fuzz) ;; *) echo "error: unknown stage '$s' (valid: release, python, sanitize, thread, fuzz)" >&2; exit 2 ;; esac
 done
 jobs=$(nproc)
 
 run_release() {
   BLOCKSIM_BUILD_DIR=build source scripts/setup.sh
   ctest --test-dir build --output-on-failure -j "$jobs"
+}
+
+run_python() {
+  BLOCKSIM_BUILD_DIR=build source scripts/setup.sh  # up to date after the release stage: no rebuild
+  BLOCKSIM_BUILD_DIR=build /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
+  # The installed copy, from a folder with no checkout in sight.
+  (cd "$(mktemp -d)" && env -u PYTHONPATH /usr/bin/python3 -c \
+    "import blocksim, numpy; assert '/build/' not in blocksim.__file__; print('python: installed', blocksim.__file__)")
 }
 
 run_sanitize() {
