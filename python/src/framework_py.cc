@@ -224,7 +224,6 @@ void BindFramework(py::module_& m) {
       .def("num_event_times", &Simulator::num_event_times);
 
   py::class_<Log>(m, "Log")
-      .def(py::init<>())
       .def_readonly("column_names", &Log::column_names)
       .def_property_readonly("times", [](const Log& l) {
         return py::array_t<double>(static_cast<py::ssize_t>(l.times.size()), l.times.data());

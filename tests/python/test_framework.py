@@ -32,7 +32,8 @@ def test_rk45_config_with_keywords():
     sim = bs.Simulator(d, config)
     sim.AdvanceTo(1.5)
     assert sim.get_context().continuous_state(x)[0] == pytest.approx(math.exp(-3), rel=1e-8)
-    assert sim.integrator_stats().steps < 1000
+    stats = sim.integrator_stats()
+    assert stats.steps < 1000 and stats.rejected_steps < stats.steps
     assert bs.ParseIntegrationScheme("rk45") == bs.IntegrationScheme.kRk45
     with pytest.raises(ValueError, match="rk4"):
         bs.ParseIntegrationScheme("euler")
