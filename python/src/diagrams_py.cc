@@ -40,9 +40,10 @@ void BindControllerParams(py::module_& m) {
   Field(laws, "m_right", &EstimateLaws::m_right);
   Field(laws, "m_left", &EstimateLaws::m_left);
 
-  py::class_<ControllerParams> p(m, "ControllerParams",
-                                 "CONTROL.md 4.10 as fields; vectors are copied in and out (assign a whole "
-                                 "vector: p.c1 = [..]); Validate() (and every run) names a bad field.");
+  py::class_<ControllerParams> p(
+      m, "ControllerParams",
+      "CONTROL.md 4.10 as fields; vectors are copied in and out (assign a whole "
+      "vector: p.c1 = [..]); Validate() (and every run) names a bad field.");
   p.def(py::init<>())
       .def_static("Paper", &ControllerParams::Paper)
       .def_static("Table2Literal", &ControllerParams::Table2Literal)
@@ -53,7 +54,8 @@ void BindControllerParams(py::module_& m) {
           [](ControllerParams& c, py::object model) {
             c.model = SharedKeepingPythonAlive<NominalDynamics>(model, "ControllerParams.model");
           },
-          py::return_value_policy::reference_internal, "the nominal dynamics the blocks see (C++ or Python)");
+          py::return_value_policy::reference_internal,
+          "the nominal dynamics the blocks see (C++ or Python)");
   Field(p, "period_s", &ControllerParams::period_s);
   Field(p, "c1", &ControllerParams::c1);
   Field(p, "c2", &ControllerParams::c2);
@@ -86,16 +88,25 @@ void BindPlants(py::module_& m) {
   Field(s, "deadzone", &ScorbotParams::deadzone);
   Field(s, "friction", &ScorbotParams::friction);
 
-  py::enum_<ArmBackend>(m, "ArmBackend").value("kSimbody", ArmBackend::kSimbody).value("kAnalytic", ArmBackend::kAnalytic);
+  py::enum_<ArmBackend>(m, "ArmBackend")
+      .value("kSimbody", ArmBackend::kSimbody)
+      .value("kAnalytic", ArmBackend::kAnalytic);
   m.def("ParseArmBackend", &ParseArmBackend, "name"_a);
 
-  py::class_<ArmPlant>(m, "ArmPlant", "The plant diagram (inputs V; outputs q, qdot, i) and its leaves.")
-      .def_property_readonly("diagram", [](const ArmPlant& p) { return p.diagram.get(); },
-                             py::return_value_policy::reference_internal)
-      .def_property_readonly("arm", [](const ArmPlant& p) { return p.arm; }, py::return_value_policy::reference_internal)
-      .def_property_readonly("motor", [](const ArmPlant& p) { return p.motor; }, py::return_value_policy::reference_internal)
-      .def_property_readonly("friction", [](const ArmPlant& p) { return p.friction; },
-                             py::return_value_policy::reference_internal)
+  py::class_<ArmPlant>(m, "ArmPlant",
+                       "The plant diagram (inputs V; outputs q, qdot, i) and its leaves.")
+      .def_property_readonly(
+          "diagram", [](const ArmPlant& p) { return p.diagram.get(); },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "arm", [](const ArmPlant& p) { return p.arm; },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "motor", [](const ArmPlant& p) { return p.motor; },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "friction", [](const ArmPlant& p) { return p.friction; },
+          py::return_value_policy::reference_internal)
       .def("SetState", &ArmPlant::SetState, "context"_a, "q"_a, "qdot"_a, "current"_a);
   m.def("MakeScorbotPlant", &MakeScorbotPlant, "params"_a, "backend"_a, "name"_a = "plant");
 
@@ -132,7 +143,9 @@ void BindVariants(py::module_& m) {
 
 void BindExperiment(py::module_& m) {
   py::class_<Scenario> sc(m, "Scenario");
-  sc.def(py::init<>()).def("__repr__", [](const Scenario& s) { return "<Scenario '" + s.name + "'>"; });
+  sc.def(py::init<>()).def("__repr__", [](const Scenario& s) {
+    return "<Scenario '" + s.name + "'>";
+  });
   Field(sc, "name", &Scenario::name);
   Field(sc, "circle", &Scenario::circle);
   Field(sc, "duration_s", &Scenario::duration_s);
@@ -196,12 +209,14 @@ void BindExperiment(py::module_& m) {
       .def_readonly("w2", &RunResult::w2, py::return_value_policy::reference_internal)
       .def("__repr__", [](const RunResult& r) {
         std::ostringstream s;
-        s << "<RunResult " << r.scenario << " " << r.variant << " rms_rad=[" << r.rms_rad.transpose() << "]"
-          << (r.diverged ? " diverged: " + r.stop_reason : "") << ">";
+        s << "<RunResult " << r.scenario << " " << r.variant << " rms_rad=["
+          << r.rms_rad.transpose() << "]" << (r.diverged ? " diverged: " + r.stop_reason : "")
+          << ">";
         return s.str();
       });
-  m.def("RunExperiment", &RunExperiment, "scenario"_a, "variant"_a, "options"_a = ExperimentOptions{},
-        py::call_guard<py::gil_scoped_release>(), "runs with the GIL released: Python threads run experiments in parallel");
+  m.def("RunExperiment", &RunExperiment, "scenario"_a, "variant"_a,
+        "options"_a = ExperimentOptions{}, py::call_guard<py::gil_scoped_release>(),
+        "runs with the GIL released: Python threads run experiments in parallel");
 }
 
 void BindRobotTracking(py::module_& m) {
@@ -221,8 +236,10 @@ void BindRobotTracking(py::module_& m) {
       .def_readonly("stop_time_s", &ClosedLoopRun::stop_time_s)
       .def_readonly("stop_reason", &ClosedLoopRun::stop_reason)
       .def_readonly("integrator", &ClosedLoopRun::integrator)
-      .def_readonly("tracking", &ClosedLoopRun::tracking, py::return_value_policy::reference_internal)
-      .def_readonly("estimates", &ClosedLoopRun::estimates, py::return_value_policy::reference_internal)
+      .def_readonly("tracking", &ClosedLoopRun::tracking,
+                    py::return_value_policy::reference_internal)
+      .def_readonly("estimates", &ClosedLoopRun::estimates,
+                    py::return_value_policy::reference_internal)
       .def_readonly("w2", &ClosedLoopRun::w2, py::return_value_policy::reference_internal);
   m.def("JointColumns", &JointColumns, "stems"_a, "num_joints"_a);
 
@@ -240,8 +257,10 @@ void BindRobotTracking(py::module_& m) {
   Field(ro, "logging", &RobotRunOptions::logging);
   m.def(
       "RunRobotTracking",
-      [](const RobotSetup& setup, Variant variant, py::object reference, double duration_s, const RobotRunOptions& options) {
-        auto trajectory = SharedKeepingPythonAlive<JointTrajectory>(reference, "RunRobotTracking reference");
+      [](const RobotSetup& setup, Variant variant, py::object reference, double duration_s,
+         const RobotRunOptions& options) {
+        auto trajectory =
+            SharedKeepingPythonAlive<JointTrajectory>(reference, "RunRobotTracking reference");
         py::gil_scoped_release release;
         return RunRobotTracking(setup, variant, std::move(trajectory), duration_s, options);
       },
@@ -259,7 +278,8 @@ void BindUncertainty(py::module_& m) {
   d.def_static("Fixed", &Distribution::Fixed, "value"_a)
       .def_static("UniformPercent", &Distribution::UniformPercent, "percent"_a)
       .def_static("Uniform", &Distribution::Uniform, "low"_a, "high"_a)
-      .def_static("NormalPercent", &Distribution::NormalPercent, "sigma_percent"_a, "truncate_percent"_a = 0.0)
+      .def_static("NormalPercent", &Distribution::NormalPercent, "sigma_percent"_a,
+                  "truncate_percent"_a = 0.0)
       .def_readonly("kind", &Distribution::kind)
       .def_readonly("a", &Distribution::a)
       .def_readonly("b", &Distribution::b)

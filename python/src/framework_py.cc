@@ -13,7 +13,8 @@ namespace {
 // SimulationError as a Python exception class carrying the time `t`, like the C++ one.
 void BindSimulationError(py::module_& m) {
   static py::exception<SimulationError> error(m, "SimulationError", PyExc_RuntimeError);
-  error.doc() = "A run stopped: a value became NaN/Inf or a monitor said stop. Attribute t: the time.";
+  error.doc() =
+      "A run stopped: a value became NaN/Inf or a monitor said stop. Attribute t: the time.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -36,8 +37,10 @@ SampleFunction SampleFunctionOf(py::function f) {
     py::gil_scoped_acquire gil;
     py::object r = (*held)(index, seed);
     if (py::isinstance<SampleOutput>(r)) return r.cast<SampleOutput>();
-    if (py::isinstance<py::tuple>(r) && py::len(r) == 2 && py::isinstance<py::str>(r[py::int_(1)])) {
-      return SampleOutput{r[py::int_(0)].cast<std::vector<double>>(), r[py::int_(1)].cast<std::string>()};
+    if (py::isinstance<py::tuple>(r) && py::len(r) == 2 &&
+        py::isinstance<py::str>(r[py::int_(1)])) {
+      return SampleOutput{r[py::int_(0)].cast<std::vector<double>>(),
+                          r[py::int_(1)].cast<std::string>()};
     }
     return SampleOutput{r.cast<std::vector<double>>(), ""};
   };
@@ -54,14 +57,18 @@ void BindFramework(py::module_& m) {
       .def("index", &InputPort::index)
       .def("get_system", &InputPort::system, py::return_value_policy::reference)
       .def("FullName", &InputPort::FullName)
-      .def("__repr__", [](const InputPort& p) { return "<InputPort " + p.FullName() + " [" + std::to_string(p.size()) + "]>"; });
+      .def("__repr__", [](const InputPort& p) {
+        return "<InputPort " + p.FullName() + " [" + std::to_string(p.size()) + "]>";
+      });
   py::class_<OutputPort>(m, "OutputPort")
       .def("name", &OutputPort::name)
       .def("size", &OutputPort::size)
       .def("index", &OutputPort::index)
       .def("get_system", &OutputPort::system, py::return_value_policy::reference)
       .def("FullName", &OutputPort::FullName)
-      .def("__repr__", [](const OutputPort& p) { return "<OutputPort " + p.FullName() + " [" + std::to_string(p.size()) + "]>"; });
+      .def("__repr__", [](const OutputPort& p) {
+        return "<OutputPort " + p.FullName() + " [" + std::to_string(p.size()) + "]>";
+      });
 
   py::class_<System>(m, "System")
       .def("name", &System::name)
@@ -72,30 +79,39 @@ void BindFramework(py::module_& m) {
       .def("num_output_ports", &System::num_output_ports)
       .def("get_input_port", py::overload_cast<int>(&System::get_input_port, py::const_), "index"_a,
            py::return_value_policy::reference_internal)
-      .def("get_input_port", py::overload_cast<std::string_view>(&System::get_input_port, py::const_),
-           "name"_a, py::return_value_policy::reference_internal)
-      .def("get_output_port", py::overload_cast<int>(&System::get_output_port, py::const_), "index"_a,
+      .def("get_input_port",
+           py::overload_cast<std::string_view>(&System::get_input_port, py::const_), "name"_a,
            py::return_value_policy::reference_internal)
-      .def("get_output_port", py::overload_cast<std::string_view>(&System::get_output_port, py::const_),
-           "name"_a, py::return_value_policy::reference_internal)
+      .def("get_output_port", py::overload_cast<int>(&System::get_output_port, py::const_),
+           "index"_a, py::return_value_policy::reference_internal)
+      .def("get_output_port",
+           py::overload_cast<std::string_view>(&System::get_output_port, py::const_), "name"_a,
+           py::return_value_policy::reference_internal)
       .def("CreateDefaultContext", &System::CreateDefaultContext, py::keep_alive<0, 1>())
-      .def("EvalOutput",
-           [](const System& s, Context& c, const OutputPort& port) { return Copy(s.EvalOutput(c, port)); },
-           "context"_a, "port"_a)
-      .def("EvalOutput",
-           [](const System& s, Context& c, const std::string& name) { return Copy(s.EvalOutput(c, name)); },
-           "context"_a, "port_name"_a)
-      .def("CalcTimeDerivatives",
-           [](const System& s, Context& c) {
-             Vector xdot;
-             s.CalcTimeDerivatives(c, &xdot);
-             return xdot;
-           },
-           "context"_a)
+      .def(
+          "EvalOutput",
+          [](const System& s, Context& c, const OutputPort& port) {
+            return Copy(s.EvalOutput(c, port));
+          },
+          "context"_a, "port"_a)
+      .def(
+          "EvalOutput",
+          [](const System& s, Context& c, const std::string& name) {
+            return Copy(s.EvalOutput(c, name));
+          },
+          "context"_a, "port_name"_a)
+      .def(
+          "CalcTimeDerivatives",
+          [](const System& s, Context& c) {
+            Vector xdot;
+            s.CalcTimeDerivatives(c, &xdot);
+            return xdot;
+          },
+          "context"_a)
       .def("GetGraphvizString", &System::GetGraphvizString)
       .def("__repr__", [](py::handle self) {
-        return "<" + py::str(py::type::handle_of(self).attr("__name__")).cast<std::string>() + " '" +
-               self.cast<const System&>().path() + "'>";
+        return "<" + py::str(py::type::handle_of(self).attr("__name__")).cast<std::string>() +
+               " '" + self.cast<const System&>().path() + "'>";
       });
 
   py::class_<Diagram, System>(m, "Diagram")
@@ -129,29 +145,43 @@ void BindFramework(py::module_& m) {
       .def("time", &Context::time)
       .def("set_time", &Context::set_time, "t"_a)
       .def("continuous_state", [](const Context& c) { return Vector(c.continuous_state()); })
-      .def("continuous_state", [](const Context& c, const System& leaf) { return Copy(c.continuous_state(leaf)); },
-           "leaf"_a)
+      .def(
+          "continuous_state",
+          [](const Context& c, const System& leaf) { return Copy(c.continuous_state(leaf)); },
+          "leaf"_a)
       .def("discrete_state", [](const Context& c) { return Vector(c.discrete_state()); })
-      .def("discrete_state", [](const Context& c, const System& leaf) { return Copy(c.discrete_state(leaf)); },
-           "leaf"_a)
-      .def("SetContinuousState", [](Context& c, const Vector& x) {
-             if (x.size() != c.continuous_state().size()) {
-               throw std::invalid_argument("SetContinuousState: " + std::to_string(x.size()) +
-                                           " values for a state of size " + std::to_string(c.continuous_state().size()));
-             }
-             c.upd_continuous_state() = x;
-           }, "x"_a)
+      .def(
+          "discrete_state",
+          [](const Context& c, const System& leaf) { return Copy(c.discrete_state(leaf)); },
+          "leaf"_a)
+      .def(
+          "SetContinuousState",
+          [](Context& c, const Vector& x) {
+            if (x.size() != c.continuous_state().size()) {
+              throw std::invalid_argument("SetContinuousState: " + std::to_string(x.size()) +
+                                          " values for a state of size " +
+                                          std::to_string(c.continuous_state().size()));
+            }
+            c.upd_continuous_state() = x;
+          },
+          "x"_a)
       .def("SetContinuousState", &Context::SetContinuousState, "leaf"_a, "x"_a)
-      .def("SetDiscreteState", [](Context& c, const Vector& x) {
-             if (x.size() != c.discrete_state().size()) {
-               throw std::invalid_argument("SetDiscreteState: " + std::to_string(x.size()) +
-                                           " values for a state of size " + std::to_string(c.discrete_state().size()));
-             }
-             c.upd_discrete_state() = x;
-           }, "x"_a)
+      .def(
+          "SetDiscreteState",
+          [](Context& c, const Vector& x) {
+            if (x.size() != c.discrete_state().size()) {
+              throw std::invalid_argument("SetDiscreteState: " + std::to_string(x.size()) +
+                                          " values for a state of size " +
+                                          std::to_string(c.discrete_state().size()));
+            }
+            c.upd_discrete_state() = x;
+          },
+          "x"_a)
       .def("SetDiscreteState", &Context::SetDiscreteState, "leaf"_a, "x"_a)
-      .def("FixInputPort", py::overload_cast<int, const Vector&>(&Context::FixInputPort), "index"_a, "value"_a)
-      .def("FixInputPort", py::overload_cast<const InputPort&, const Vector&>(&Context::FixInputPort), "port"_a,
+      .def("FixInputPort", py::overload_cast<int, const Vector&>(&Context::FixInputPort), "index"_a,
+           "value"_a)
+      .def("FixInputPort",
+           py::overload_cast<const InputPort&, const Vector&>(&Context::FixInputPort), "port"_a,
            "value"_a)
       .def("CheckInputsFixed", &Context::CheckInputsFixed)
       .def("SetRandomSeed", &Context::SetRandomSeed, "seed"_a)
@@ -166,11 +196,13 @@ void BindFramework(py::module_& m) {
   m.def("ParseIntegrationScheme", &ParseIntegrationScheme, "name"_a);
 
   py::class_<Rk45Settings>(m, "Rk45Settings")
-      .def(py::init([](double rtol, double atol, double min_step_s, double max_step_s, double initial_step_s) {
+      .def(py::init([](double rtol, double atol, double min_step_s, double max_step_s,
+                       double initial_step_s) {
              return Rk45Settings{rtol, atol, min_step_s, max_step_s, initial_step_s};
            }),
-           "rtol"_a = Rk45Settings{}.rtol, "atol"_a = Rk45Settings{}.atol, "min_step_s"_a = Rk45Settings{}.min_step_s,
-           "max_step_s"_a = Rk45Settings{}.max_step_s, "initial_step_s"_a = Rk45Settings{}.initial_step_s)
+           "rtol"_a = Rk45Settings{}.rtol, "atol"_a = Rk45Settings{}.atol,
+           "min_step_s"_a = Rk45Settings{}.min_step_s, "max_step_s"_a = Rk45Settings{}.max_step_s,
+           "initial_step_s"_a = Rk45Settings{}.initial_step_s)
       .def_readwrite("rtol", &Rk45Settings::rtol)
       .def_readwrite("atol", &Rk45Settings::atol)
       .def_readwrite("min_step_s", &Rk45Settings::min_step_s)
@@ -192,66 +224,82 @@ void BindFramework(py::module_& m) {
       .def_readonly("rejected_steps", &IntegratorStats::rejected_steps)
       .def_readonly("derivative_evaluations", &IntegratorStats::derivative_evaluations)
       .def("__repr__", [](const IntegratorStats& s) {
-        return "<IntegratorStats steps=" + std::to_string(s.steps) + " rejected_steps=" +
-               std::to_string(s.rejected_steps) + " derivative_evaluations=" +
-               std::to_string(s.derivative_evaluations) + ">";
+        return "<IntegratorStats steps=" + std::to_string(s.steps) +
+               " rejected_steps=" + std::to_string(s.rejected_steps) +
+               " derivative_evaluations=" + std::to_string(s.derivative_evaluations) + ">";
       });
 
   py::class_<Simulator>(m, "Simulator")
       .def(py::init<const System&, SimulatorConfig>(), "system"_a, "config"_a = SimulatorConfig{},
            py::keep_alive<1, 2>())
       .def("get_context", &Simulator::get_context, py::return_value_policy::reference_internal)
-      .def("get_mutable_context", &Simulator::get_mutable_context, py::return_value_policy::reference_internal)
+      .def("get_mutable_context", &Simulator::get_mutable_context,
+           py::return_value_policy::reference_internal)
       .def("Initialize", &Simulator::Initialize, py::call_guard<py::gil_scoped_release>())
-      .def("AdvanceTo", &Simulator::AdvanceTo, "t_final"_a, py::call_guard<py::gil_scoped_release>(),
+      .def("AdvanceTo", &Simulator::AdvanceTo, "t_final"_a,
+           py::call_guard<py::gil_scoped_release>(),
            "Advances to t_final with the GIL released (blocks written in Python take it back).")
       .def(
           "set_monitor",
           [](Simulator& s, py::object monitor) {
             if (monitor.is_none()) return s.set_monitor(nullptr);
-            auto held = std::shared_ptr<py::object>(new py::object(std::move(monitor)), [](py::object* p) {
-              py::gil_scoped_acquire gil;
-              delete p;
-            });
+            auto held =
+                std::shared_ptr<py::object>(new py::object(std::move(monitor)), [](py::object* p) {
+                  py::gil_scoped_acquire gil;
+                  delete p;
+                });
             s.set_monitor([held](const Context& c) {
               py::gil_scoped_acquire gil;
               (*held)(py::cast(&c, py::return_value_policy::reference));
             });
           },
-          "monitor"_a, "monitor(context) after every event time; raise to stop the run. None removes it.")
+          "monitor"_a,
+          "monitor(context) after every event time; raise to stop the run. None removes it.")
       .def("integrator_stats", &Simulator::integrator_stats, py::return_value_policy::copy)
       .def("num_discrete_updates", &Simulator::num_discrete_updates)
       .def("num_event_times", &Simulator::num_event_times);
 
   py::class_<Log>(m, "Log")
       .def_readonly("column_names", &Log::column_names)
-      .def_property_readonly("times", [](const Log& l) {
-        return py::array_t<double>(static_cast<py::ssize_t>(l.times.size()), l.times.data());
-      })
-      .def_property_readonly("values", [](const Log& l) {
-        return py::array_t<double>({static_cast<py::ssize_t>(l.num_samples()), static_cast<py::ssize_t>(l.width())},
-                                   l.values.data());
-      }, "num_samples × width array, one row per sample")
+      .def_property_readonly("times",
+                             [](const Log& l) {
+                               return py::array_t<double>(static_cast<py::ssize_t>(l.times.size()),
+                                                          l.times.data());
+                             })
+      .def_property_readonly(
+          "values",
+          [](const Log& l) {
+            return py::array_t<double>(
+                {static_cast<py::ssize_t>(l.num_samples()), static_cast<py::ssize_t>(l.width())},
+                l.values.data());
+          },
+          "num_samples × width array, one row per sample")
       .def("width", &Log::width)
       .def("num_samples", &Log::num_samples)
       .def("__len__", &Log::num_samples)
       .def("ColumnIndex", &Log::ColumnIndex, "name"_a)
-      .def("column", [](const Log& l, const std::string& name) {
-        const int c = l.ColumnIndex(name);
-        py::array_t<double> out(static_cast<py::ssize_t>(l.num_samples()));
-        auto o = out.mutable_unchecked<1>();
-        for (std::size_t k = 0; k < l.num_samples(); ++k) o(k) = l.value(k, c);
-        return out;
-      }, "name"_a, "the column named `name` as an array (an unknown name lists the columns)")
+      .def(
+          "column",
+          [](const Log& l, const std::string& name) {
+            const int c = l.ColumnIndex(name);
+            py::array_t<double> out(static_cast<py::ssize_t>(l.num_samples()));
+            auto o = out.mutable_unchecked<1>();
+            for (std::size_t k = 0; k < l.num_samples(); ++k) o(k) = l.value(k, c);
+            return out;
+          },
+          "name"_a, "the column named `name` as an array (an unknown name lists the columns)")
       .def("__repr__", [](const Log& l) {
-        return "<Log " + std::to_string(l.num_samples()) + " samples × " + std::to_string(l.width()) + " columns>";
+        return "<Log " + std::to_string(l.num_samples()) + " samples × " +
+               std::to_string(l.width()) + " columns>";
       });
   m.def("WriteCsv", &WriteCsv, "path"_a, "logs"_a, py::call_guard<py::gil_scoped_release>());
 
   // Monte Carlo (framework/analysis).
   m.def("SampleSeed", &SampleSeed, "base_seed"_a, "index"_a);
   py::class_<SampleOutput>(m, "SampleOutput")
-      .def(py::init([](std::vector<double> values, std::string note) { return SampleOutput{std::move(values), std::move(note)}; }),
+      .def(py::init([](std::vector<double> values, std::string note) {
+             return SampleOutput{std::move(values), std::move(note)};
+           }),
            "values"_a = std::vector<double>{}, "note"_a = "")
       .def_readwrite("values", &SampleOutput::values)
       .def_readwrite("note", &SampleOutput::note);
@@ -262,14 +310,17 @@ void BindFramework(py::module_& m) {
       .def_readonly("wall_s", &MonteCarloResult::wall_s)
       .def_readonly("error", &MonteCarloResult::error)
       .def("__repr__", [](const MonteCarloResult& r) {
-        return "<MonteCarloResult index=" + std::to_string(r.index) + (r.error.empty() ? "" : " error='" + r.error + "'") + ">";
+        return "<MonteCarloResult index=" + std::to_string(r.index) +
+               (r.error.empty() ? "" : " error='" + r.error + "'") + ">";
       });
   py::class_<MonteCarloOptions>(m, "MonteCarloOptions")
-      .def(py::init([](std::uint64_t base_seed, int num_threads, std::function<bool(std::int64_t)> skip,
-                       std::function<void(const MonteCarloResult&)> on_result) {
-             return MonteCarloOptions{base_seed, num_threads, std::move(skip), std::move(on_result)};
-           }),
-           "base_seed"_a = 0, "num_threads"_a = 0, "skip"_a = nullptr, "on_result"_a = nullptr)
+      .def(
+          py::init([](std::uint64_t base_seed, int num_threads,
+                      std::function<bool(std::int64_t)> skip,
+                      std::function<void(const MonteCarloResult&)> on_result) {
+            return MonteCarloOptions{base_seed, num_threads, std::move(skip), std::move(on_result)};
+          }),
+          "base_seed"_a = 0, "num_threads"_a = 0, "skip"_a = nullptr, "on_result"_a = nullptr)
       .def_readwrite("base_seed", &MonteCarloOptions::base_seed)
       .def_readwrite("num_threads", &MonteCarloOptions::num_threads)
       .def_readwrite("skip", &MonteCarloOptions::skip)
@@ -282,7 +333,8 @@ void BindFramework(py::module_& m) {
         return RunMonteCarlo(num_samples, f, options);
       },
       "num_samples"_a, "run"_a, "options"_a = MonteCarloOptions{},
-      "run(index, seed) on threads, the GIL released: C++ work inside run (RunExperiment) runs in parallel");
+      "run(index, seed) on threads, the GIL released: C++ work inside run (RunExperiment) runs in "
+      "parallel");
   m.def(
       "RunSample",
       [](py::function run, std::int64_t index, std::uint64_t seed) {

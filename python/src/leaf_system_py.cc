@@ -55,15 +55,19 @@ class PyLeafSystem : public LeafSystem {
   const InputPort& PyDeclareInputPort(std::string name, int size) {
     return DeclareInputPort(std::move(name), size);
   }
-  const OutputPort& PyDeclareOutputPort(py::handle self, std::string name, int size, py::object calc,
-                                        DirectFeedthrough feedthrough, ReadsTimeOrState reads) {
+  const OutputPort& PyDeclareOutputPort(py::handle self, std::string name, int size,
+                                        py::object calc, DirectFeedthrough feedthrough,
+                                        ReadsTimeOrState reads) {
     auto hook = std::make_shared<const PyHook>(std::move(calc), self);
-    return DeclareOutputPort(std::move(name), size, OutputCalc([hook](const LeafContext& c, VectorRef y) { (*hook)(c, y); }),
-                             std::move(feedthrough), reads);
+    return DeclareOutputPort(
+        std::move(name), size,
+        OutputCalc([hook](const LeafContext& c, VectorRef y) { (*hook)(c, y); }),
+        std::move(feedthrough), reads);
   }
   void PyDeclareContinuousState(const Vector& initial) { DeclareContinuousState(initial); }
   void PyDeclareDiscreteState(const Vector& initial) { DeclareDiscreteState(initial); }
-  void PyDeclarePeriodicDiscreteUpdate(py::handle self, double period_s, double offset_s, py::object update) {
+  void PyDeclarePeriodicDiscreteUpdate(py::handle self, double period_s, double offset_s,
+                                       py::object update) {
     const int k = static_cast<int>(updates_.size());
     if (k == kMaxPeriodicUpdates) {
       ThrowInvalid("a block written in Python has at most " + std::to_string(kMaxPeriodicUpdates) +
@@ -79,7 +83,8 @@ class PyLeafSystem : public LeafSystem {
 
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const override {
     py::gil_scoped_acquire gil;
-    py::function override = py::get_override(static_cast<const LeafSystem*>(this), "DoCalcTimeDerivatives");
+    py::function override =
+        py::get_override(static_cast<const LeafSystem*>(this), "DoCalcTimeDerivatives");
     if (!override) return LeafSystem::DoCalcTimeDerivatives(c, xdot);
     override(py::cast(&c, py::return_value_policy::reference), WritableView(xdot));
   }
@@ -89,10 +94,14 @@ class PyLeafSystem : public LeafSystem {
   void Update(const LeafContext& c, VectorRef next) const {
     (*updates_[K])(c, next);
   }
-  void InitializationUpdate(const LeafContext& c, VectorRef next) const { (*initialization_)(c, next); }
+  void InitializationUpdate(const LeafContext& c, VectorRef next) const {
+    (*initialization_)(c, next);
+  }
   template <int... K>
   void DeclareUpdate(int k, double period_s, double offset_s, std::integer_sequence<int, K...>) {
-    ((K == k ? DeclarePeriodicDiscreteUpdate(period_s, offset_s, &PyLeafSystem::Update<K>) : void()), ...);
+    ((K == k ? DeclarePeriodicDiscreteUpdate(period_s, offset_s, &PyLeafSystem::Update<K>)
+             : void()),
+     ...);
   }
 
   std::vector<std::unique_ptr<PyHook>> updates_;
@@ -102,7 +111,8 @@ class PyLeafSystem : public LeafSystem {
 PyLeafSystem& Authored(LeafSystem& s, const char* what) {
   auto* p = dynamic_cast<PyLeafSystem*>(&s);
   if (p == nullptr) {
-    throw std::invalid_argument(s.path() + ": " + what + " is for blocks written in Python (subclasses of LeafSystem)");
+    throw std::invalid_argument(s.path() + ": " + what +
+                                " is for blocks written in Python (subclasses of LeafSystem)");
   }
   return *p;
 }
@@ -111,7 +121,8 @@ PyLeafSystem& Authored(LeafSystem& s, const char* what) {
 
 void BindLeafSystem(py::module_& m) {
   py::class_<DirectFeedthrough>(m, "DirectFeedthrough")
-      .def_static("None_", &DirectFeedthrough::None, "no input is read directly (None is a Python keyword)")
+      .def_static("None_", &DirectFeedthrough::None,
+                  "no input is read directly (None is a Python keyword)")
       .def_static("All", &DirectFeedthrough::All)
       .def_static("On", &DirectFeedthrough::On, "input_names"_a)
       .def("all", &DirectFeedthrough::all)
@@ -121,9 +132,11 @@ void BindLeafSystem(py::module_& m) {
       .value("kYes", ReadsTimeOrState::kYes)
       .value("kNo", ReadsTimeOrState::kNo);
 
-  py::class_<LeafContext>(m, "LeafContext", "A block's view of the context during one of its hooks (valid only then).")
+  py::class_<LeafContext>(
+      m, "LeafContext", "A block's view of the context during one of its hooks (valid only then).")
       .def("time", &LeafContext::time)
-      .def("input", [](const LeafContext& c, int port) { return Copy(c.input(port)); }, "port"_a)
+      .def(
+          "input", [](const LeafContext& c, int port) { return Copy(c.input(port)); }, "port"_a)
       .def("continuous_state", [](const LeafContext& c) { return Copy(c.continuous_state()); })
       .def("discrete_state", [](const LeafContext& c) { return Copy(c.discrete_state()); })
       .def("random_stream", &LeafContext::random_stream);
@@ -142,21 +155,26 @@ void BindLeafSystem(py::module_& m) {
           "name"_a, "size"_a, py::return_value_policy::reference_internal)
       .def(
           "DeclareOutputPort",
-          [](py::object self, std::string name, int size, py::object calc, DirectFeedthrough feedthrough,
-             ReadsTimeOrState reads) -> const OutputPort& {
+          [](py::object self, std::string name, int size, py::object calc,
+             DirectFeedthrough feedthrough, ReadsTimeOrState reads) -> const OutputPort& {
             return Authored(self.cast<LeafSystem&>(), "DeclareOutputPort")
-                .PyDeclareOutputPort(self, std::move(name), size, std::move(calc), std::move(feedthrough), reads);
+                .PyDeclareOutputPort(self, std::move(name), size, std::move(calc),
+                                     std::move(feedthrough), reads);
           },
           "name"_a, "size"_a, "calc"_a, "feedthrough"_a, "reads"_a = ReadsTimeOrState::kYes,
           py::return_value_policy::reference_internal,
           "calc(context, y) writes the output into the array y (y[:] = ...)")
       .def(
           "DeclareContinuousState",
-          [](LeafSystem& s, const Vector& initial) { Authored(s, "DeclareContinuousState").PyDeclareContinuousState(initial); },
+          [](LeafSystem& s, const Vector& initial) {
+            Authored(s, "DeclareContinuousState").PyDeclareContinuousState(initial);
+          },
           "initial"_a, "ẋ comes from the block's DoCalcTimeDerivatives(context, xdot)")
       .def(
           "DeclareDiscreteState",
-          [](LeafSystem& s, const Vector& initial) { Authored(s, "DeclareDiscreteState").PyDeclareDiscreteState(initial); },
+          [](LeafSystem& s, const Vector& initial) {
+            Authored(s, "DeclareDiscreteState").PyDeclareDiscreteState(initial);
+          },
           "initial"_a)
       .def(
           "DeclarePeriodicDiscreteUpdate",
@@ -165,11 +183,13 @@ void BindLeafSystem(py::module_& m) {
                 .PyDeclarePeriodicDiscreteUpdate(self, period_s, offset_s, std::move(update));
           },
           "period_s"_a, "offset_s"_a, "update"_a,
-          "update(context, next) writes the next discrete state into next (it holds the current one)")
+          "update(context, next) writes the next discrete state into next (it holds the current "
+          "one)")
       .def(
           "DeclareInitializationUpdate",
           [](py::object self, py::object update) {
-            Authored(self.cast<LeafSystem&>(), "DeclareInitializationUpdate").PyDeclareInitializationUpdate(self, std::move(update));
+            Authored(self.cast<LeafSystem&>(), "DeclareInitializationUpdate")
+                .PyDeclareInitializationUpdate(self, std::move(update));
           },
           "update"_a);
 }

@@ -22,7 +22,8 @@ class PyNominalDynamics : public NominalDynamics {
     py::gil_scoped_acquire gil;
     Assign(Call("CalcMassMatrix", Vector(q)).cast<Matrix>(), m, "CalcMassMatrix");
   }
-  void CalcBias(const ConstVectorView& q, const ConstVectorView& qdot, Eigen::Ref<Eigen::VectorXd> bias) const override {
+  void CalcBias(const ConstVectorView& q, const ConstVectorView& qdot,
+                Eigen::Ref<Eigen::VectorXd> bias) const override {
     py::gil_scoped_acquire gil;
     Assign(Call("CalcBias", Vector(q), Vector(qdot)).cast<Vector>(), bias, "CalcBias");
   }
@@ -35,14 +36,17 @@ class PyNominalDynamics : public NominalDynamics {
   template <class... Args>
   py::object Call(const char* method, Args&&... args) const {
     py::function f = py::get_override(static_cast<const NominalDynamics*>(this), method);
-    if (!f) throw std::logic_error(std::string("NominalDynamics written in Python: ") + method + " is not implemented");
+    if (!f)
+      throw std::logic_error(std::string("NominalDynamics written in Python: ") + method +
+                             " is not implemented");
     return f(std::forward<Args>(args)...);
   }
   template <class Value, class Out>
   static void Assign(const Value& value, Out& out, const char* method) {
     if (value.rows() != out.rows() || value.cols() != out.cols()) {
-      throw std::invalid_argument(std::string("NominalDynamics written in Python: ") + method + " returned " +
-                                  std::to_string(value.rows()) + "×" + std::to_string(value.cols()) + ", expected " +
+      throw std::invalid_argument(std::string("NominalDynamics written in Python: ") + method +
+                                  " returned " + std::to_string(value.rows()) + "×" +
+                                  std::to_string(value.cols()) + ", expected " +
                                   std::to_string(out.rows()) + "×" + std::to_string(out.cols()));
     }
     out = value;
@@ -91,25 +95,29 @@ void BindMultibody(py::module_& m) {
       .def_readwrite("joints", &RobotDescription::joints)
       .def_readwrite("gravity_m_s2", &RobotDescription::gravity_m_s2)
       .def("num_joints", &RobotDescription::num_joints)
-      .def("movable_joint_names", [](const RobotDescription& r) {
-        std::vector<std::string> names;
-        for (const JointDescription* j : r.movable_joints()) names.push_back(j->name);
-        return names;
-      })
+      .def("movable_joint_names",
+           [](const RobotDescription& r) {
+             std::vector<std::string> names;
+             for (const JointDescription* j : r.movable_joints()) names.push_back(j->name);
+             return names;
+           })
       .def("AddPointMass", &RobotDescription::AddPointMass, "link"_a, "point_m"_a, "mass_kg"_a)
       .def("Validate", &RobotDescription::Validate)
       .def("__repr__", [](const RobotDescription& r) {
         return "<RobotDescription '" + r.name + "': " + std::to_string(r.num_joints()) + " joints>";
       });
   py::class_<UrdfOptions>(m, "UrdfOptions")
-      .def(py::init([](const Vec3& gravity) { return UrdfOptions{gravity}; }), "gravity_m_s2"_a = Vec3{0, 0, -9.81})
+      .def(py::init([](const Vec3& gravity) { return UrdfOptions{gravity}; }),
+           "gravity_m_s2"_a = Vec3{0, 0, -9.81})
       .def_readwrite("gravity_m_s2", &UrdfOptions::gravity_m_s2);
   m.def("LoadUrdf", &LoadUrdf, "path"_a, "options"_a = UrdfOptions{});
   m.def("ParseUrdf", &ParseUrdf, "xml"_a, "source"_a, "options"_a = UrdfOptions{});
 
   py::class_<ArmLink>(m, "ArmLink")
-      .def(py::init([](double length_m, double mass_kg) { return ArmLink{length_m, mass_kg}; }), "length_m"_a = 0.0,
-           "mass_kg"_a = 0.0)
+      .def(py::init([](double length_m, double mass_kg) {
+             return ArmLink{length_m, mass_kg};
+           }),
+           "length_m"_a = 0.0, "mass_kg"_a = 0.0)
       .def_readwrite("length_m", &ArmLink::length_m)
       .def_readwrite("mass_kg", &ArmLink::mass_kg);
   py::class_<ArmModel>(m, "ArmModel")
@@ -132,18 +140,27 @@ void BindMultibody(py::module_& m) {
       .def("Jacobian", &TwoLinkKinematics::Jacobian, "q"_a);
 
   using View = NominalDynamics::ConstVectorView;
-  py::class_<NominalDynamics, PyNominalDynamics>(m, "NominalDynamics",
-                                                 "M(q), C(q, q̇)q̇ + G(q), G(q). Subclass it in Python by "
-                                                 "implementing num_joints, CalcMassMatrix(q), CalcBias(q, qdot), "
-                                                 "CalcGravity(q), each returning its value.")
+  py::class_<NominalDynamics, PyNominalDynamics>(
+      m, "NominalDynamics",
+      "M(q), C(q, q̇)q̇ + G(q), G(q). Subclass it in Python by "
+      "implementing num_joints, CalcMassMatrix(q), CalcBias(q, qdot), "
+      "CalcGravity(q), each returning its value.")
       .def(py::init<>())
       .def("num_joints", &NominalDynamics::num_joints)
-      .def("MassMatrix", [](const NominalDynamics& d, const Vector& q) { return d.MassMatrix(View(q)); }, "q"_a,
-           py::call_guard<py::gil_scoped_release>())
-      .def("Bias", [](const NominalDynamics& d, const Vector& q, const Vector& qdot) { return d.Bias(View(q), View(qdot)); },
-           "q"_a, "qdot"_a, py::call_guard<py::gil_scoped_release>())
-      .def("GravityVector", [](const NominalDynamics& d, const Vector& q) { return d.GravityVector(View(q)); }, "q"_a,
-           py::call_guard<py::gil_scoped_release>());
+      .def(
+          "MassMatrix",
+          [](const NominalDynamics& d, const Vector& q) { return d.MassMatrix(View(q)); }, "q"_a,
+          py::call_guard<py::gil_scoped_release>())
+      .def(
+          "Bias",
+          [](const NominalDynamics& d, const Vector& q, const Vector& qdot) {
+            return d.Bias(View(q), View(qdot));
+          },
+          "q"_a, "qdot"_a, py::call_guard<py::gil_scoped_release>())
+      .def(
+          "GravityVector",
+          [](const NominalDynamics& d, const Vector& q) { return d.GravityVector(View(q)); }, "q"_a,
+          py::call_guard<py::gil_scoped_release>());
   py::class_<TwoLinkModel, NominalDynamics>(m, "TwoLinkModel")
       .def(py::init<const ArmModel&>(), "arm"_a)
       .def("Acceleration", &TwoLinkModel::Acceleration, "q"_a, "qdot"_a, "tau"_a)
