@@ -46,6 +46,15 @@ SampleFunction SampleFunctionOf(py::function f) {
   };
 }
 
+// The whole concatenated state, refused at another size (Eigen would resize it).
+void SetWhole(Vector& state, const Vector& x, const char* what) {
+  if (x.size() != state.size()) {
+    throw std::invalid_argument(std::string(what) + ": " + std::to_string(x.size()) +
+                                " values for a state of size " + std::to_string(state.size()));
+  }
+  state = x;
+}
+
 }  // namespace
 
 void BindFramework(py::module_& m) {
@@ -156,26 +165,12 @@ void BindFramework(py::module_& m) {
           "leaf"_a)
       .def(
           "SetContinuousState",
-          [](Context& c, const Vector& x) {
-            if (x.size() != c.continuous_state().size()) {
-              throw std::invalid_argument("SetContinuousState: " + std::to_string(x.size()) +
-                                          " values for a state of size " +
-                                          std::to_string(c.continuous_state().size()));
-            }
-            c.upd_continuous_state() = x;
-          },
+          [](Context& c, const Vector& x) { SetWhole(c.upd_continuous_state(), x, "SetContinuousState"); },
           "x"_a)
       .def("SetContinuousState", &Context::SetContinuousState, "leaf"_a, "x"_a)
       .def(
           "SetDiscreteState",
-          [](Context& c, const Vector& x) {
-            if (x.size() != c.discrete_state().size()) {
-              throw std::invalid_argument("SetDiscreteState: " + std::to_string(x.size()) +
-                                          " values for a state of size " +
-                                          std::to_string(c.discrete_state().size()));
-            }
-            c.upd_discrete_state() = x;
-          },
+          [](Context& c, const Vector& x) { SetWhole(c.upd_discrete_state(), x, "SetDiscreteState"); },
           "x"_a)
       .def("SetDiscreteState", &Context::SetDiscreteState, "leaf"_a, "x"_a)
       .def("FixInputPort", py::overload_cast<int, const Vector&>(&Context::FixInputPort), "index"_a,

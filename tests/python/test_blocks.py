@@ -23,13 +23,19 @@ def run(diagram, t):
     return sim
 
 
-def driven(source, block, t, output="y", into="u"):
-    """`source` → `block`, run to t; returns the simulator and the block."""
+def driven(source, block, t, into="u", output="y"):
+    """`source` → `block`, run to t; returns the block's output `output` then."""
     b = bs.DiagramBuilder("driven")
     b.AddSystem(source)
     b.AddSystem(block)
-    b.Connect(source.get_output_port(output), block.get_input_port(into))
-    return run(b.Build(), t), block
+    b.Connect(source.get_output_port("y"), block.get_input_port(into))
+    b.ExportOutput(block.get_output_port(output), "out")
+    d = b.Build()
+    return d.EvalOutput(run(d, t).get_mutable_context(), "out")
+
+
+def constant(*values):
+    return bs.ConstantSource(np.array(values, dtype=float))
 
 
 # --- primitives --------------------------------------------------------------------------------
@@ -92,25 +98,13 @@ def test_pulse_is_high_for_its_width_each_period():
 
 
 def test_continuous_primitives_against_closed_forms():
-    sim, lp = driven(bs.ConstantSource(np.array([1.0])), bs.FirstOrderLowPassFilter(0.2, 1), 0.5)
-    assert sim.get_context().continuous_state(lp)[0] == pytest.approx(1 - math.exp(-0.5 / 0.2), rel=1e-10)
+    low_pass = driven(constant(1.0), bs.FirstOrderLowPassFilter(0.2, 1), 0.5)
+    assert low_pass[0] == pytest.approx(1 - math.exp(-0.5 / 0.2), rel=1e-10)
     # ẋ = −x + u, y = 2x as a state space and as the transfer function 2/(s + 1).
     ss = bs.StateSpace(A=np.array([[-1.0]]), B=np.array([[1.0]]), C=np.array([[2.0]]))
     for block in (bs.LinearSystem(ss), bs.TransferFunction([2.0], [1.0, 1.0])):
-        b = bs.DiagramBuilder("lti")
-        one = b.AddSystem(bs.ConstantSource(np.array([1.0])))
-        b.AddSystem(block)
-        b.Connect(one.get_output_port("y"), block.get_input_port("u"))
-        b.ExportOutput(block.get_output_port("y"), "y")
-        d = b.Build()
-        sim = run(d, 1.0)
-        assert d.EvalOutput(sim.get_mutable_context(), "y")[0] == pytest.approx(2 * (1 - math.exp(-1)), rel=1e-10)
-    b = bs.DiagramBuilder("i")
-    three = b.AddSystem(bs.ConstantSource(np.array([3.0, -1.0])))
-    integ = b.AddSystem(bs.Integrator(2))
-    b.Connect(three.get_output_port("y"), integ.get_input_port("u"))
-    sim = run(b.Build(), 0.5)
-    np.testing.assert_allclose(sim.get_context().continuous_state(integ), [1.5, -0.5], rtol=1e-12)
+        assert driven(constant(1.0), block, 1.0)[0] == pytest.approx(2 * (1 - math.exp(-1)), rel=1e-10)
+    np.testing.assert_allclose(driven(constant(3.0, -1.0), bs.Integrator(2), 0.5), [1.5, -0.5], rtol=1e-12)
 
 
 def test_pid_controllers():
@@ -119,14 +113,7 @@ def test_pid_controllers():
     assert gains.num_channels() == 1 and np.isinf(gains.upper[0])
     # Constant error 1: u = kp + ki t.
     for pid in (bs.PidController(gains), bs.DiscretePidController(gains, 0.01)):
-        b = bs.DiagramBuilder("pid")
-        e = b.AddSystem(bs.ConstantSource(np.array([1.0])))
-        b.AddSystem(pid)
-        b.Connect(e.get_output_port("y"), pid.get_input_port("e"))
-        b.ExportOutput(pid.get_output_port("u"), "u")
-        d = b.Build()
-        sim = run(d, 1.0)
-        assert d.EvalOutput(sim.get_mutable_context(), "u")[0] == pytest.approx(3.0, abs=0.011)
+        assert driven(constant(1.0), pid, 1.0, into="e", output="u")[0] == pytest.approx(3.0, abs=0.011)
     with pytest.raises(ValueError, match="derivative_filter_s"):
         bs.PidController(bs.PidGains(np.ones(1), np.ones(1), np.ones(1), np.zeros(1)))
 
@@ -153,8 +140,8 @@ def test_sampled_primitives():
 
 def test_discrete_linear_system_accumulates():
     ss = bs.StateSpace(A=np.array([[1.0]]), B=np.array([[1.0]]), C=np.array([[1.0]]))
-    sim, acc = driven(bs.ConstantSource(np.array([2.0])), bs.DiscreteLinearSystem(ss, 0.1), 1.0)
-    assert sim.get_context().discrete_state(acc)[0] == pytest.approx(20.0)
+    # x[k+1] = x[k] + 2, y = x: after the samples at 0, 0.1, …, 0.9 it holds 20.
+    assert driven(constant(2.0), bs.DiscreteLinearSystem(ss, 0.1), 1.0)[0] == pytest.approx(20.0)
 
 
 def test_random_source_repeats_per_seed_and_has_its_moments():
@@ -229,14 +216,8 @@ def test_encoder_truncates_to_whole_counts_and_the_estimator_sees_a_ramp():
     assert enc.increment_rad()[0] == pytest.approx(math.pi / 2)
     assert evaluate(enc, q=1.6)[0] == pytest.approx(math.pi / 2)
     assert evaluate(enc, q=-0.1)[0] == pytest.approx(-math.pi / 2)
-    b = bs.DiagramBuilder("v")
-    clock = b.AddSystem(bs.Clock())
-    est = b.AddSystem(bs.VelocityEstimator(0.001, np.array([50.0])))
-    b.Connect(clock.get_output_port("y"), est.get_input_port("q"))
-    b.ExportOutput(est.get_output_port("qdot"), "qdot")
-    d = b.Build()
-    sim = run(d, 1.0)
-    assert d.EvalOutput(sim.get_mutable_context(), "qdot")[0] == pytest.approx(1.0, rel=1e-6)
+    estimate = driven(bs.Clock(), bs.VelocityEstimator(0.001, np.array([50.0])), 1.0, into="q", output="qdot")
+    assert estimate[0] == pytest.approx(1.0, rel=1e-6)
 
 
 # --- multibody ---------------------------------------------------------------------------------
