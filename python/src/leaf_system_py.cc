@@ -1,7 +1,6 @@
 // Blocks written in Python: subclass blocksim.LeafSystem, declare ports, states and periodic
 // updates in __init__, and give outputs, derivatives and updates as Python methods. The C++
 // side is PyLeafSystem, which calls them with the GIL held.
-#include <array>
 #include <utility>
 #include <vector>
 
@@ -74,7 +73,12 @@ class PyLeafSystem : public LeafSystem {
                    " periodic updates");
     }
     updates_.push_back(std::make_unique<PyHook>(std::move(update), self));
-    DeclareUpdate(k, period_s, offset_s, std::make_integer_sequence<int, kMaxPeriodicUpdates>{});
+    try {
+      DeclareUpdate(k, period_s, offset_s, std::make_integer_sequence<int, kMaxPeriodicUpdates>{});
+    } catch (...) {  // a refused period: the slot stays free
+      updates_.pop_back();
+      throw;
+    }
   }
   void PyDeclareInitializationUpdate(py::handle self, py::object update) {
     initialization_ = std::make_unique<PyHook>(std::move(update), self);

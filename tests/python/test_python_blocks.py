@@ -141,6 +141,20 @@ def test_at_most_eight_periodic_updates():
         Many()
 
 
+def test_a_bad_period_is_refused_naming_the_block():
+    class BadPeriod(bs.LeafSystem):
+        def __init__(self):
+            super().__init__("bad_period")
+            self.DeclareDiscreteState(np.zeros(1))
+            self.DeclarePeriodicDiscreteUpdate(-0.1, 0.0, self.Tick)
+
+        def Tick(self, c, nxt):
+            pass
+
+    with pytest.raises(ValueError, match="bad_period.*-0.1"):
+        BadPeriod()
+
+
 def test_declarations_are_for_python_blocks_only():
     with pytest.raises(ValueError, match="for blocks written in Python"):
         bs.Gain(1.0, 1, "g").DeclareInputPort("v", 1)
