@@ -6,7 +6,6 @@
 // deadzone's edge and last-bit differences grow by factors).
 //   build/bench/integrator_study [--plant analytic|simbody] [--tolerances 1e-6:1e-12,...]
 // A tolerance may carry a maximum step, rtol:atol:max_step_s.
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -14,6 +13,7 @@
 #include <thread>
 
 #include "diagrams/experiment.h"
+#include "examples/common/command_line.h"
 
 using namespace blocksim;
 
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   CLI::App app("RK4 against RK45 over the paper's 20 runs");
   app.add_option("--plant", plant, "simbody | analytic")->capture_default_str();
   app.add_option("--tolerances", tolerances, "RK45 rtol:atol[:max_step_s], comma-separated")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   std::vector<Config> configs;
   ArmBackend backend;

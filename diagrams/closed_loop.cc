@@ -1,6 +1,7 @@
 #include "diagrams/closed_loop.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "blocks/primitives/adder.h"
@@ -250,8 +251,10 @@ ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start
     }
     ++count;
   }
-  r.rms_rad =
-      count > 0 ? Vector((sum / static_cast<double>(count)).cwiseSqrt()) : Vector(Vector::Zero(n));
+  // A run stopped before t = 0 has no RMS: NaN, not the 0 of a perfect run.
+  r.rms_samples = static_cast<std::int64_t>(count);
+  r.rms_rad = count > 0 ? Vector((sum / static_cast<double>(count)).cwiseSqrt())
+                        : Vector(Vector::Constant(n, std::numeric_limits<double>::quiet_NaN()));
   r.integrator = sim.integrator_stats();
   return r;
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // The closed loop of CONTROL.md 6 for any arm of n joints, shared by the paper's experiment and
 // by robots loaded from URDF:
 //
@@ -66,8 +67,9 @@ struct Divergence {
 };
 
 struct ClosedLoopRun {
-  Vector rms_rad;            // per joint, over the samples in [0, min(T, stop))
-  Vector max_abs_error_rad;  // per joint, over the same samples
+  Vector rms_rad;  // per joint, over the samples in [0, min(T, stop)); NaN without any
+  std::int64_t rms_samples = 0;  // how many samples rms_rad is over (0: stopped before t = 0)
+  Vector max_abs_error_rad;      // per joint, over the same samples
   bool diverged = false;
   double stop_time_s = 0;   // the end time, or when the run was stopped
   std::string stop_reason;  // empty unless diverged

@@ -98,6 +98,7 @@ RunResult RunExperiment(const Scenario& preset, Variant variant, const Experimen
   r.scenario = e.scenario.name;
   r.variant = VariantName(variant);
   r.rms_rad = run.rms_rad;
+  r.rms_samples = run.rms_samples;
   r.max_abs_error_rad = run.max_abs_error_rad;
   r.diverged = run.diverged;
   r.stop_time_s = run.stop_time_s;

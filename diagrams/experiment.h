@@ -72,7 +72,8 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
 struct RunResult {
   std::string scenario;
   std::string variant;
-  Vector rms_rad = Vector::Zero(2);  // per joint, over the samples in [0, min(T, stop))
+  Vector rms_rad = Vector::Zero(2);  // per joint, over the samples in [0, min(T, stop)); NaN without any
+  std::int64_t rms_samples = 0;      // how many samples rms_rad is over (0: stopped before t = 0)
   Vector max_abs_error_rad = Vector::Zero(2);  // per joint, over the same samples
   bool diverged = false;
   double stop_time_s = 0;   // the end time, or when the run was stopped

@@ -1,10 +1,17 @@
 #include "diagrams/study_database.h"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace blocksim {
@@ -57,16 +64,67 @@ class Statement {
 
 std::string Quoted(const std::string& name) { return "\"" + name + "\""; }
 
+// The process that holds a flock on the file open as `fd`, read from /proc/locks (Linux), with
+// its command line: "process 1234 (robustness_study s.yaml)", or "another process".
+std::string LockHolder(int fd) {
+  struct stat st {};
+  if (fstat(fd, &st) != 0) return "another process";
+  std::ifstream locks("/proc/locks");
+  std::string line;
+  const std::string inode = ":" + std::to_string(st.st_ino);
+  while (std::getline(locks, line)) {
+    // "1: FLOCK  ADVISORY  WRITE 1234 fd:01:567 0 EOF"
+    std::istringstream fields(line);
+    std::string number, kind, advisory, mode, pid, device;
+    if (!(fields >> number >> kind >> advisory >> mode >> pid >> device) || kind != "FLOCK")
+      continue;
+    if (device.size() < inode.size() ||
+        device.compare(device.size() - inode.size(), inode.size(), inode) != 0)
+      continue;
+    std::ifstream cmdline("/proc/" + pid + "/cmdline");
+    std::string arg, command;
+    while (std::getline(cmdline, arg, '\0')) command += (command.empty() ? "" : " ") + arg;
+    return "process " + pid + (command.empty() ? "" : " (" + command + ")");
+  }
+  return "another process";
+}
+
 }  // namespace
 
 StudyDatabase::StudyDatabase(const std::string& path, const Study& study) : path_(path) {
+  try {
+    Open(study);
+  } catch (...) {
+    Close();  // a constructor that throws runs no destructor
+    throw;
+  }
+}
+
+void StudyDatabase::Close() {
+  sqlite3_close(db_);
+  db_ = nullptr;
+  if (lock_fd_ >= 0) close(lock_fd_);  // after SQLite's: closing it releases the flock
+  lock_fd_ = -1;
+}
+
+void StudyDatabase::Open(const Study& study) {
+  const std::string& path = path_;
   columns_ = study.uncertainty.ColumnNames(2);
   for (const auto& name : Study::OutcomeNames()) columns_.push_back(name);
+  // The lock first, before SQLite writes anything: a flock, which SQLite's own (fcntl) locks
+  // leave alone, on a descriptor of our own kept open until the database is closed.
+  lock_fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0)
+    throw std::runtime_error("cannot open database '" + path + "': " + std::strerror(errno));
+  if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    const std::string holder = errno == EWOULDBLOCK ? LockHolder(lock_fd_) : std::strerror(errno);
+    throw std::runtime_error(
+        "database '" + path + "' is in use by " + holder +
+        ": one study at a time per database (wait for it, or use another --db)");
+  }
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
     throw std::runtime_error("cannot open database '" + path + "': " + why);
   }
   sqlite3_busy_timeout(db_, 10000);
@@ -75,55 +133,88 @@ StudyDatabase::StudyDatabase(const std::string& path, const Study& study) : path
     if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
       const std::string why = error ? error : sqlite3_errmsg(db_);
       sqlite3_free(error);
-      sqlite3_close(db_);
-      db_ = nullptr;
       throw std::runtime_error("database '" + path + "': " + why);
     }
   };
-  // WAL: a commit is one append, and a killed writer leaves the last committed state.
-  exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
-  std::string samples = "CREATE TABLE IF NOT EXISTS samples (cell TEXT NOT NULL, "
-                        "sample_index INTEGER NOT NULL, seed INTEGER NOT NULL";
-  for (const auto& c : columns_) samples += ", " + Quoted(c) + (c == "diverged" ? " INTEGER" : " REAL");
-  samples += ", reason TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (cell, sample_index))";
-  exec("BEGIN IMMEDIATE; CREATE TABLE IF NOT EXISTS study (key TEXT PRIMARY KEY, value TEXT NOT "
-       "NULL); " + samples + ";");
+  auto list = [](const std::vector<std::string>& names) {
+    std::string text;
+    for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
+    return text;
+  };
+  auto columns_of = [&](const std::string& table) {
+    std::vector<std::string> names;
+    Statement info(db_, "SELECT name FROM pragma_table_info(" + Quoted(table) + ")", path_);
+    while (info.Step()) names.push_back(info.Text(0));
+    return names;
+  };
+  std::vector<std::string> expected = {"cell", "sample_index", "seed"};
+  expected.insert(expected.end(), columns_.begin(), columns_.end());
+  expected.insert(expected.end(), {"reason", "wall_s"});
 
-  // The settings: stored on first use, compared on every later one.
-  const auto identity = study.Identity();
-  std::map<std::string, std::string> stored;
+  // Read only, before anything is written: a file that is not ours (not SQLite, or another
+  // program's tables) is refused as it is, and so is another study's database.
+  exec("BEGIN");
+  std::vector<std::string> tables;
   {
-    Statement read(db_, "SELECT key, value FROM study", path_);
-    while (read.Step()) stored[read.Text(0)] = read.Text(1);
+    Statement read(db_, "SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name", path_);
+    while (read.Step()) tables.push_back(read.Text(0));
   }
-  if (stored.empty()) {
-    for (const auto& [key, value] : identity) {
-      Statement insert(db_, "INSERT INTO study (key, value) VALUES (?, ?)", path_);
-      insert.Bind(1, key);
-      insert.Bind(2, value);
-      insert.Step();
+  if (!tables.empty()) {
+    const std::vector<std::string> study_columns = columns_of("study");
+    const std::vector<std::string> sample_columns = columns_of("samples");
+    if (tables != std::vector<std::string>{"samples", "study"} ||
+        study_columns != std::vector<std::string>{"key", "value"} || sample_columns.size() < 5 ||
+        sample_columns[0] != "cell" || sample_columns[1] != "sample_index") {
+      throw std::runtime_error("'" + path + "' is not a blocksim study database (its tables: " +
+                               list(tables) + "); it was left as it is: use another --db");
     }
-    exec("COMMIT");
-    return;
+    std::map<std::string, std::string> stored;
+    {
+      Statement read(db_, "SELECT key, value FROM study", path_);
+      while (read.Step()) stored[read.Text(0)] = read.Text(1);
+    }
+    std::string differences;
+    for (const auto& [key, value] : study.Identity()) {
+      const auto found = stored.find(key);
+      const std::string theirs = found == stored.end() ? "(none)" : found->second;
+      if (theirs != value) {
+        differences += "\n  " + key + ": database '" + theirs + "', study '" + value + "'";
+      }
+    }
+    if (!differences.empty()) {
+      throw std::runtime_error("database '" + path +
+                               "' holds another study's samples; it differs in:" + differences +
+                               "\n(use another --db, or remove the file)");
+    }
+    if (sample_columns != expected) {
+      throw std::runtime_error("database '" + path + "': its samples table has the columns " +
+                               list(sample_columns) + ", this study's are " + list(expected));
+    }
   }
   exec("COMMIT");
-  std::string differences;
-  for (const auto& [key, value] : identity) {
-    const auto found = stored.find(key);
-    const std::string theirs = found == stored.end() ? "(none)" : found->second;
-    if (theirs != value) {
-      differences += "\n  " + key + ": database '" + theirs + "', study '" + value + "'";
-    }
+
+  // WAL: a commit is one append, and a killed writer leaves the last committed state.
+  exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  if (!tables.empty()) return;
+  // A new database: its tables and the study's settings, in one transaction.
+  std::string samples =
+      "CREATE TABLE samples (cell TEXT NOT NULL, sample_index INTEGER NOT NULL, "
+      "seed INTEGER NOT NULL";
+  for (const auto& c : columns_)
+    samples += ", " + Quoted(c) + (c == "diverged" ? " INTEGER" : " REAL");
+  samples += ", reason TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (cell, sample_index))";
+  exec("BEGIN IMMEDIATE; CREATE TABLE study (key TEXT PRIMARY KEY, value TEXT NOT NULL); " +
+       samples + ";");
+  for (const auto& [key, value] : study.Identity()) {
+    Statement insert(db_, "INSERT INTO study (key, value) VALUES (?, ?)", path_);
+    insert.Bind(1, key);
+    insert.Bind(2, value);
+    insert.Step();
   }
-  if (!differences.empty()) {
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw std::runtime_error("database '" + path + "' holds another study's samples; it differs in:" +
-                             differences + "\n(use another --db, or remove the file)");
-  }
+  exec("COMMIT");
 }
 
-StudyDatabase::~StudyDatabase() { sqlite3_close(db_); }
+StudyDatabase::~StudyDatabase() { Close(); }
 
 std::set<std::pair<std::string, std::int64_t>> StudyDatabase::Finished() const {
   std::set<std::pair<std::string, std::int64_t>> done;
@@ -173,7 +264,8 @@ std::vector<StudyRow> StudyDatabase::Rows() const {
     row.cell = read.Text(0);
     row.sample_index = read.Int(1);
     row.seed = static_cast<std::uint64_t>(read.Int(2));
-    for (std::size_t k = 0; k < columns_.size(); ++k) row.values.push_back(read.Real(3 + static_cast<int>(k)));
+    for (std::size_t k = 0; k < columns_.size(); ++k)
+      row.values.push_back(read.Real(3 + static_cast<int>(k)));
     row.reason = read.Text(3 + static_cast<int>(columns_.size()));
     row.wall_s = read.Real(4 + static_cast<int>(columns_.size()));
     rows.push_back(std::move(row));

@@ -4,7 +4,10 @@
 // sampled parameters, the outcome (RMS per joint, largest |e|, diverged), the reason, the wall
 // time. Each sample is committed in its own transaction, so a study killed at any moment keeps
 // every sample it finished and never leaves a corrupt file; opened again it reports what is
-// done, and a database of a study with other settings is refused, naming what differs.
+// done, and a database of a study with other settings is refused, naming what differs. One
+// StudyDatabase at a time holds a file (an advisory lock, released when it closes or its process
+// dies): a second, in this process or another, is refused naming the process that holds it, so
+// two studies never run the same samples.
 #include <cstdint>
 #include <memory>
 #include <set>
@@ -30,8 +33,9 @@ struct StudyRow {
 class StudyDatabase {
  public:
   /// Opens or creates `path` for `study`. Throws std::runtime_error naming the file when it
-  /// cannot be opened or is not a study database, and listing each differing setting when it
-  /// holds another study's samples.
+  /// cannot be opened, is not a study database or is held by another StudyDatabase (naming
+  /// that one's process), and listing each differing setting when it holds another study's
+  /// samples.
   StudyDatabase(const std::string& path, const Study& study);
   ~StudyDatabase();
   StudyDatabase(const StudyDatabase&) = delete;
@@ -47,9 +51,13 @@ class StudyDatabase {
   const std::vector<std::string>& value_columns() const { return columns_; }
 
  private:
+  void Open(const Study& study);
+  void Close();
+
   std::string path_;
   std::vector<std::string> columns_;
   sqlite3* db_ = nullptr;
+  int lock_fd_ = -1;  // holds the advisory lock on the file
 };
 
 }  // namespace blocksim

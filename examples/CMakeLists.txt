@@ -17,12 +17,16 @@ target_link_libraries(urdf_info PRIVATE blocksim CLI11::CLI11 blocksim_warnings)
 add_executable(urdf_tracking urdf_tracking/urdf_tracking.cc)
 target_link_libraries(urdf_tracking PRIVATE blocksim CLI11::CLI11 blocksim_warnings)
 
-# Robustness studies: threads always; MPI ranks where MPI is found (the README's setup installs it).
-find_package(MPI COMPONENTS CXX)
+# Robustness studies: threads always; MPI ranks where MPI is found (BLOCKSIM_WITH_MPI).
+if(BLOCKSIM_WITH_MPI_WANTED)
+  find_package(MPI QUIET COMPONENTS CXX)
+  blocksim_resolve_optional_part(BLOCKSIM_WITH_MPI "${MPI_CXX_FOUND}" "robustness_study's MPI ranks"
+                                 "libopenmpi-dev openmpi-bin")
+endif()
 add_executable(robustness_study robustness_study/robustness_study.cc robustness_study/study_runner.cc)
 target_link_libraries(robustness_study PRIVATE blocksim_study CLI11::CLI11 Threads::Threads blocksim_warnings)
 target_include_directories(robustness_study PRIVATE ${PROJECT_SOURCE_DIR})
-if(MPI_CXX_FOUND)
+if(BLOCKSIM_WITH_MPI_ENABLED)
   target_sources(robustness_study PRIVATE robustness_study/study_mpi.cc)
   target_compile_definitions(robustness_study PRIVATE BLOCKSIM_HAVE_MPI)
   target_link_libraries(robustness_study PRIVATE MPI::MPI_CXX)

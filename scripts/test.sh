@@ -1,5 +1,9 @@
 #!/usr/bin/env bash
 # The whole suite, as CI runs it: installs and builds what it needs, then
+#   fresh     — the README's main command as a newcomer runs it (scripts/fresh_machine.sh): a
+#               pristine Debian 12 (debootstrap minbase, made once and cached in /var/cache/blocksim),
+#               a clean clone of HEAD, nothing else installed, `scripts/run.sh --plant analytic`;
+#               it installs and builds exactly as the main job does, and must exit 0
 #   release   — every test (unit, regression, soak, examples, install) on the Release build
 #   python    — the Python package's pytest suite (tests/python) against the Release build, the
 #               examples/python scripts included, and the installed package imported from
@@ -16,11 +20,17 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 stages=("$@")
-[ ${#stages[@]} -gt 0 ] || stages=(release python sanitize thread fuzz)
+[ ${#stages[@]} -gt 0 ] || stages=(fresh release python sanitize thread fuzz)
 for s in "${stages[@]}"; do
-  case "$s" in release|python|sanitize|thread|fuzz) ;; *) echo "error: unknown stage '$s' (valid: release, python, sanitize, thread, fuzz)" >&2; exit 2 ;; esac
+  case "$s" in fresh|release|python|sanitize|thread|fuzz) ;; *) echo "error: unknown stage '$s' (valid: fresh, release, python, sanitize, thread, fuzz)" >&2; exit 2 ;; esac
 done
 jobs=$(nproc)
+
+run_fresh() {
+  BLOCKSIM_EXTRA_PACKAGES="debootstrap git" BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
+  bash scripts/fresh_machine.sh scripts/run.sh --plant analytic --out /tmp/blocksim-out >/dev/null
+  echo "fresh: 1 passed, 0 failed"
+}
 
 run_release() {
   BLOCKSIM_BUILD_DIR=build source scripts/setup.sh

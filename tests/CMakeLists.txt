@@ -1,5 +1,6 @@
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
+find_package(SQLite3 REQUIRED)
 include(GoogleTest)
 
 # blocksim_add_test(NAME SOURCES ... LIBS ...): one GoogleTest binary per folder of the plan.
@@ -46,7 +47,7 @@ set_tests_properties(reproduce_paper_cli PROPERTIES LABELS "examples" TIMEOUT 30
 blocksim_add_test(bench_tests SOURCES bench/fused_baseline_test.cc LIBS blocksim_fused_baseline LABELS unit)
 target_sources(diagrams_tests PRIVATE diagrams/reference_test.cc diagrams/determinism_test.cc diagrams/robot_test.cc
                                      diagrams/sensors_test.cc diagrams/study_test.cc)
-target_link_libraries(diagrams_tests PRIVATE blocksim_study)
+target_link_libraries(diagrams_tests PRIVATE blocksim_study SQLite::SQLite3)
 target_compile_definitions(diagrams_tests PRIVATE BLOCKSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 # Soak: labelled so it can be run apart (ctest -L soak), and run in CI.
@@ -60,3 +61,8 @@ set_tests_properties(urdf_cli PROPERTIES LABELS "examples" TIMEOUT 300)
 add_test(NAME robustness_study_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/robustness_study_cli.sh
                                                $<TARGET_FILE:robustness_study>)
 set_tests_properties(robustness_study_cli PROPERTIES LABELS "examples" TIMEOUT 600)
+add_test(NAME exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/exit_codes.sh
+         $<TARGET_FILE:reproduce_paper> $<TARGET_FILE:urdf_info> $<TARGET_FILE:urdf_tracking>
+         $<TARGET_FILE:robustness_study> $<TARGET_FILE:sine_tracking> $<TARGET_FILE:circle_tracking>
+         $<TARGET_FILE:disturbance_rejection> $<TARGET_FILE:custom_diagram> $<TARGET_FILE:open_loop_plant>)
+set_tests_properties(exit_codes PROPERTIES LABELS "examples" TIMEOUT 120)

@@ -1,11 +1,11 @@
 #include "examples/common/scenario_main.h"
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "diagrams/experiment.h"
+#include "examples/common/command_line.h"
 
 namespace blocksim {
 
@@ -23,7 +23,7 @@ int ScenarioMain(int argc, char** argv, const std::string& scenario_name, const 
   std::string reference;
   app.add_option("--reference", reference,
                  "a joint reference CSV (t, q1, q2[, dq1, dq2]) in place of the built-in trajectory");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
   try {
     const Variant variant = ParseVariant(variant_name);
     ExperimentOptions options;

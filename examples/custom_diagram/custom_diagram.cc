@@ -5,7 +5,6 @@
 //   r ─►(+)─e─► Kp ──────►(+)─► ZOH 10 ms ─F─► plant ─► x
 //        ▲ −    └► ∫ ► Ki ─►▲ ▲ −Kd·v
 //        └──────────── x ───┘ └──── v
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +20,7 @@
 #include "blocks/primitives/zero_order_hold.h"
 #include "framework/diagram_builder.h"
 #include "framework/simulator.h"
+#include "examples/common/command_line.h"
 
 using namespace blocksim;
 
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   double t_final = 10.0;
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
   app.add_option("--duration", t_final, "simulated time [s]")->capture_default_str()->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   const double mass = 1.0, stiffness = 4.0, damping = 0.4;  // [kg], [N/m], [N s/m]
   const double kp = 20.0, ki = 10.0, kd = 6.0;              // PID gains

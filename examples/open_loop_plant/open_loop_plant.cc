@@ -1,7 +1,6 @@
 // The Scorbot plant alone under a constant (optionally pulsed) voltage, starting at rest with
 // the holding current of its initial pose. Writes a CSV log of q, q̇ and the currents.
 //   build/examples/open_loop_plant --voltage 43,10 --pulse 2,0.2 --duration 2
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +11,7 @@
 #include "blocks/primitives/multiplexer.h"
 #include "blocks/primitives/pulse.h"
 #include "diagrams/scorbot_plant.h"
+#include "examples/common/command_line.h"
 #include "framework/diagram_builder.h"
 #include "framework/simulator.h"
 
@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--plant", plant_name, "arm model: simbody | analytic")->capture_default_str();
   app.add_option("--integrator", integrator, "rk4 | rk45")->capture_default_str();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   try {
     const ScorbotParams params = ScorbotParams::Paper();

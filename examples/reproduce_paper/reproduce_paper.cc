@@ -2,7 +2,6 @@
 // every scenario, in parallel threads; prints Tables 3 and 4 beside the paper's, and writes
 // summary.csv, report.md, per-run logs, figures (gnuplot) and the variant diagrams (Graphviz).
 //   build/examples/reproduce_paper --out out --plant analytic
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -20,6 +19,7 @@
 #include <tuple>
 
 #include "diagrams/experiment.h"
+#include "examples/common/command_line.h"
 #include "examples/reproduce_paper/paper_tables.h"
 #include "multibody/kinematics.h"
 
@@ -105,15 +105,26 @@ std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors)
   return jobs;
 }
 
+// A value that is not finite (the RMS of a run without samples is NaN) is left empty.
 std::string Sci(double v) {
+  if (!std::isfinite(v)) return "";
   char text[32];
   std::snprintf(text, sizeof text, "%.3e", v);
   return text;
 }
 std::string Percent(double v) {
+  if (!std::isfinite(v)) return "";
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", v);
   return text;
+}
+
+// A CSV field: quoted, with its quotes doubled, where it holds a comma, a quote or a line break.
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
 }
 
 // Writes `text` to `path` through a temporary file, so a failure leaves no half-written file.
@@ -569,7 +580,7 @@ int main(int argc, char** argv) {
          "encoders,velocity,current,delay,output")
       ->capture_default_str();
   app.add_option("--seed", settings.seed, "seed of the sensor noise")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   std::vector<Job> jobs;
   ExperimentOptions options;
@@ -684,16 +695,26 @@ int main(int argc, char** argv) {
   const Runs runs(jobs, results);
   try {
     std::ostringstream summary;  // the runs of the tables only
-    summary << "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s\n";
+    // Every row says how its run ended; the RMS of a run without samples is left empty.
+    summary << "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s,outcome,"
+               "stop_time_s,stop_reason\n";
     summary.precision(17);
+    const auto number = [&summary](double v) {
+      if (std::isfinite(v)) summary << v;
+    };
     for (std::size_t k = 0; k < jobs.size(); ++k) {
       if (!jobs[k].main) continue;
       const RunResult& r = results[k];
       const auto paper = PaperRms(r.scenario, r.variant);
-      summary << r.scenario << ',' << r.variant << ',' << r.rms_rad[0] << ',' << r.rms_rad[1] << ',';
+      summary << r.scenario << ',' << r.variant << ',';
+      number(r.rms_rad[0]);
+      summary << ',';
+      number(r.rms_rad[1]);
+      summary << ',';
       if (paper) summary << (*paper)[0] << ',' << (*paper)[1];
       else summary << ',';
-      summary << ',' << r.wall_s << '\n';
+      summary << ',' << r.wall_s << ',' << (r.diverged ? "diverged" : "completed") << ','
+              << r.stop_time_s << ',' << CsvField(r.stop_reason) << '\n';
     }
     WriteText(out / "summary.csv", summary.str());
     std::vector<std::string> drawn_figures;

@@ -4,7 +4,6 @@
 // the samples are spread over the ranks. Then prints and writes the summary per cell and draws
 // box plots of the RMS.
 //   build/examples/robustness_study studies/robustness.yaml --samples 20 --db /tmp/s.sqlite
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +16,7 @@
 #include <thread>
 
 #include "diagrams/study_database.h"
+#include "examples/common/command_line.h"
 #include "examples/robustness_study/study_runner.h"
 
 #ifdef BLOCKSIM_HAVE_MPI
@@ -194,11 +194,7 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
   app.add_option("--db", db, "the results database (overrides the file's)");
   app.add_option("--jobs", jobs, "threads per process (default: every core; under mpirun: 1)");
   app.add_option("--out", out, "folder for summary.csv and the box plots")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
   const bool owner = rank == 0;
   Study study;
   try {

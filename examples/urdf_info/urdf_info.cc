@@ -3,10 +3,10 @@
 // state (default zeros), computed by Simbody, with 17 significant digits.
 //   build/examples/urdf_info models/three_link_arm.urdf --q 0.1,0.2,0.3 --qdot 0,0,1
 // A bad file or state prints one line naming the culprit and exits with code 2.
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 
+#include "examples/common/command_line.h"
 #include "multibody/nominal_dynamics.h"
 #include "multibody/urdf_loader.h"
 
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->expected(3)
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   try {
     UrdfOptions options;

@@ -5,7 +5,6 @@
 //                                --trajectory sine --duration 10 --out out/three_link
 // --nominal-urdf gives the controller another model than the plant's (a robustness test).
 // Exit code: 0 tracked, 1 diverged, 2 bad input (one line naming the culprit).
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "blocks/trajectories/sine_trajectory.h"
 #include "blocks/trajectories/waypoint_trajectory.h"
 #include "diagrams/robot_experiment.h"
+#include "examples/common/command_line.h"
 #include "multibody/urdf_loader.h"
 
 using namespace blocksim;
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   try {
     const Variant variant = ParseVariant(variant_name);

@@ -198,6 +198,7 @@ void BindExperiment(py::module_& m) {
       .def_readonly("scenario", &RunResult::scenario)
       .def_readonly("variant", &RunResult::variant)
       .def_readonly("rms_rad", &RunResult::rms_rad)
+      .def_readonly("rms_samples", &RunResult::rms_samples)
       .def_readonly("max_abs_error_rad", &RunResult::max_abs_error_rad)
       .def_readonly("diverged", &RunResult::diverged)
       .def_readonly("stop_time_s", &RunResult::stop_time_s)
@@ -231,6 +232,7 @@ void BindRobotTracking(py::module_& m) {
   Field(dv, "speed_rad_s", &Divergence::speed_rad_s);
   py::class_<ClosedLoopRun>(m, "ClosedLoopRun")
       .def_readonly("rms_rad", &ClosedLoopRun::rms_rad)
+      .def_readonly("rms_samples", &ClosedLoopRun::rms_samples)
       .def_readonly("max_abs_error_rad", &ClosedLoopRun::max_abs_error_rad)
       .def_readonly("diverged", &ClosedLoopRun::diverged)
       .def_readonly("stop_time_s", &ClosedLoopRun::stop_time_s)

@@ -68,6 +68,22 @@ TEST(ClosedLoop, Table2LiteralStopsWithAClearDivergenceError) {
   }
 }
 
+TEST(ClosedLoop, ARunStoppedBeforeTimeZeroHasNoRms) {
+  // Any motion at all counts as divergence here: the arm leaves rest during the pre-roll, so the
+  // run stops before t = 0 with no sample to measure — its RMS is NaN, not a perfect 0.
+  ExperimentOptions options;
+  options.backend = ArmBackend::kAnalytic;
+  options.divergence_speed_rad_s = 0;
+  const RunResult r = RunExperiment(ScenarioByName("sine"), Variant::kAfDsc, options);
+  ASSERT_TRUE(r.diverged);
+  EXPECT_LT(r.stop_time_s, 0.0);
+  EXPECT_EQ(r.rms_samples, 0);
+  EXPECT_TRUE(r.rms_rad.array().isNaN().all()) << r.rms_rad.transpose();
+  // A completed run counts its samples: [0, 20) at 1 kHz.
+  options.divergence_speed_rad_s = 2.0;
+  EXPECT_EQ(RunExperiment(ScenarioByName("sine"), Variant::kAfDsc, options).rms_samples, 20000);
+}
+
 TEST(ClosedLoop, UnknownVariantAndScenarioListTheValidNames) {
   EXPECT_THAT([] { ParseVariant("AF_PID"); },
               ::testing::ThrowsMessage<std::invalid_argument>(

@@ -4,11 +4,14 @@
 // round trip, resume, another study's database refused).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "diagrams/plant_uncertainty.h"
 #include "diagrams/study.h"
@@ -253,6 +256,50 @@ TEST_F(StudyDatabaseTest, AnotherStudysDatabaseIsRefusedNamingTheDifferences) {
   EXPECT_NO_THROW(StudyDatabase(path_, ParseStudy(more, "more.yaml")));
   EXPECT_THAT([] { StudyDatabase db("/nonexistent/dir/x.sqlite", ParseStudy(kStudy, "t.yaml")); },
               ThrowsMessage<std::runtime_error>(HasSubstr("cannot open database '/nonexistent/dir/x.sqlite'")));
+}
+
+TEST_F(StudyDatabaseTest, OneHolderAtATimeNamingTheProcessThatHoldsIt) {
+  const Study s = ParseStudy(kStudy, "test.yaml");
+  {
+    StudyDatabase first(path_, s);
+    EXPECT_THAT([&] { StudyDatabase second(path_, s); },
+                ThrowsMessage<std::runtime_error>(
+                    AllOf(HasSubstr("database '" + path_ + "' is in use by process " +
+                                    std::to_string(::getpid())),
+                          HasSubstr("another --db"))));
+  }
+  EXPECT_NO_THROW(StudyDatabase(path_, s));  // released when the holder closed
+}
+
+// Another program's SQLite file, or a file that is not SQLite at all, is refused before anything
+// is written to it: it keeps every byte.
+TEST_F(StudyDatabaseTest, AFileThatIsNotOursIsRefusedAndLeftAsItIs) {
+  auto bytes = [&] {
+    std::ifstream in(path_, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path_.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "CREATE TABLE samples (x INTEGER); INSERT INTO samples VALUES (42);",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  const std::string before = bytes();
+  EXPECT_THAT([&] { StudyDatabase db(path_, ParseStudy(kStudy, "t.yaml")); },
+              ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("'" + path_ + "' is not a blocksim study database"),
+                        HasSubstr("its tables: samples"))));
+  EXPECT_EQ(bytes(), before);
+  for (const char* suffix : {"-wal", "-shm"}) EXPECT_FALSE(std::filesystem::exists(path_ + suffix));
+
+  Remove();
+  std::ofstream(path_) << "time,value\n0,1\n";
+  EXPECT_THAT(
+      [&] { StudyDatabase db(path_, ParseStudy(kStudy, "t.yaml")); },
+      ThrowsMessage<std::runtime_error>(AllOf(HasSubstr(path_), HasSubstr("not a database"))));
+  EXPECT_EQ(bytes(), "time,value\n0,1\n");
 }
 
 }  // namespace

@@ -38,8 +38,11 @@ if command -v dot >/dev/null; then  # one dot lays out all five diagrams, named 
   done
   ! ls "$scratch/ok/diagrams" | grep -q '\.dot\.svg$' || fail "dot's own output names left in diagrams/"
 fi
-[ "$(head -1 "$scratch/ok/summary.csv")" = "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s" ] \
+[ "$(head -1 "$scratch/ok/summary.csv")" = "scenario,variant,rms_q1_rad,rms_q2_rad,paper_q1_rad,paper_q2_rad,wall_s,outcome,stop_time_s,stop_reason" ] \
   || fail "summary.csv header"
+# The run's outcome: completed at T = 20 s, no reason.
+sed -n 2p "$scratch/ok/summary.csv" | grep -Eq '^sine,AF_DSC,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,completed,20,$' \
+  || fail "summary.csv row: $(sed -n 2p "$scratch/ok/summary.csv")"
 
 # The sine runs draw Figs 3-5; each figure's data holds what it plots, from t = 0.
 if command -v gnuplot >/dev/null; then

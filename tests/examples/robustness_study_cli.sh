@@ -75,6 +75,12 @@ fi
 "$bin" "$study" --db "$scratch/threads.sqlite" --out "$scratch/threads" >/dev/null 2>"$scratch/again.err" || fail "rerun failed"
 grep -q "12 already in" "$scratch/again.err" || fail "the rerun did not see the 12 finished samples: $(cat "$scratch/again.err")"
 
+# Another program's SQLite file is refused before anything is written to it.
+sqlite3 "$scratch/theirs.sqlite" 'CREATE TABLE samples (x INTEGER); INSERT INTO samples VALUES (42);'
+sum=$(md5sum <"$scratch/theirs.sqlite")
+expect_error "theirs.sqlite' is not a blocksim study database" "$study" --db "$scratch/theirs.sqlite" --out "$scratch/g"
+[ "$(md5sum <"$scratch/theirs.sqlite")" = "$sum" ] && [ ! -e "$scratch/theirs.sqlite-wal" ] || fail "another program's database was changed"
+
 # Another study on the same database is refused, saying what differs.
 sed 's/seed: 5/seed: 6/' "$study" >"$scratch/other.yaml"
 expect_error "seed: database '5', study '6'" "$scratch/other.yaml" --db "$scratch/threads.sqlite" --out "$scratch/f"
@@ -90,6 +96,11 @@ for _ in $(seq 1 600); do
   [ "${n:-0}" -ge 4 ] && break
   sleep 0.05
 done
+# A second process on the database the first is writing is refused, naming the first; it
+# runs nothing and stores nothing.
+expect_error "killed.sqlite' is in use by process $pid (.*robustness_study" "$study" --samples 16 \
+  --db "$scratch/killed.sqlite" --out "$scratch/second"
+[ ! -e "$scratch/second" ] || fail "the refused second study wrote its output folder"
 kill -9 "$pid"; wait "$pid" 2>/dev/null
 before=$(sqlite3 "$scratch/killed.sqlite" 'SELECT count(*) FROM samples')
 [ "$before" -ge 4 ] && [ "$before" -lt 32 ] || fail "the kill did not land mid-study ($before of 32 samples)"

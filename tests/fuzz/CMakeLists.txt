@@ -30,6 +30,7 @@ target_link_libraries(urdf_fuzzer PRIVATE Eigen3::Eigen urdfdom::urdfdom_model c
 set(BLOCKSIM_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 set(BLOCKSIM_BUILD_EXAMPLES OFF CACHE BOOL "" FORCE)
 set(BLOCKSIM_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+set(BLOCKSIM_BUILD_PYTHON OFF CACHE BOOL "" FORCE)
 set(BLOCKSIM_SANITIZE "address,undefined" CACHE STRING "" FORCE)
 add_compile_options(-fsanitize=fuzzer-no-link)
 add_subdirectory(${root} blocksim)

@@ -177,6 +177,7 @@ def test_closed_loop_run_of_a_robot_carries_its_logs():
     run = bs.RunRobotTracking(bs.ThreeLinkArmSetup(robot, robot), bs.Variant.kAfDsc, reference, 1.0, options)
     assert run.tracking.times[0] == pytest.approx(-0.5) and len(run.w2) == 0
     assert (run.max_abs_error_rad >= run.rms_rad).all()
+    assert run.rms_samples == 1000  # [0, 1 s) at 1 kHz
 
 
 # --- the guard ---------------------------------------------------------------------------------

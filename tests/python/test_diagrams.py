@@ -98,6 +98,7 @@ def test_the_sine_experiment_keeps_the_papers_ranking():
     window = (t >= 0) & (t < 20)
     e = (df.tracking.column("q1") - df.tracking.column("qd1"))[window]
     assert np.sqrt(np.mean(e ** 2)) == pytest.approx(df.rms_rad[0], rel=1e-9)
+    assert df.rms_samples == np.count_nonzero(window) == 20000
     assert [s.name for s in bs.AllScenarios()] == ["sine", "circle", "circle_dist", "sine_nograv"]
     with pytest.raises(ValueError, match="circle_dist"):
         bs.ScenarioByName("square")
