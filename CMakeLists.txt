@@ -8,6 +8,14 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Unity builds: each target's sources compiled a few at a time as one unit, which halves the
+# build (Eigen's and the standard headers parsed, and their templates instantiated, once per
+# unit instead of once per file) and gives the same code (bench/ and the paper's table checked
+# it). A helper in an anonymous namespace therefore needs a name unique within its target.
+# -DCMAKE_UNITY_BUILD=OFF compiles file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 
 include(cmake/optional_parts.cmake)
 blocksim_optional_part(BLOCKSIM_BUILD_TESTS "the GoogleTest suites" "libgtest-dev libgmock-dev")
@@ -38,8 +46,10 @@ target_compile_options(blocksim_warnings INTERFACE -Wall -Wextra -Wpedantic
   # libm calls without errno bookkeeping: same results, cheaper calls on the hot path
   -fno-math-errno)
 if(BLOCKSIM_SANITIZE)
+  # -g1 (after the build type's -g, so it wins): line tables for the reports' stack traces,
+  # without the full debug information that makes an instrumented build much slower to compile.
   target_compile_options(blocksim_warnings INTERFACE -fsanitize=${BLOCKSIM_SANITIZE} -fno-omit-frame-pointer
-                                                     -fno-sanitize-recover=all)
+                                                     -fno-sanitize-recover=all -g1)
   target_link_options(blocksim_warnings INTERFACE -fsanitize=${BLOCKSIM_SANITIZE})
 endif()
 install(TARGETS blocksim_warnings EXPORT blocksimTargets)
@@ -102,17 +112,22 @@ if(BLOCKSIM_BUILD_TESTS_WANTED)
   if(GTest_FOUND AND BLOCKSIM_GMOCK_INCLUDE)
     set(found ON)
   endif()
-  blocksim_resolve_optional_part(BLOCKSIM_BUILD_TESTS ${found}
-                                 "the GoogleTest suites" "libgtest-dev libgmock-dev")
-endif()
-if(BLOCKSIM_BUILD_TESTS_ENABLED)
-  enable_testing()
-  add_subdirectory(tests)
+  blocksim_resolve_optional_part(BLOCKSIM_BUILD_TESTS ${found} "the GoogleTest suites" "libgtest-dev libgmock-dev")
 endif()
 if(BLOCKSIM_BUILD_BENCH_WANTED)
   find_package(benchmark QUIET)
   blocksim_resolve_optional_part(BLOCKSIM_BUILD_BENCH "${benchmark_FOUND}" "the Google Benchmark programs"
                                  "libbenchmark-dev")
+endif()
+# The hand-fused sine scenario: the benchmarks' speed yardstick and, in tests/, an independent
+# implementation of the equations.
+if(BLOCKSIM_BUILD_TESTS_ENABLED OR BLOCKSIM_BUILD_BENCH_ENABLED)
+  add_library(blocksim_fused_baseline STATIC bench/fused_baseline.cc)
+  target_link_libraries(blocksim_fused_baseline PUBLIC blocksim PRIVATE blocksim_warnings)
+endif()
+if(BLOCKSIM_BUILD_TESTS_ENABLED)
+  enable_testing()
+  add_subdirectory(tests)
 endif()
 if(BLOCKSIM_BUILD_BENCH_ENABLED)
   add_subdirectory(bench)

@@ -1,4 +1,3 @@
-find_package(benchmark REQUIRED)
 add_executable(framework_bench framework_bench.cc)
 target_link_libraries(framework_bench PRIVATE blocksim benchmark::benchmark blocksim_warnings)
 
@@ -14,10 +13,7 @@ target_link_libraries(blocksim_bare_simbody_bench PRIVATE benchmark::benchmark b
 add_executable(arm_bench arm_bench.cc serial_chain.cc $<TARGET_OBJECTS:blocksim_bare_simbody_bench>)
 target_link_libraries(arm_bench PRIVATE blocksim SimTKsimbody benchmark::benchmark blocksim_warnings)
 
-# The hand-fused sine scenario: the speed yardstick and, in tests/, an independent
-# implementation of the equations.
-add_library(blocksim_fused_baseline STATIC fused_baseline.cc)
-target_link_libraries(blocksim_fused_baseline PUBLIC blocksim PRIVATE blocksim_warnings)
+# The hand-fused sine scenario (blocksim_fused_baseline, defined beside tests/ in the top level).
 add_executable(closed_loop_bench closed_loop_bench.cc)
 target_link_libraries(closed_loop_bench PRIVATE blocksim_fused_baseline benchmark::benchmark blocksim_warnings)
 # The same two runs alternated in one process (a timed program): a ratio less exposed to a noisy VM.

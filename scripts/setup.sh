@@ -10,7 +10,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # What the library, the examples and the main job need; the suite adds its test, benchmark and
 # MPI packages. BLOCKSIM_MAIN_JOB=1 (scripts/run.sh) installs the first set only, configures
 # without tests and benchmarks and builds reproduce_paper alone: a first run compiles what it runs.
-packages=(build-essential cmake libeigen3-dev libsimbody-dev libboost-graph-dev libcli11-dev
+packages=(build-essential cmake ninja-build libeigen3-dev libsimbody-dev libboost-graph-dev libcli11-dev
           liburdfdom-dev libyaml-cpp-dev libsqlite3-dev graphviz gnuplot-nox)
 # The Python package: pybind11 and Debian's python3 with numpy (matplotlib for the examples).
 python_packages=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest)
@@ -29,24 +29,29 @@ if ((${#missing[@]})); then
   install_start=$SECONDS
   sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
   $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}" >/dev/null
+  # Without the packages' recommendations: nothing here uses them, and they are a third more
+  # to fetch and unpack on a fresh machine.
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
   echo "setup: installed ${#missing[@]} packages in $((SECONDS - install_start)) s" >&2
 fi
 
 [ -n "${BLOCKSIM_SKIP_BUILD:-}" ] && return 0
 BUILD_DIR=${BLOCKSIM_BUILD_DIR:-build}
 build_start=$SECONDS
+# Ninja for a new build folder (a folder configured before keeps its generator).
+generator=()
+[ -f "$BUILD_DIR/CMakeCache.txt" ] || generator=(-G Ninja)
 # Release unless BLOCKSIM_CMAKE_ARGS says otherwise (it comes last, so it wins).
 if [ -n "${BLOCKSIM_MAIN_JOB:-}" ]; then
-  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
+  cmake -S . -B "$BUILD_DIR" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
     -DBLOCKSIM_BUILD_BENCH=OFF ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
   cmake --build "$BUILD_DIR" -j "$(nproc)" --target reproduce_paper
 elif [ -n "${BLOCKSIM_PYTHON_JOB:-}" ]; then
-  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
+  cmake -S . -B "$BUILD_DIR" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
     -DBLOCKSIM_BUILD_BENCH=OFF ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
   cmake --build "$BUILD_DIR" -j "$(nproc)" --target _blocksim
 else
-  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=ON \
+  cmake -S . -B "$BUILD_DIR" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=ON \
     -DBLOCKSIM_BUILD_BENCH=ON ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 fi

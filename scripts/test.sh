@@ -47,7 +47,8 @@ run_python() {
 
 run_sanitize() {
   BLOCKSIM_BUILD_DIR=build-asan \
-  BLOCKSIM_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=address,undefined -DBLOCKSIM_ASSERTS=ON" \
+  # No benchmarks: nothing runs them here.
+  BLOCKSIM_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=address,undefined -DBLOCKSIM_ASSERTS=ON -DBLOCKSIM_BUILD_BENCH=OFF" \
     source scripts/setup.sh
   # The install test builds an uninstrumented outside project: it stays in the release stage.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
@@ -57,7 +58,8 @@ run_sanitize() {
 
 run_thread() {
   BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
-  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=thread >/dev/null
+  cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=thread \
+    -DBLOCKSIM_BUILD_BENCH=OFF >/dev/null
   cmake --build build-tsan -j "$jobs" --target diagrams_tests framework_tests reproduce_paper robustness_study
   local out
   out=$(mktemp -d)
@@ -75,20 +77,35 @@ run_thread() {
 
 run_fuzz() {
   BLOCKSIM_EXTRA_PACKAGES="clang libclang-rt-14-dev" BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
-  CXX=clang++ cmake -S tests/fuzz -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  CXX=clang++ cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
   cmake --build build-fuzz -j "$jobs"
-  local target seeds corpus
+  # The three targets fuzz side by side, 60 s each; each prints its final stats when it ends.
+  local target seeds corpus failed=0
+  local -A pids corpora
   for target in csv urdf study; do
     case "$target" in
       csv) seeds=(tests/fuzz/corpus/*) ;; urdf) seeds=(models/*.urdf) ;; study) seeds=(studies/*.yaml) ;;
     esac
     corpus=$(mktemp -d)
     cp "${seeds[@]}" "$corpus"/
+    corpora[$target]=$corpus
     # New inputs go to the scratch copy; seeds stay as committed. Crash artifacts land in build-fuzz/.
-    (cd build-fuzz && "./${target}_fuzzer" -max_total_time=60 -print_final_stats=1 "$corpus")
-    rm -rf "$corpus"
+    (cd build-fuzz && exec "./${target}_fuzzer" -max_total_time=60 -print_final_stats=1 "$corpus" \
+       >"${target}_fuzzer.log" 2>&1) &
+    pids[$target]=$!
   done
-  echo "fuzz: 3 passed, 0 failed"
+  for target in csv urdf study; do
+    if wait "${pids[$target]}"; then
+      echo "fuzz: ${target}_fuzzer: $(grep -E 'stat::number_of_executed_units|Done [0-9]+ runs' "build-fuzz/${target}_fuzzer.log" | tail -n 1)"
+    else
+      echo "fuzz: ${target}_fuzzer FAILED:" >&2
+      tail -n 40 "build-fuzz/${target}_fuzzer.log" >&2
+      failed=$((failed + 1))
+    fi
+    rm -rf "${corpora[$target]}"
+  done
+  echo "fuzz: $((3 - failed)) passed, $failed failed"
+  [ "$failed" -eq 0 ]
 }
 
 for s in "${stages[@]}"; do

@@ -14,13 +14,12 @@
 #include "blocks/primitives/sine.h"
 #include "framework/diagram_builder.h"
 #include "framework/simulator.h"
+#include "tests/vectors.h"
 
 namespace blocksim {
 namespace {
 
 using ::testing::HasSubstr;
-
-Vector V2(double a, double b) { return (Vector(2) << a, b).finished(); }
 
 // i(t) of a motor with fixed V and q̇, from i(0) = 0.
 Vector MotorCurrent(const Vector& volts, const Vector& qdot, double t) {

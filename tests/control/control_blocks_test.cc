@@ -23,14 +23,13 @@
 #include "framework/diagram_builder.h"
 #include "framework/simulator.h"
 #include "multibody/two_link_model.h"
+#include "tests/vectors.h"
 
 namespace blocksim {
 namespace {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
-
-Vector V2(double a, double b) { return (Vector(2) << a, b).finished(); }
 
 TEST(FuzzySystem, BasisIsPositiveAndSumsToOneEverywhere) {
   FuzzySystem fls(V2(1.5e-3, 3e-4));

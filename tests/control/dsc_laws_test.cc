@@ -12,13 +12,12 @@
 #include "blocks/trajectories/sine_trajectory.h"
 #include "framework/context.h"
 #include "multibody/two_link_model.h"
+#include "tests/vectors.h"
 
 namespace blocksim {
 namespace {
 
 using ::testing::HasSubstr;
-
-Vector V2(double a, double b) { return (Vector(2) << a, b).finished(); }
 
 // At q2 = π/2 the mass matrix has no cos q2 terms: M = [[(m1+m2)L1² + m2L2², m2L2²], [m2L2², m2L2²]].
 Eigen::Matrix2d HandMassMatrix() {
