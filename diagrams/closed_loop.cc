@@ -18,6 +18,7 @@
 #include "diagrams/controllers.h"
 #include "framework/context.h"
 #include "framework/diagram_builder.h"
+#include "framework/format.h"
 
 namespace blocksim {
 
@@ -184,6 +185,19 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
   }
   loop.diagram = b.Build();
   return loop;
+}
+
+void CheckRunSettings(const std::string& who, double preroll_s, double duration_s,
+                      const Divergence& divergence) {
+  auto require = [&](bool ok, const std::string& field, double value, const char* rule) {
+    if (!ok)
+      throw std::invalid_argument(who + "." + field + " = " + FormatNumber(value) + ", must be " +
+                                  rule);
+  };
+  require(std::isfinite(preroll_s) && preroll_s >= 0, "preroll_s", preroll_s, ">= 0 and finite");
+  require(std::isfinite(duration_s) && duration_s > 0, "duration_s", duration_s, "> 0 and finite");
+  require(divergence.error_rad >= 0, "divergence error_rad", divergence.error_rad, ">= 0");
+  require(divergence.speed_rad_s >= 0, "divergence speed_rad_s", divergence.speed_rad_s, ">= 0");
 }
 
 ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start, double duration_s,

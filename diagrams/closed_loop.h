@@ -77,6 +77,11 @@ struct ClosedLoopRun {
   Log tracking, estimates, w2;  // pre-roll included (empty when not logged)
 };
 
+/// Checks the settings of a run before anything is built: a pre-roll >= 0, a duration > 0 and
+/// divergence bounds >= 0, all finite; throws std::invalid_argument naming `who`'s field.
+void CheckRunSettings(const std::string& who, double preroll_s, double duration_s,
+                      const Divergence& divergence);
+
 /// Runs the loop from `start` to `duration_s` and measures it. A run that diverges (a non-finite
 /// state, or beyond `divergence`) stops with diverged = true and the reason; it never throws
 /// for that.

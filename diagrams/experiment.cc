@@ -86,6 +86,8 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
 
 RunResult RunExperiment(const Scenario& preset, Variant variant, const ExperimentOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  CheckRunSettings("ExperimentOptions", options.preroll_s, preset.duration_s,
+                   {options.divergence_error_rad, options.divergence_speed_rad_s});
   const ExperimentDiagram e = BuildExperiment(preset, variant, options);
   // At rest at qd(0), held by the current that balances gravity through the deadzone.
   const Eigen::Vector2d qd0 = e.loop.reference->Eval(0.0).qd;

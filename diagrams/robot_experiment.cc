@@ -104,6 +104,7 @@ ClosedLoopRun RunRobotTracking(const RobotSetup& setup, Variant variant,
                                std::shared_ptr<JointTrajectory> reference, double duration_s,
                                const RobotRunOptions& options) {
   if (!reference) throw std::invalid_argument("RunRobotTracking: no reference trajectory");
+  CheckRunSettings("RobotRunOptions", options.preroll_s, duration_s, options.divergence);
   ControllerParams controller = setup.controller;
   controller.Validate();
   const Vector qd0 = reference->Eval(0.0).qd;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -27,12 +28,18 @@ class StudyReader {
                                 ": key '" + key + "': " + what);
   }
 
-  // A map's keys must all be among `known`.
+  // A map's keys must all be among `known`, each written once (YAML keeps the last of two).
   void CheckKeys(const YAML::Node& map, const std::string& where,
                  const std::vector<std::string>& known) const {
     if (!map.IsMap()) Fail(map, where, "must be a map");
+    std::map<std::string, int> lines;
     for (const auto& entry : map) {
       const std::string key = entry.first.Scalar();
+      const int line = entry.first.Mark().line + 1;
+      if (const auto [first, fresh] = lines.emplace(key, line); !fresh) {
+        Fail(entry.first, where.empty() ? key : where + "." + key,
+             "written twice (first on line " + std::to_string(first->second) + ")");
+      }
       bool ok = false;
       for (const auto& k : known) ok = ok || k == key;
       if (ok) continue;

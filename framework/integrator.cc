@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "framework/format.h"
 
@@ -22,7 +23,17 @@ void Rk4Integrator::Integrate(OdeRhs& f, double t0, double t1, Vector& x) {
   }
   const double span = t1 - t0;
   // 1e-9 slack: an interval of 10.000000001 steps is 10 steps, not 11.
-  const auto n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(span / step_ - 1e-9)));
+  const double steps = std::ceil(span / step_ - 1e-9);
+  // The step count is an int64 (and exact below 2^53 as a double): an interval that needs more
+  // steps than that is refused, not taken as one giant step.
+  constexpr double kMaxSteps = 9007199254740992.0;  // 2^53
+  if (!(steps <= kMaxSteps)) {
+    throw std::invalid_argument("Rk4Integrator: the interval [" + FormatNumber(t0) + ", " +
+                                FormatNumber(t1) + "] s is " + FormatNumber(steps) + " steps of " +
+                                FormatNumber(step_) + " s, more than the 2^53 = 9.0e15 steps " +
+                                "one call can count");
+  }
+  const auto n = std::max<std::int64_t>(1, static_cast<std::int64_t>(steps));
   const double h = span / static_cast<double>(n);
   // Plain loops over the state: Eigen's dynamic-size expressions add a vector prologue and
   // remainder per expression, which for the paper's 8 states cost as much as the arithmetic.
@@ -59,6 +70,10 @@ Rk45Integrator::Rk45Integrator(Rk45Settings settings) : s_(settings), h_(setting
   // A tolerance must be finite: 1e309 parses as infinity, which would accept any step.
   require(s_.rtol > 0 && std::isfinite(s_.rtol),
           "rtol = " + FormatNumber(s_.rtol) + ", must be > 0 and finite");
+  // Below a hundred ulps no step can meet it: the step would shrink to the minimum and stop.
+  constexpr double kMinRtol = 100 * std::numeric_limits<double>::epsilon();
+  require(s_.rtol >= kMinRtol, "rtol = " + FormatNumber(s_.rtol) + " is below 100 eps = " +
+                                   FormatNumber(kMinRtol) + ", more than doubles can resolve");
   require(s_.atol > 0 && std::isfinite(s_.atol),
           "atol = " + FormatNumber(s_.atol) + ", must be > 0 and finite");
   require(s_.min_step_s > 0, "min_step_s must be > 0");

@@ -22,6 +22,9 @@ class LeafContext {
   LeafContext(const Context& context, const LeafSlot& slot) : context_(&context), slot_(&slot) {}
 
   double time() const { return context_->time_; }
+  /// The leaf whose hook this is.
+  const LeafSystem& system() const { return *slot_->leaf; }
+  int num_inputs() const { return static_cast<int>(slot_->inputs.size()); }
   ConstVectorRef input(int port) const {
     assert(port >= 0 && port < static_cast<int>(slot_->inputs.size()) &&
            "input port index out of range");

@@ -10,6 +10,7 @@ namespace blocksim {
 
 const OutputPort& LeafSystem::AddOutput(std::string name, int size, OutputCalcs calc,
                                         DirectFeedthrough feedthrough, ReadsTimeOrState reads) {
+  CheckStillDeclarable("output port '" + name + "' declared");
   std::vector<int> inputs;
   if (feedthrough.all()) {
     for (int i = 0; i < num_input_ports(); ++i) inputs.push_back(i);
@@ -26,12 +27,14 @@ const OutputPort& LeafSystem::AddOutput(std::string name, int size, OutputCalcs 
 }
 
 void LeafSystem::DeclareContinuousState(const Vector& initial) {
+  CheckStillDeclarable("continuous state declared");
   if (initial.size() == 0) ThrowInvalid("DeclareContinuousState needs at least one state");
   if (default_xc_.size() != 0) ThrowInvalid("continuous state declared twice");
   default_xc_ = initial;
 }
 
 void LeafSystem::DeclareDiscreteState(const Vector& initial) {
+  CheckStillDeclarable("discrete state declared");
   if (initial.size() == 0) ThrowInvalid("DeclareDiscreteState needs at least one state");
   if (default_xd_.size() != 0) ThrowInvalid("discrete state declared twice");
   default_xd_ = initial;
@@ -39,6 +42,7 @@ void LeafSystem::DeclareDiscreteState(const Vector& initial) {
 
 void LeafSystem::AddPeriodicEvent(double period_s, double offset_s, UpdateMethod update,
                                   PublishMethod publish) {
+  CheckStillDeclarable("a periodic event declared");
   if (!(period_s > 0) || !std::isfinite(period_s)) {
     ThrowInvalid("periodic event period_s = " + std::to_string(period_s) + ", must be > 0");
   }

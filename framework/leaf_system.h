@@ -100,6 +100,7 @@ class LeafSystem : public System {
   explicit LeafSystem(std::string name) : System(std::move(name)) {}
 
   const InputPort& DeclareInputPort(std::string name, int size) {
+    CheckStillDeclarable("input port '" + name + "' declared");
     return AddInputPort(std::move(name), size);
   }
   template <class Derived>
@@ -123,6 +124,7 @@ class LeafSystem : public System {
   /// reads it must declare direct feedthrough on every input `calc` reads. Returns `entry`.
   template <class Derived>
   int DeclareCacheEntry(int size, void (Derived::*calc)(const LeafContext&, VectorRef) const) {
+    CheckStillDeclarable("a cache entry declared");
     if (size <= 0) ThrowInvalid("cache entry size " + std::to_string(size) + ", must be > 0");
     CheckOwnMethod<Derived>("a cache entry");
     cache_calcs_.push_back(static_cast<OutputMethod>(calc));
@@ -147,6 +149,7 @@ class LeafSystem : public System {
   /// Once, when the simulator initializes, at the start time (pre-event semantics as above).
   template <class Derived>
   void DeclareInitializationUpdate(void (Derived::*update)(const LeafContext&, VectorRef) const) {
+    CheckStillDeclarable("the initialization update declared");
     CheckOwnMethod<Derived>("the initialization update");
     initialization_update_ = static_cast<UpdateMethod>(update);
   }

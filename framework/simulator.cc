@@ -229,7 +229,15 @@ void Simulator::ThrowNonFinite(double t, const Vector& x) {
     rhs_(t, x, xdot);
     culprit = name_state(xdot, "the derivative of continuous state");
   }
-  if (culprit.empty()) culprit = "a derivative evaluation was not finite";
+  if (culprit.empty()) {
+    // Every state and derivative is finite: what went bad was a trial step of RK45 (a stage, or
+    // its error estimate overflowing the tolerances' scale).
+    culprit = "a trial step's error estimate was not finite though every state and derivative is";
+    if (config_.scheme == IntegrationScheme::kRk45) {
+      culprit += " (rtol " + Num(config_.rk45.rtol) + ", atol " + Num(config_.rk45.atol) +
+                 ": an atol this small makes the error of a state near 0 overflow)";
+    }
+  }
   throw SimulationError("simulation stopped at t = " + Num(t) + ": " + culprit, t);
 }
 

@@ -42,6 +42,14 @@ void System::ThrowInvalid(const std::string& what) const {
   throw std::invalid_argument(path() + ": " + what);
 }
 
+void System::CheckStillDeclarable(const std::string& what) const {
+  if (added_to_builder_ || program_ != nullptr) {
+    throw std::logic_error(path() + ": " + what + " after the system " +
+                           (added_to_builder_ ? "joined a diagram" : "made a context") +
+                           " (declare every port, state and event in its constructor)");
+  }
+}
+
 const InputPort& System::get_input_port(int index) const {
   if (index < 0 || index >= num_input_ports()) {
     ThrowInvalid("has no input port " + std::to_string(index) + " (it has " +

@@ -60,6 +60,9 @@ class System {
   virtual std::unique_ptr<Program> Compile() const = 0;
   /// Throws std::invalid_argument "<path>: <what>" (parameter checks in constructors).
   [[noreturn]] void ThrowInvalid(const std::string& what) const;
+  /// Throws std::logic_error naming `what` once the system joined a builder or was compiled
+  /// (a context made): its ports and states are fixed from then on.
+  void CheckStillDeclarable(const std::string& what) const;
 
  private:
   friend class DiagramBuilder;

@@ -96,6 +96,11 @@ void RobotDescription::AddPointMass(const std::string& link, const Vec3& point_m
   l->inertia_kg_m2 = ToArray(inertia);
 }
 
+namespace {
+// Bounds far beyond any arm, below which the dynamics stay well inside doubles.
+constexpr double kMaxMassKg = 1e6, kMaxInertiaKgM2 = 1e6, kMaxLengthM = 1e3;
+}  // namespace
+
 void RobotDescription::Validate() const {
   const std::string where = source.empty() ? "robot '" + name + "'" : source;
   auto fail = [&](const std::string& what) { throw std::invalid_argument(where + ": " + what); };
@@ -107,6 +112,13 @@ void RobotDescription::Validate() const {
     const std::string who = "link '" + l.name + "': ";
     if (!std::isfinite(l.mass_kg) || l.mass_kg < 0)
       fail(who + "mass " + Num(l.mass_kg) + " kg, must be >= 0");
+    // Magnitudes no arm has, whose products (m·d² in the parallel-axis shifts) leave doubles.
+    if (l.mass_kg > kMaxMassKg)
+      fail(who + "mass " + Num(l.mass_kg) + " kg is above " + Num(kMaxMassKg) + " kg");
+    if (Vector3d(l.com_m.data()).cwiseAbs().maxCoeff() > kMaxLengthM)
+      fail(who + "centre of mass more than " + Num(kMaxLengthM) + " m from the link frame");
+    if (ToMatrix(l.inertia_kg_m2).cwiseAbs().maxCoeff() > kMaxInertiaKgM2)
+      fail(who + "inertia above " + Num(kMaxInertiaKgM2) + " kg m^2");
     if (!AllFinite(l.com_m.data(), 3)) fail(who + "centre of mass is not finite");
     if (!AllFinite(l.inertia_kg_m2.data(), 9)) fail(who + "inertia is not finite");
     const Matrix3d inertia = ToMatrix(l.inertia_kg_m2);
@@ -147,6 +159,8 @@ void RobotDescription::Validate() const {
     placed.insert(j.child);
     if (!AllFinite(j.origin_xyz_m.data(), 3) || !AllFinite(j.origin_rotation.data(), 9))
       fail(who + "origin is not finite");
+    if (Vector3d(j.origin_xyz_m.data()).cwiseAbs().maxCoeff() > kMaxLengthM)
+      fail(who + "origin more than " + Num(kMaxLengthM) + " m from its parent's frame");
     const Matrix3d r = ToMatrix(j.origin_rotation);
     if ((r.transpose() * r - Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
         r.determinant() < 0) {

@@ -6,7 +6,10 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -183,6 +186,78 @@ void CheckTree(const TiXmlElement& robot, const std::string& source) {
   }
 }
 
+// Every number the description takes from the file, read here first, strictly: urdfdom reads
+// "12,1" as 12 and "abc" or a missing <mass> as 0, with at most a warning. Each must be `count`
+// finite numbers in C notation separated by spaces; the message names the line, the element and
+// the attribute.
+void CheckNumbers(const TiXmlElement& robot, const std::string& source) {
+  auto numbers = [&](const TiXmlElement& e, const char* attribute, int count,
+                     const std::string& who) {
+    const char* text = e.Attribute(attribute);
+    if (text == nullptr) return;
+    const std::string value = text;
+    auto fail = [&](const std::string& why) {
+      throw std::invalid_argument(source + ":" + std::to_string(e.Row()) + ": " + who + "<" +
+                                  e.Value() + " " + attribute + "=\"" + value + "\">: " + why);
+    };
+    const char* p = value.c_str();
+    const char* end = p + value.size();
+    int found = 0;
+    for (;;) {
+      while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+      if (p == end) break;
+      const char* token = p;
+      while (p < end && !std::isspace(static_cast<unsigned char>(*p))) ++p;
+      double v = 0;
+      const auto [stop, error] = std::from_chars(token, p, v);
+      if (error != std::errc() || stop != p)
+        fail("'" + std::string(token, p) + "' is not a number");
+      if (!std::isfinite(v)) fail("'" + std::string(token, p) + "' is not finite");
+      ++found;
+    }
+    if (found != count) {
+      fail("expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") +
+           ", found " + std::to_string(found));
+    }
+  };
+  auto require = [&](const TiXmlElement& parent, const char* child, const char* attribute,
+                     const std::string& who) {
+    const TiXmlElement* e = parent.FirstChildElement(child);
+    if (e == nullptr || e->Attribute(attribute) == nullptr) {
+      throw std::invalid_argument(source + ":" + std::to_string(parent.Row()) + ": " + who +
+                                  "an <inertial> without <" + child + " " + attribute + "=...>");
+    }
+  };
+  for (const TiXmlElement* l = robot.FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link")) {
+    const std::string who = std::string("link '") + l->Attribute("name") + "': ";
+    const TiXmlElement* inertial = l->FirstChildElement("inertial");
+    if (inertial == nullptr) continue;  // a massless link, as URDF allows
+    require(*inertial, "mass", "value", who);
+    for (const char* moment : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
+      require(*inertial, "inertia", moment, who);
+    numbers(*inertial->FirstChildElement("mass"), "value", 1, who);
+    for (const char* moment : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
+      numbers(*inertial->FirstChildElement("inertia"), moment, 1, who);
+    if (const TiXmlElement* origin = inertial->FirstChildElement("origin")) {
+      numbers(*origin, "xyz", 3, who);
+      numbers(*origin, "rpy", 3, who);
+    }
+  }
+  for (const TiXmlElement* j = robot.FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const std::string who = std::string("joint '") + j->Attribute("name") + "': ";
+    if (const TiXmlElement* origin = j->FirstChildElement("origin")) {
+      numbers(*origin, "xyz", 3, who);
+      numbers(*origin, "rpy", 3, who);
+    }
+    if (const TiXmlElement* axis = j->FirstChildElement("axis")) numbers(*axis, "xyz", 3, who);
+    if (const TiXmlElement* limit = j->FirstChildElement("limit")) {
+      for (const char* a : {"lower", "upper", "effort", "velocity"}) numbers(*limit, a, 1, who);
+    }
+  }
+}
+
 }  // namespace
 
 RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
@@ -198,7 +273,8 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
   }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw std::invalid_argument(source + ": no <robot> element: not a URDF file");
-  CheckTree(*robot, source);
+  CheckTree(*robot, source);  // names every link and joint, which CheckNumbers relies on
+  CheckNumbers(*robot, source);
   // The file's order of joints, which urdfdom (a map by name) does not keep.
   std::map<std::string, int> file_order;
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
@@ -269,6 +345,9 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
 }
 
 RobotDescription LoadUrdf(const std::string& path, const UrdfOptions& options) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw std::invalid_argument(path + ": is a folder, not a URDF file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument(path + ": cannot open the URDF file");
   std::ostringstream text;

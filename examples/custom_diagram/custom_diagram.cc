@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
   std::string out_dir = "out/custom_diagram";
   double t_final = 10.0;
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
-  app.add_option("--duration", t_final, "simulated time [s]")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--duration", t_final, "simulated time [s]")
+      ->capture_default_str()
+      ->check(cli::kPositive);
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   const double mass = 1.0, stiffness = 4.0, damping = 0.4;  // [kg], [N/m], [N s/m]

@@ -22,12 +22,20 @@ int main(int argc, char** argv) {
   std::vector<double> voltage, pulse{0, 0}, q0{0, 0};
   double duration = 1.0;
   std::string out_dir = "out/open_loop_plant", plant_name = "simbody", integrator = "rk4";
-  app.add_option("--voltage", voltage, "constant terminal voltage V1,V2 [V] (default: holding voltage)")
-      ->delimiter(',')->expected(2);
+  app.add_option("--voltage", voltage,
+                 "constant terminal voltage V1,V2 [V] (default: holding voltage)")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(cli::kFinite);
   app.add_option("--pulse", pulse, "pulse amplitude V1,V2 [V] added at 0.5 s for 0.2 s")
-      ->delimiter(',')->expected(2);
-  app.add_option("--q0", q0, "initial joint angles q1,q2 [rad]")->delimiter(',')->expected(2);
-  app.add_option("--duration", duration, "simulated time [s]")->check(CLI::PositiveNumber);
+      ->delimiter(',')
+      ->expected(2)
+      ->check(cli::kFinite);
+  app.add_option("--q0", q0, "initial joint angles q1,q2 [rad]")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(cli::kFinite);
+  app.add_option("--duration", duration, "simulated time [s]")->check(cli::kPositive);
   app.add_option("--plant", plant_name, "arm model: simbody | analytic")->capture_default_str();
   app.add_option("--integrator", integrator, "rk4 | rk45")->capture_default_str();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();

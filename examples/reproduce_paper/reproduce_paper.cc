@@ -261,7 +261,7 @@ std::string ExtraTable(const Runs& runs, const std::vector<Job>& jobs, const std
 
 // The sine's RMS with each effect of the measurement chain alone and all together: which
 // effect sets the error floor.
-std::string AblationTable(const Runs& runs, int seed) {
+std::string AblationTable(const Runs& runs, std::uint64_t seed) {
   std::ostringstream md;
   md << "### Ablation: the sine command, one effect of the measurement chain at a time\n\n"
      << "| effects on |";
@@ -570,8 +570,12 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", settings.jobs, "parallel runs (default: number of cores)")->capture_default_str();
   app.add_option("--integrator", settings.integrator, "rk4 | rk45")->capture_default_str();
   app.add_option("--plant", settings.plant, "simbody | analytic")->capture_default_str();
-  app.add_option("--rtol", options_rtol, "RK45 relative tolerance")->capture_default_str();
-  app.add_option("--atol", options_atol, "RK45 absolute tolerance")->capture_default_str();
+  app.add_option("--rtol", options_rtol, "RK45 relative tolerance")
+      ->check(cli::kPositive)
+      ->capture_default_str();
+  app.add_option("--atol", options_atol, "RK45 absolute tolerance")
+      ->check(cli::kPositive)
+      ->capture_default_str();
   app.add_option("--log-every", settings.log_every, "write every Nth 1 kHz sample to logs/")->capture_default_str();
   app.add_option(
          "--sensors", settings.sensors,
@@ -579,7 +583,9 @@ int main(int argc, char** argv) {
          "current ADC, one sample of delay, DAC and amplifier) | a list of those effects: "
          "encoders,velocity,current,delay,output")
       ->capture_default_str();
-  app.add_option("--seed", settings.seed, "seed of the sensor noise")->capture_default_str();
+  app.add_option("--seed", settings.seed, "seed of the sensor noise (0 to 2^64 - 1)")
+      ->check(cli::kUnsigned)
+      ->capture_default_str();
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   std::vector<Job> jobs;

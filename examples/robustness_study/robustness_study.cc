@@ -4,6 +4,8 @@
 // the samples are spread over the ranks. Then prints and writes the summary per cell and draws
 // box plots of the RMS.
 //   build/examples/robustness_study studies/robustness.yaml --samples 20 --db /tmp/s.sqlite
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -184,6 +186,25 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
 };
 
+// The samples to run are listed in memory before the first one runs (a StudyItem each, and the
+// finished ones in a set): a study may list at most what a quarter of this machine's memory
+// holds, which also keeps every count far inside an int64.
+void CheckSampleCount(const Study& study, std::size_t cells) {
+  const double memory =
+      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  constexpr double kBytesPerSample = sizeof(StudyItem) + 64;  // the item, and its entry in the set
+  const auto limit = static_cast<std::int64_t>(memory / 4 / kBytesPerSample);
+  const auto n = static_cast<std::int64_t>(cells);
+  if (study.samples_per_cell > limit / n) {
+    std::ostringstream why;
+    why << study.samples_per_cell << " samples per cell × " << n
+        << " cells is more than this machine can "
+        << "list: at most " << limit << " samples in all (a quarter of its "
+        << static_cast<long long>(memory / (1 << 30)) << " GiB)";
+    throw std::invalid_argument(why.str());
+  }
+}
+
 int Main(int argc, char** argv, bool mpi, int rank, int size) {
   std::string study_path, db, out = "out/robustness";
   std::int64_t samples = 0;
@@ -204,6 +225,7 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
     study = LoadStudy(study_path);
     if (samples > 0) study.samples_per_cell = samples;
     if (!db.empty()) study.database = db;
+    CheckSampleCount(study, study.Cells().size());
   } catch (const std::exception& e) {
     if (owner) std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -34,11 +34,14 @@ int main(int argc, char** argv) {
   std::vector<double> q_arg, qdot_arg, gravity_arg{0, 0, -9.81};
   app.add_option("file", path, "URDF file")->required();
   app.add_option("--q", q_arg, "joint positions q1,q2,... [rad or m] (default zeros)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(cli::kFinite);
   app.add_option("--qdot", qdot_arg, "joint velocities [rad/s or m/s] (default zeros)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(cli::kFinite);
   app.add_option("--gravity", gravity_arg, "gravity gx,gy,gz [m/s^2] in the root frame")
       ->delimiter(',')
+      ->check(cli::kFinite)
       ->expected(3)
       ->capture_default_str();
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;

@@ -94,12 +94,13 @@ int main(int argc, char** argv) {
                  "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")
       ->capture_default_str();
   app.add_option("--duration", duration, "simulated time after the 2 s pre-roll [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(cli::kPositive)
       ->capture_default_str();
   app.add_option("--amplitude", amplitude, "sine amplitude, or waypoint step, per joint [rad]")
+      ->check(cli::kFinite)
       ->capture_default_str();
   app.add_option("--frequency", omega, "sine frequency [rad/s]")
-      ->check(CLI::PositiveNumber)
+      ->check(cli::kPositive)
       ->capture_default_str();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;

@@ -32,12 +32,6 @@ std::shared_ptr<T> SharedKeepingPythonAlive(const py::object& object, const char
   });
 }
 
-/// A numpy array viewing `v` without a copy, writable: valid only while the hook that receives
-/// it runs (the memory is the context's).
-inline py::array_t<double> WritableView(VectorRef v) {
-  return py::array_t<double>({static_cast<py::ssize_t>(v.size())}, {py::ssize_t(sizeof(double))},
-                             v.data(), py::none());
-}
 /// A numpy copy of a vector, safe to keep.
 inline py::array_t<double> Copy(ConstVectorRef v) {
   return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());

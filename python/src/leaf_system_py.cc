@@ -1,6 +1,10 @@
 // Blocks written in Python: subclass blocksim.LeafSystem, declare ports, states and periodic
 // updates in __init__, and give outputs, derivatives and updates as Python methods. The C++
 // side is PyLeafSystem, which calls them with the GIL held.
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -9,6 +13,64 @@
 
 namespace blocksim::python {
 namespace {
+
+/// What a hook sees as its `context`: the LeafContext while the hook runs, nothing after it
+/// returns (a kept context raises instead of reading a context that may be gone).
+struct HookContext {
+  const LeafContext* context = nullptr;
+
+  const LeafContext& get() const {
+    if (context == nullptr) {
+      throw std::runtime_error(
+          "a block's hook context is valid only during the call that received it (copy what you "
+          "need to keep)");
+    }
+    return *context;
+  }
+};
+
+/// What a hook is given to write, and how what it left there is checked.
+enum class HookBuffer {
+  kMustWrite,          // outputs and derivatives: every entry must be written (it starts as NaN)
+  kStartsWithCurrent,  // discrete updates: it holds the current state, kept where not written
+};
+
+/// Runs a Python hook on `out`: the hook gets a context that is invalidated when it returns and a
+/// numpy array of its own (not a view of the context's memory), made read-only when it returns,
+/// so a hook that keeps either gets an exception when it uses them later, never stale memory.
+void RunHook(const py::object& function, py::handle self, const LeafContext& c, VectorRef out,
+             HookBuffer buffer, const char* what) {
+  auto view = std::make_shared<HookContext>(HookContext{&c});
+  py::array_t<double> array(static_cast<py::ssize_t>(out.size()));
+  double* data = array.mutable_data();
+  for (Eigen::Index k = 0; k < out.size(); ++k) {
+    data[k] = buffer == HookBuffer::kMustWrite ? std::numeric_limits<double>::quiet_NaN() : out[k];
+  }
+  struct Invalidate {  // also when the hook raises
+    HookContext& view;
+    py::array_t<double>& array;
+    ~Invalidate() {
+      view.context = nullptr;
+      array.attr("flags").attr("writeable") = false;
+    }
+  };
+  {
+    Invalidate invalidate{*view, array};
+    if (self) {
+      function(self, py::cast(view), array);
+    } else {
+      function(py::cast(view), array);
+    }
+  }
+  for (Eigen::Index k = 0; k < out.size(); ++k) {
+    if (buffer == HookBuffer::kMustWrite && std::isnan(data[k])) {
+      throw std::runtime_error(c.system().path() + ": " + what + " left entry " +
+                               std::to_string(k) + " of its " + std::to_string(out.size()) +
+                               " unwritten (or wrote NaN): write every entry (y[:] = ...)");
+    }
+    out[k] = data[k];
+  }
+}
 
 /// A Python callable a block's hook runs. A method of the block itself is kept as its function
 /// and called with the block's Python object, so that the block does not own a reference to
@@ -28,15 +90,10 @@ class PyHook {
     py::gil_scoped_acquire gil;
     function_ = py::object();
   }
-  /// Calls the hook with (context, writable view of `out`).
-  void operator()(const LeafContext& c, VectorRef out) const {
+  /// Calls the hook with (context, array), the array then copied into `out`.
+  void operator()(const LeafContext& c, VectorRef out, HookBuffer buffer, const char* what) const {
     py::gil_scoped_acquire gil;
-    py::object context = py::cast(&c, py::return_value_policy::reference);
-    if (self_ != nullptr) {
-      function_(py::handle(self_), context, WritableView(out));
-    } else {
-      function_(context, WritableView(out));
-    }
+    RunHook(function_, py::handle(self_), c, out, buffer, what);
   }
 
  private:
@@ -58,10 +115,11 @@ class PyLeafSystem : public LeafSystem {
                                         py::object calc, DirectFeedthrough feedthrough,
                                         ReadsTimeOrState reads) {
     auto hook = std::make_shared<const PyHook>(std::move(calc), self);
-    return DeclareOutputPort(
-        std::move(name), size,
-        OutputCalc([hook](const LeafContext& c, VectorRef y) { (*hook)(c, y); }),
-        std::move(feedthrough), reads);
+    return DeclareOutputPort(std::move(name), size,
+                             OutputCalc([hook](const LeafContext& c, VectorRef y) {
+                               (*hook)(c, y, HookBuffer::kMustWrite, "its output calc");
+                             }),
+                             std::move(feedthrough), reads);
   }
   void PyDeclareContinuousState(const Vector& initial) { DeclareContinuousState(initial); }
   void PyDeclareDiscreteState(const Vector& initial) { DeclareDiscreteState(initial); }
@@ -90,16 +148,16 @@ class PyLeafSystem : public LeafSystem {
     py::function override =
         py::get_override(static_cast<const LeafSystem*>(this), "DoCalcTimeDerivatives");
     if (!override) return LeafSystem::DoCalcTimeDerivatives(c, xdot);
-    override(py::cast(&c, py::return_value_policy::reference), WritableView(xdot));
+    RunHook(override, py::handle(), c, xdot, HookBuffer::kMustWrite, "DoCalcTimeDerivatives");
   }
 
  private:
   template <int K>
   void Update(const LeafContext& c, VectorRef next) const {
-    (*updates_[K])(c, next);
+    (*updates_[K])(c, next, HookBuffer::kStartsWithCurrent, "its periodic update");
   }
   void InitializationUpdate(const LeafContext& c, VectorRef next) const {
-    (*initialization_)(c, next);
+    (*initialization_)(c, next, HookBuffer::kStartsWithCurrent, "its initialization update");
   }
   template <int... K>
   void DeclareUpdate(int k, double period_s, double offset_s, std::integer_sequence<int, K...>) {
@@ -112,10 +170,21 @@ class PyLeafSystem : public LeafSystem {
   std::unique_ptr<PyHook> initialization_;
 };
 
-PyLeafSystem& Authored(LeafSystem& s, const char* what) {
-  auto* p = dynamic_cast<PyLeafSystem*>(&s);
+/// The block a Declare* method was called on: one written in Python, its LeafSystem.__init__
+/// already run (before it, the C++ block does not exist yet).
+PyLeafSystem& Authored(py::handle self, const char* what) {
+  auto* instance = reinterpret_cast<py::detail::instance*>(self.ptr());
+  const auto holder = instance->get_value_and_holder();  // of its first (here: only) C++ type
+  if (!holder.holder_constructed()) {
+    throw py::type_error(std::string(what) + " on a " +
+                         py::str(py::type::handle_of(self).attr("__name__")).cast<std::string>() +
+                         " whose LeafSystem.__init__ has not run: call super().__init__(name) "
+                         "first in its __init__");
+  }
+  auto* s = self.cast<LeafSystem*>();
+  auto* p = dynamic_cast<PyLeafSystem*>(s);
   if (p == nullptr) {
-    throw std::invalid_argument(s.path() + ": " + what +
+    throw std::invalid_argument(s->path() + ": " + what +
                                 " is for blocks written in Python (subclasses of LeafSystem)");
   }
   return *p;
@@ -136,14 +205,25 @@ void BindLeafSystem(py::module_& m) {
       .value("kYes", ReadsTimeOrState::kYes)
       .value("kNo", ReadsTimeOrState::kNo);
 
-  py::class_<LeafContext>(
+  py::class_<HookContext, std::shared_ptr<HookContext>>(
       m, "LeafContext", "A block's view of the context during one of its hooks (valid only then).")
-      .def("time", &LeafContext::time)
+      .def("time", [](const HookContext& h) { return h.get().time(); })
       .def(
-          "input", [](const LeafContext& c, int port) { return Copy(c.input(port)); }, "port"_a)
-      .def("continuous_state", [](const LeafContext& c) { return Copy(c.continuous_state()); })
-      .def("discrete_state", [](const LeafContext& c) { return Copy(c.discrete_state()); })
-      .def("random_stream", &LeafContext::random_stream);
+          "input",
+          [](const HookContext& h, int port) {
+            const LeafContext& c = h.get();
+            if (port < 0 || port >= c.num_inputs()) {
+              throw py::index_error(c.system().path() + ": context.input(" + std::to_string(port) +
+                                    "): the block has " + std::to_string(c.num_inputs()) +
+                                    " input port" + (c.num_inputs() == 1 ? "" : "s"));
+            }
+            return Copy(c.input(port));
+          },
+          "port"_a)
+      .def("continuous_state",
+           [](const HookContext& h) { return Copy(h.get().continuous_state()); })
+      .def("discrete_state", [](const HookContext& h) { return Copy(h.get().discrete_state()); })
+      .def("random_stream", [](const HookContext& h) { return h.get().random_stream(); });
 
   py::class_<LeafSystem, PyLeafSystem, System>(m, "LeafSystem")
       .def(py::init_alias<std::string>(), "name"_a)
@@ -153,15 +233,15 @@ void BindLeafSystem(py::module_& m) {
       .def("default_discrete_state", &LeafSystem::default_discrete_state)
       .def(
           "DeclareInputPort",
-          [](LeafSystem& s, std::string name, int size) -> const InputPort& {
-            return Authored(s, "DeclareInputPort").PyDeclareInputPort(std::move(name), size);
+          [](py::object self, std::string name, int size) -> const InputPort& {
+            return Authored(self, "DeclareInputPort").PyDeclareInputPort(std::move(name), size);
           },
           "name"_a, "size"_a, py::return_value_policy::reference_internal)
       .def(
           "DeclareOutputPort",
           [](py::object self, std::string name, int size, py::object calc,
              DirectFeedthrough feedthrough, ReadsTimeOrState reads) -> const OutputPort& {
-            return Authored(self.cast<LeafSystem&>(), "DeclareOutputPort")
+            return Authored(self, "DeclareOutputPort")
                 .PyDeclareOutputPort(self, std::move(name), size, std::move(calc),
                                      std::move(feedthrough), reads);
           },
@@ -170,20 +250,20 @@ void BindLeafSystem(py::module_& m) {
           "calc(context, y) writes the output into the array y (y[:] = ...)")
       .def(
           "DeclareContinuousState",
-          [](LeafSystem& s, const Vector& initial) {
-            Authored(s, "DeclareContinuousState").PyDeclareContinuousState(initial);
+          [](py::object self, const Vector& initial) {
+            Authored(self, "DeclareContinuousState").PyDeclareContinuousState(initial);
           },
           "initial"_a, "ẋ comes from the block's DoCalcTimeDerivatives(context, xdot)")
       .def(
           "DeclareDiscreteState",
-          [](LeafSystem& s, const Vector& initial) {
-            Authored(s, "DeclareDiscreteState").PyDeclareDiscreteState(initial);
+          [](py::object self, const Vector& initial) {
+            Authored(self, "DeclareDiscreteState").PyDeclareDiscreteState(initial);
           },
           "initial"_a)
       .def(
           "DeclarePeriodicDiscreteUpdate",
           [](py::object self, double period_s, double offset_s, py::object update) {
-            Authored(self.cast<LeafSystem&>(), "DeclarePeriodicDiscreteUpdate")
+            Authored(self, "DeclarePeriodicDiscreteUpdate")
                 .PyDeclarePeriodicDiscreteUpdate(self, period_s, offset_s, std::move(update));
           },
           "period_s"_a, "offset_s"_a, "update"_a,
@@ -192,7 +272,7 @@ void BindLeafSystem(py::module_& m) {
       .def(
           "DeclareInitializationUpdate",
           [](py::object self, py::object update) {
-            Authored(self.cast<LeafSystem&>(), "DeclareInitializationUpdate")
+            Authored(self, "DeclareInitializationUpdate")
                 .PyDeclareInitializationUpdate(self, std::move(update));
           },
           "update"_a);

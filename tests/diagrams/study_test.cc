@@ -142,6 +142,8 @@ void ExpectStudyError(const std::string& text, const std::string& message) {
 TEST(Study, ErrorsNameTheFileTheLineAndTheKey) {
   std::string text = kStudy;
   ExpectStudyError(text + "sampels: 4\n", "bad.yaml:11: key 'sampels': unknown key (valid: ");
+  // A key written twice is an error, not "the last one wins".
+  ExpectStudyError(text + "seed: 10\n", "bad.yaml:11: key 'seed': written twice (first on line 4)");
   ExpectStudyError(std::string(kStudy).replace(text.find("samples_per_cell: 3"), 19,
                                                "samples_per_cell: three"),
                    "bad.yaml:3: key 'samples_per_cell': 'three' is not an integer");

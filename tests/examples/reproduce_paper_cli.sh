@@ -21,10 +21,12 @@ expect_error "jobs -1" --jobs -1 --out "$scratch/c"
 expect_error "unknown plant 'mujoco'" --plant mujoco --out "$scratch/d"
 expect_error "unknown integrator 'euler'" --integrator euler --out "$scratch/e"
 expect_error "unknown sensors 'perfect'" --sensors perfect --out "$scratch/f"
-expect_error "atol = inf, must be > 0 and finite" --integrator rk45 --atol 1e309 --out "$scratch/g"
+expect_error "--atol: '1e309' is out of the range of doubles" --integrator rk45 --atol 1e309 --out "$scratch/g"
+expect_error "rtol = 1e-300 is below 100 eps" --integrator rk45 --rtol 1e-300 --out "$scratch/h"
+expect_error "--seed: '-1' must be a whole number >= 0" --seed -1 --out "$scratch/i"
 touch "$scratch/file"
 expect_error "cannot create output folder '$scratch/file/out'" --out "$scratch/file/out"
-for d in a b c d e f g; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
+for d in a b c d e f g h i; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
 
 # A good run of one scenario and variant writes the files the README promises.
 "$bin" --only sine,AF_DSC --plant analytic --out "$scratch/ok" >/dev/null 2>"$scratch/progress" || fail "good run failed"
@@ -57,9 +59,11 @@ if command -v gnuplot >/dev/null; then
 fi
 # With a measurement chain, each run is also run ideal and the sine AF_DSC and AF_DSMC_DF with
 # each effect alone (the ablation); summary.csv keeps the tables' runs only.
-"$bin" --only sine --plant analytic --integrator rk45 --sensors encoders --out "$scratch/chain" \
+# A seed above 2^32 is kept whole (it was printed through an int).
+"$bin" --only sine --plant analytic --integrator rk45 --sensors encoders --seed 4294967297 --out "$scratch/chain" \
   >/dev/null 2>&1 || fail "sine runs with encoders failed"
 report="$scratch/chain/report.md"
+grep -q "Noise seed 4294967297;" "$report" || fail "the report does not give the seed 4294967297"
 grep -q "Table 3: RMS tracking error, sine command, sensors \`encoders\`" "$report" || fail "no Table 3 for the chain"
 grep -q "| ideal Link1 (rad) | ideal Link2 (rad) |" "$report" || fail "no ideal columns beside the chain's"
 [ "$(grep -c '^| \(none (ideal)\|encoders\|velocity estimate\|current noise and ADC\|one sample of delay\|DAC and amplifier\|all (realistic)\) |' "$report")" -eq 7 ] \

@@ -81,6 +81,11 @@ sum=$(md5sum <"$scratch/theirs.sqlite")
 expect_error "theirs.sqlite' is not a blocksim study database" "$study" --db "$scratch/theirs.sqlite" --out "$scratch/g"
 [ "$(md5sum <"$scratch/theirs.sqlite")" = "$sum" ] && [ ! -e "$scratch/theirs.sqlite-wal" ] || fail "another program's database was changed"
 
+# A sample count the machine cannot list is refused by its limit, before a database exists.
+expect_error "more than this machine can list: at most" "$study" --samples 1000000000000 \
+  --db "$scratch/huge.sqlite" --out "$scratch/huge"
+[ ! -e "$scratch/huge.sqlite" ] && [ ! -e "$scratch/huge" ] || fail "a refused study left files behind"
+
 # Another study on the same database is refused, saying what differs.
 sed 's/seed: 5/seed: 6/' "$study" >"$scratch/other.yaml"
 expect_error "seed: database '5', study '6'" "$scratch/other.yaml" --db "$scratch/threads.sqlite" --out "$scratch/f"

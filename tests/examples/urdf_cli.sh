@@ -71,6 +71,8 @@ expect_error() {  # expect_error BIN PATTERN ARGS...
 }
 expect_error "$info" "$scratch/none.urdf: cannot open" "$scratch/none.urdf"
 expect_error "$info" "\-\-q has 2 values, the robot has 3 joints" "$models/three_link_arm.urdf" --q 1,2
+expect_error "$info" "\-\-q: 'nan' is not a finite number" "$models/scorbot_2link.urdf" --q nan,0
+expect_error "$info" "$models: is a folder, not a URDF file" "$models"
 printf '<robot name="r">\n<link name="world"/>\n<joint name="j" type="floating"><parent link="world"/><child link="a"/></joint>\n<link name="a"/>\n</robot>\n' > "$scratch/floating.urdf"
 expect_error "$info" "joint 'j': type 'floating' is not supported" "$scratch/floating.urdf"
 
@@ -91,5 +93,12 @@ expect_error "$tracking" "the circle is for the paper's planar 2-link arm" --urd
 expect_error "$tracking" "$scratch/none.urdf: cannot open" --urdf "$scratch/none.urdf" --out "$scratch/c"
 expect_error "$tracking" "has 3 joints, the nominal model" --urdf "$models/three_link_arm.urdf" \
   --nominal-urdf "$models/scorbot_2link.urdf" --out "$scratch/d"
-for d in a b c d; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
+# Numbers: a NaN, and text, named as they were written (not as a range with a 309-digit bound).
+expect_error "$tracking" "\-\-duration: 'nan' is not a finite number" --urdf "$models/three_link_arm.urdf" \
+  --duration nan --out "$scratch/e"
+expect_error "$tracking" "\-\-duration: 'abc' is not a number" --urdf "$models/three_link_arm.urdf" \
+  --duration abc --out "$scratch/f"
+expect_error "$tracking" "\-\-frequency: '-1' must be > 0" --urdf "$models/three_link_arm.urdf" \
+  --frequency -1 --out "$scratch/g"
+for d in a b c d e f g; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
 echo "urdf_cli: all checks passed"

@@ -208,5 +208,30 @@ TEST(LeafSystem, HooksOfAnotherBlockClassAreRefusedWhenDeclared) {
   EXPECT_NO_THROW(Lender{});
 }
 
+// A block whose ports and states change after it joined a diagram, or after a context was made
+// from it, would no longer match the compiled program: each declaration is refused then.
+class Late final : public LeafSystem {
+ public:
+  Late() : LeafSystem("late") { DeclareOutputPort("y", 1, &Late::Calc, DirectFeedthrough::None()); }
+  void Calc(const LeafContext&, VectorRef y) const { y.setZero(); }
+  void AddInput() { DeclareInputPort("u", 1); }
+  void AddState() { DeclareDiscreteState(Vector::Zero(1)); }
+};
+
+TEST(LeafSystem, NothingIsDeclaredAfterTheBlockJoinedADiagramOrMadeAContext) {
+  DiagramBuilder builder("d");
+  Late& late = builder.AddSystem(std::make_unique<Late>());
+  builder.ExportOutput(late.get_output_port("y"), "y");
+  auto d = builder.Build();
+  EXPECT_THAT([&] { late.AddInput(); },
+              ::testing::ThrowsMessage<std::logic_error>(
+                  HasSubstr("d/late: input port 'u' declared after the system joined a diagram")));
+  Late alone;
+  alone.CreateDefaultContext();
+  EXPECT_THAT([&] { alone.AddState(); },
+              ::testing::ThrowsMessage<std::logic_error>(
+                  HasSubstr("late: discrete state declared after the system made a context")));
+}
+
 }  // namespace
 }  // namespace blocksim

@@ -1,9 +1,10 @@
 // Integrators against closed-form solutions: RK4's 4th-order convergence, RK45's tolerance.
+#include "framework/integrator.h"
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "framework/integrator.h"
 
 namespace blocksim {
 namespace {
@@ -176,6 +177,25 @@ TEST(Rk45, RejectsBadSettings) {
   s = {};
   s.atol = -1;
   EXPECT_THROW(Rk45Integrator{s}, std::invalid_argument);
+  // Below 100 ulps no step can meet the tolerance: refused by name, not run to the minimum step.
+  s = {};
+  s.rtol = 1e-300;
+  EXPECT_THAT([&] { Rk45Integrator{s}; },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("rtol = 1e-300 is below 100 eps = 2.220446049250313e-14")));
+}
+
+// An interval of more steps than one call can count (2^53) is refused; the old int64 cast of
+// 1e19 steps overflowed and took a single step of the whole interval (x = 4.2e58 for a decay).
+TEST(Rk4, RefusesAnIntervalOfMoreStepsThanItCanCount) {
+  Decay f;
+  Rk4Integrator rk4(1e-4);
+  Vector x = Vector::Ones(1);
+  EXPECT_THAT([&] { rk4.Integrate(f, 0.0, 1e15, x); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(
+                  "the interval [0, 1e+15] s is 1e+19 steps of 1e-04 s, more than the 2^53")));
+  EXPECT_EQ(x[0], 1.0);  // untouched
+  EXPECT_EQ(rk4.stats().steps, 0);
 }
 
 }  // namespace

@@ -283,6 +283,52 @@ TEST(UrdfErrors, MissingFileIsNamed) {
                   AllOf(HasSubstr("/nonexistent/arm.urdf"), HasSubstr("cannot open"))));
 }
 
+TEST(UrdfErrors, AFolderIsNotAUrdfFile) {
+  EXPECT_THAT(
+      [] { LoadUrdf(kModels); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr(kModels + ": is a folder, not a URDF file")));
+}
+
+// urdfdom reads "12,1" as 12 and "abc", "nan" or a missing <mass> as 0 kg, with a warning at most:
+// every number the loader uses is read strictly, and the message names the line and attribute.
+TEST(UrdfErrors, NumbersUrdfdomWouldReadAsSomethingElseAreRefused) {
+  const std::string moments =
+      "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/>";
+  auto arm = [&](const std::string& inertial) {  // line 5 holds link 'a'
+    return Robot(Joint("j1", "continuous", "world", "a") + "<link name=\"a\"><inertial>" +
+                 inertial + "</inertial></link>\n" + Joint("j2", "continuous", "a", "b") +
+                 Link("b", 2.0, "0.1 0 0"));
+  };
+  ExpectRejected(arm("<mass value=\"12,1\"/>" + moments),
+                 {"bad.urdf:5: link 'a': <mass value=\"12,1\">: '12,1' is not a number"});
+  ExpectRejected(arm("<mass value=\"abc\"/>" + moments), {"'abc' is not a number"});
+  ExpectRejected(arm("<mass value=\"nan\"/>" + moments), {"'nan' is not finite"});
+  ExpectRejected(arm("<mass value=\"\"/>" + moments), {"expected 1 number, found 0"});
+  ExpectRejected(arm(moments), {"bad.urdf:5: link 'a': an <inertial> without <mass value=...>"});
+  ExpectRejected(arm("<mass value=\"1\"/>"), {"an <inertial> without <inertia ixx=...>"});
+  ExpectRejected(arm("<origin xyz=\"0.1 0\"/><mass value=\"1\"/>" + moments),
+                 {"<origin xyz=\"0.1 0\">: expected 3 numbers, found 2"});
+  ExpectRejected(Robot(Joint("j1", "continuous", "world", "a", "0 0 1", "0 0 0", "0 0 0",
+                             "<limit effort=\"5 Nm\" velocity=\"1\"/>") +
+                       Link("a", 1.0, "0.1 0 0")),
+                 {"bad.urdf:4: joint 'j1': <limit effort=\"5 Nm\">: 'Nm' is not a number"});
+  ExpectRejected(
+      Robot(Joint("j1", "continuous", "world", "a", "0 0 one") + Link("a", 1.0, "0.1 0 0")),
+      {"joint 'j1': <axis xyz=\"0 0 one\">: 'one' is not a number"});
+  ExpectRejected(arm("<mass value=\"1 2\"/>" + moments),
+                 {"<mass value=\"1 2\">: expected 1 number, found 2"});
+  EXPECT_NO_THROW(ParseUrdf(arm("<mass value=\" 1.5e0 \"/>" + moments), "good.urdf"));
+}
+
+// A magnitude no arm has is refused by name before Simbody's parallel-axis shifts overflow.
+TEST(UrdfErrors, MagnitudesBeyondAnyArmAreNamed) {
+  ExpectRejected(Robot(Joint("j1", "continuous", "world", "a") + Link("a", 1e308, "0.1 0 0")),
+                 {"link 'a': mass 1", "e+308 kg is above 1000000 kg"});
+  ExpectRejected(Robot(Joint("j1", "continuous", "world", "a", "0 0 1", "1e9 0 0") +
+                       Link("a", 1.0, "0.1 0 0")),
+                 {"joint 'j1': origin more than 1000 m from its parent's frame"});
+}
+
 TEST(UrdfErrors, MalformedXmlNamesTheLine) {
   ExpectRejected("<?xml version=\"1.0\"?>\n<robot name=\"r\">\n<link name=\"a\">\n</robot>\n",
                  {"malformed XML", "bad.urdf:"});

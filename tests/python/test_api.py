@@ -113,7 +113,8 @@ def test_robot_descriptions_by_hand_and_from_text():
     joint.type = bs.JointType.kFixed
     assert not joint.is_movable()
     with pytest.raises(ValueError, match="r.urdf: link 'a': mass -1 kg, must be >= 0"):
-        bs.ParseUrdf('<robot name="r">\n<link name="a"><inertial><mass value="-1"/></inertial></link>\n</robot>', "r.urdf")
+        bs.ParseUrdf('<robot name="r">\n<link name="a"><inertial><mass value="-1"/>'
+                     '<inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>\n</robot>', "r.urdf")
 
 
 def test_robot_plant_holds_at_its_holding_current():
