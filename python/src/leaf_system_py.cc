@@ -51,7 +51,8 @@ void RunHook(const py::object& function, py::handle self, const LeafContext& c, 
     py::array_t<double>& array;
     ~Invalidate() {
       view.context = nullptr;
-      array.attr("flags").attr("writeable") = false;
+      // flags.writeable = False, as numpy's own C API clears it (no attribute lookups per call)
+      py::detail::array_proxy(array.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
     }
   };
   {
