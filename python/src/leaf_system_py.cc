@@ -174,6 +174,10 @@ class PyLeafSystem : public LeafSystem {
 /// The block a Declare* method was called on: one written in Python, its LeafSystem.__init__
 /// already run (before it, the C++ block does not exist yet).
 PyLeafSystem& Authored(py::handle self, const char* what) {
+  if (!py::isinstance(self, py::type::of<LeafSystem>())) {
+    throw py::type_error(std::string(what) + " is a method of LeafSystem, called on a " +
+                         py::str(py::type::handle_of(self).attr("__name__")).cast<std::string>());
+  }
   auto* instance = reinterpret_cast<py::detail::instance*>(self.ptr());
   const auto holder = instance->get_value_and_holder();  // of its first (here: only) C++ type
   if (!holder.holder_constructed()) {

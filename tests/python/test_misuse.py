@@ -49,6 +49,9 @@ CASES = {
                 y[:] = 1
         B()
         """, "TypeError", "DeclareOutputPort on a B"),
+    "declare_on_something_else": ("""
+        bs.LeafSystem.DeclareInputPort(42, "u", 1)
+        """, "TypeError", "DeclareInputPort is a method of LeafSystem, called on a int"),
     "input_of_a_block_without_inputs": ("""
         class B(bs.LeafSystem):
             def __init__(self):
