@@ -108,7 +108,11 @@ run_fuzz() {
   [ "$failed" -eq 0 ]
 }
 
+suite_start=$SECONDS
 for s in "${stages[@]}"; do
   echo "=== stage: $s" >&2
+  stage_start=$SECONDS
   "run_$s"
+  echo "=== stage $s: $((SECONDS - stage_start)) s" >&2
 done
+echo "=== ${#stages[@]} stages in $((SECONDS - suite_start)) s" >&2
