@@ -8,6 +8,18 @@ cmake_minimum_required(VERSION 3.22)
 project(blocksim_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+# libFuzzer is clang's: with another compiler, or without clang's runtime, say which packages.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS -fsanitize=fuzzer)
+check_cxx_source_compiles("#include <cstddef>
+#include <cstdint>
+extern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }" BLOCKSIM_HAVE_LIBFUZZER)
+unset(CMAKE_REQUIRED_FLAGS)
+if(NOT BLOCKSIM_HAVE_LIBFUZZER)
+  message(FATAL_ERROR "the fuzz targets need clang's libFuzzer (${CMAKE_CXX_COMPILER_ID} cannot link "
+                      "-fsanitize=fuzzer): apt-get install clang libclang-rt-14-dev, and configure with "
+                      "CXX=clang++")
+endif()
 find_package(Threads REQUIRED)
 set(fuzz_flags -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 
