@@ -46,8 +46,8 @@ run_python() {
 }
 
 run_sanitize() {
-  BLOCKSIM_BUILD_DIR=build-asan \
   # No benchmarks: nothing runs them here.
+  BLOCKSIM_BUILD_DIR=build-asan \
   BLOCKSIM_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=address,undefined -DBLOCKSIM_ASSERTS=ON -DBLOCKSIM_BUILD_BENCH=OFF" \
     source scripts/setup.sh
   # The install test builds an uninstrumented outside project: it stays in the release stage.
