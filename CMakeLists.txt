@@ -85,7 +85,8 @@ foreach(dir framework blocks multibody diagrams)  # framework/analysis/ included
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/blocksim/${dir}
           FILES_MATCHING PATTERN "*.h"
           PATTERN "simbody_model.h" EXCLUDE  # Simbody's headers stay out of blocksim's
-          PATTERN "study.h" EXCLUDE PATTERN "study_database.h" EXCLUDE)  # not installed
+          PATTERN "study.h" EXCLUDE PATTERN "study_database.h" EXCLUDE  # not installed
+          PATTERN "yaml_fields.h" EXCLUDE)
 endforeach()
 
 include(CMakePackageConfigHelpers)

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "bench/serial_chain.h"
-#include "multibody/arm_model.h"
 #include "multibody/simbody_model.h"
 
 namespace blocksim {
@@ -30,7 +29,7 @@ void RunBareLoop(benchmark::State& state, const RobotDescription& robot) {
 }
 
 void BM_BareSimbodyLoop(benchmark::State& state) {
-  RunBareLoop(state, PlanarArmDescription(ArmModel::ScorbotPaper()));
+  RunBareLoop(state, bench::ScorbotPaperDescription());
 }
 void BM_BareSimbodyLoopChain(benchmark::State& state) {
   RunBareLoop(state, bench::SerialChain(static_cast<int>(state.range(0))));

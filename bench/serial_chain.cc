@@ -1,5 +1,7 @@
 #include "bench/serial_chain.h"
 
+#include "multibody/arm_model.h"
+
 #include <string>
 
 namespace blocksim::bench {
@@ -38,5 +40,7 @@ void PerturbState(double* x, int num_joints, double& phase) {
     x[n + j] = 0.3 - 0.1 * j + 0.1 * phase;
   }
 }
+
+RobotDescription ScorbotPaperDescription() { return PlanarArmDescription(ArmModel::ScorbotPaper()); }
 
 }  // namespace blocksim::bench

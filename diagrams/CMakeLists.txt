@@ -4,7 +4,6 @@ blocksim_add_library(blocksim_diagrams
 
 # Robustness studies: the YAML study file and the SQLite results store (not part of the
 # installed package, whose users need neither).
-find_package(yaml-cpp REQUIRED)
 find_package(SQLite3 REQUIRED)
 add_library(blocksim_study study.cc study_database.cc)
-target_link_libraries(blocksim_study PUBLIC blocksim_diagrams PRIVATE yaml-cpp SQLite::SQLite3 blocksim_warnings)
+target_link_libraries(blocksim_study PUBLIC blocksim_diagrams blocksim_yaml PRIVATE SQLite::SQLite3 blocksim_warnings)

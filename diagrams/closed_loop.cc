@@ -121,7 +121,7 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
   ClosedLoop loop;
   const int n = plant_parts.diagram->get_input_port("V").size();
   loop.num_joints = n;
-  sensors.Validate(n);
+  if (sensors.any()) sensors.Validate(n);  // all off: no chain, its values unused
   DiagramBuilder b(name);
   loop.reference = &b.AddSystem(std::move(reference));
   auto& ctrl = b.AddSystem(std::move(controller));

@@ -25,6 +25,13 @@ struct ClosedLoopLogging {
   bool record = true;                // false: no loggers at all (long runs; no RMS)
   double estimates_period_s = 1e-3;  // ρ̂, σ̂, θ̂, B̂, m̂; 0: not logged
   double w2_period_s = 1e-3;         // the fuzzy weights; 0: not logged
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("record", record);
+    a->Visit("estimates_period_s", estimates_period_s, "s", Limits::NonNegative());
+    a->Visit("w2_period_s", w2_period_s, "s", Limits::NonNegative());
+  }
 };
 
 struct ClosedLoop {
@@ -64,6 +71,12 @@ struct ClosedLoopStart {
 struct Divergence {
   double error_rad = 0.5;    // |q − qd| at t ≥ 0
   double speed_rad_s = 2.0;  // |q̇|
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("error_rad", error_rad, "rad", Limits::Positive());
+    a->Visit("speed_rad_s", speed_rad_s, "rad/s", Limits::Positive());
+  }
 };
 
 struct ClosedLoopRun {

@@ -70,45 +70,24 @@ void ControllerParams::Validate() const {
   if (const std::string problem = JointCountProblem(n); !problem.empty()) {
     throw std::invalid_argument(who + ": the model has " + problem);
   }
-  if (!(period_s > 0) || !std::isfinite(period_s)) {
-    throw std::invalid_argument(who + ": period_s = " + FormatNumber(period_s) + ", must be > 0");
-  }
-  auto any = [](double) { return true; };
-  CheckPerJoint(who, "c1", c1, n, Positive, "> 0");
-  CheckPerJoint(who, "c2", c2, n, Positive, "> 0");
-  CheckPerJoint(who, "gamma1", gamma1, n, NonNegative, ">= 0");
-  CheckPerJoint(who, "gamma2", gamma2, n, NonNegative, ">= 0");
-  CheckPerJoint(who, "tau2", tau2, n, Positive, "> 0");
-  CheckPerJoint(who, "tau3", tau3, n, Positive, "> 0");
-  CheckPerJoint(who, "k1", k1, n, Positive, "> 0");
-  CheckPerJoint(who, "k2", k2, n, NonNegative, ">= 0");
-  CheckPerJoint(who, "kappa2", kappa2, n, Positive, "> 0");
-  CheckPerJoint(who, "eta_w2", eta_w2, n, NonNegative, ">= 0");
-  CheckPerJoint(who, "w2_initial", w2_initial, n, any, "finite");
-  CheckPerJoint(who, "fuzzy_spacing", fuzzy_spacing, n, Positive, "> 0");
-  if (!(w2_box > 0) || !std::isfinite(w2_box)) {
-    throw std::invalid_argument(who + ": w2_box = " + FormatNumber(w2_box) + ", must be > 0");
-  }
-  const std::pair<const char*, const EstimateLaw*> rows[] = {
-      {"rho2", &laws.rho2},       {"rho3", &laws.rho3},     {"sigma0", &laws.sigma0},
-      {"sigma1", &laws.sigma1},   {"sigma2", &laws.sigma2}, {"theta", &laws.theta},
-      {"b_right", &laws.b_right}, {"b_left", &laws.b_left}, {"m_right", &laws.m_right},
-      {"m_left", &laws.m_left}};
-  for (const auto& [name, law] : rows) {
-    const std::string field = std::string("laws.") + name;
-    CheckPerJoint(who, (field + ".gain").c_str(), law->gain, n, any, "finite");
-    CheckPerJoint(who, (field + ".lower").c_str(), law->lower, n, any, "finite");
-    CheckPerJoint(who, (field + ".upper").c_str(), law->upper, n, any, "finite");
-    CheckPerJoint(who, (field + ".initial").c_str(), law->initial, n, any, "finite");
-    for (int j = 0; j < n; ++j) {
-      if (!(law->lower[j] <= law->initial[j] && law->initial[j] <= law->upper[j])) {
-        throw std::invalid_argument(
-            who + ": " + field + ".initial[" + std::to_string(j) +
-            "] = " + FormatNumber(law->initial[j]) + ", must be within [lower, upper] = [" +
-            FormatNumber(law->lower[j]) + ", " + FormatNumber(law->upper[j]) + "]");
+  CheckFields(*this, who, n);  // every field within its limits, one entry per joint
+  // Each law starts within its bounds.
+  struct LawBounds {
+    const std::string& who;
+    int n;
+    void Visit(const char* name, EstimateLaw& law) const {
+      const std::string field = std::string("laws.") + name;
+      for (int j = 0; j < n; ++j) {
+        if (!(law.lower[j] <= law.initial[j] && law.initial[j] <= law.upper[j])) {
+          throw std::invalid_argument(
+              who + ": " + field + ".initial[" + std::to_string(j) +
+              "] = " + FormatNumber(law.initial[j]) + ", must be within [lower, upper] = [" +
+              FormatNumber(law.lower[j]) + ", " + FormatNumber(law.upper[j]) + "]");
+        }
       }
     }
-  }
+  } bounds{who, n};
+  const_cast<EstimateLaws&>(laws).Serialize(&bounds);
   motor.Validate(who + ".motor");
   friction.Validate(who + ".friction");
   deadzone.Validate(who + ".deadzone");

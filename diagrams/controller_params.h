@@ -17,6 +17,14 @@ namespace blocksim {
 /// upper), starting from `initial`; one entry per joint. The gain's sign is the law's sign.
 struct EstimateLaw {
   Vector gain, lower, upper, initial;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("gain", gain);
+    a->Visit("lower", lower);
+    a->Visit("upper", upper);
+    a->Visit("initial", initial);
+  }
 };
 
 /// The ten laws besides W2 (4.9). Which regressor and signal each reads is the wiring's.
@@ -36,6 +44,20 @@ struct EstimateLaws {
   /// paper's gains on every joint, bounds [0.5, 2]·σ and [0.5·θ, min(2θ, 1)] around the nominal
   /// values, which are also the initial estimates (I11).
   static EstimateLaws Paper(const FrictionParams& friction, const DeadzoneParams& deadzone);
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rho2", rho2);
+    a->Visit("rho3", rho3);
+    a->Visit("sigma0", sigma0);
+    a->Visit("sigma1", sigma1);
+    a->Visit("sigma2", sigma2);
+    a->Visit("theta", theta);
+    a->Visit("b_right", b_right);
+    a->Visit("b_left", b_left);
+    a->Visit("m_right", m_right);
+    a->Visit("m_left", m_left);
+  }
 };
 
 struct ControllerParams {
@@ -69,6 +91,29 @@ struct ControllerParams {
   /// Throws std::invalid_argument naming the field, the joint and the value: a missing model,
   /// a per-joint field or law without one entry per joint, a value out of range.
   void Validate() const;
+
+  /// Every field but the model (which a program sets: the paper's arm, or a URDF file's).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("period_s", period_s, "s", Limits::Positive());
+    a->Visit("c1", c1, "1/s", Limits::Positive());
+    a->Visit("c2", c2, "1/s", Limits::Positive());
+    a->Visit("gamma1", gamma1, "-", Limits::NonNegative());
+    a->Visit("gamma2", gamma2, "-", Limits::NonNegative());
+    a->Visit("tau2", tau2, "s", Limits::Positive());
+    a->Visit("tau3", tau3, "s", Limits::Positive());
+    a->Visit("k1", k1, "1/s", Limits::Positive());
+    a->Visit("k2", k2, "rad/s^3", Limits::NonNegative());
+    a->Visit("kappa2", kappa2, "-", Limits::Positive());
+    a->Visit("eta_w2", eta_w2, "-", Limits::NonNegative());
+    a->Visit("w2_initial", w2_initial, "rad/s^2");
+    a->Visit("fuzzy_spacing", fuzzy_spacing, "rad", Limits::Positive());
+    a->Visit("w2_box", w2_box, "rad/s^2", Limits::Positive());
+    a->Visit("laws", laws);
+    a->Visit("motor", motor);
+    a->Visit("friction", friction);
+    a->Visit("deadzone", deadzone);
+  }
 };
 
 /// The W2 warm start of CONTROL.md 6: −M_n(q)⁻¹ G_n(q) at the start pose, one value per joint

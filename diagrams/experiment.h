@@ -56,6 +56,24 @@ struct ExperimentOptions {
   double estimates_log_period_s = 1e-3;          // ρ̂, σ̂, θ̂, B̂, m̂; 0: not logged
   double w2_log_period_s = 1e-3;                 // the 98 fuzzy weights (17 MB per sine run at
                                                  // 1 kHz); 0: not logged
+
+  /// Every field but reference_arm (a study's, set in code). A params file (--params) is this.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("controller", controller);
+    a->Visit("plant", plant);
+    a->Visit("backend", backend, ArmBackendNames());
+    a->Visit("simulator", simulator);
+    a->Visit("preroll_s", preroll_s, "s", Limits::NonNegative());
+    a->Visit("divergence_error_rad", divergence_error_rad, "rad", Limits::Positive());
+    a->Visit("divergence_speed_rad_s", divergence_speed_rad_s, "rad/s", Limits::Positive());
+    a->Visit("reference_csv", reference_csv);
+    a->Visit("sensors", sensors);
+    a->Visit("random_seed", random_seed);
+    a->Visit("record_logs", record_logs);
+    a->Visit("estimates_log_period_s", estimates_log_period_s, "s", Limits::NonNegative());
+    a->Visit("w2_log_period_s", w2_log_period_s, "s", Limits::NonNegative());
+  }
 };
 
 /// The experiment's closed loop (closed_loop.h) and what a run needs besides.

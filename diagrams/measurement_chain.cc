@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "blocks/actuators/per_joint.h"
 
 namespace blocksim {
 
@@ -15,10 +14,25 @@ SensorOptions SensorOptions::Ideal(int num_joints) {
   return s;
 }
 
+const std::vector<SensorEffect>& SensorEffects() {
+  static const std::vector<SensorEffect> effects = {
+      {"encoders", &SensorOptions::encoders, "q through the rotary encoders"},
+      {"velocity", &SensorOptions::velocity_estimate, "q-dot estimated from the measured angle"},
+      {"current", &SensorOptions::current_measurement, "i with noise through the ADC"},
+      {"delay", &SensorOptions::computation_delay, "one sample of computation delay"},
+      {"output", &SensorOptions::output_stage, "the DAC, amplifier gain and limit"}};
+  return effects;
+}
+
+bool SensorOptions::any() const {
+  for (const SensorEffect& e : SensorEffects())
+    if (this->*e.flag) return true;
+  return false;
+}
+
 SensorOptions SensorOptions::Realistic(int num_joints) {
   SensorOptions s = Ideal(num_joints);
-  s.encoders = s.velocity_estimate = s.current_measurement = s.computation_delay = s.output_stage =
-      true;
+  for (const SensorEffect& e : SensorEffects()) s.*e.flag = true;
   return s;
 }
 
@@ -31,49 +45,25 @@ SensorOptions SensorOptions::ByName(const std::string& name, int num_joints) {
   while (begin <= name.size()) {
     const std::size_t end = std::min(name.find(',', begin), name.size());
     const std::string effect = name.substr(begin, end - begin);
-    bool* flag = effect == "encoders"   ? &s.encoders
-                 : effect == "velocity" ? &s.velocity_estimate
-                 : effect == "current"  ? &s.current_measurement
-                 : effect == "delay"    ? &s.computation_delay
-                 : effect == "output"   ? &s.output_stage
-                                        : nullptr;
-    if (!flag) {
-      throw std::invalid_argument(
-          "unknown sensors '" + name +
-          "' (valid: ideal, realistic, or a comma-separated list of encoders, "
-          "velocity, current, delay, output)");
+    bool found = false;
+    for (const SensorEffect& e : SensorEffects()) {
+      if (effect == e.name) {
+        s.*e.flag = true;
+        found = true;
+      }
     }
-    *flag = true;
+    if (!found) {
+      std::string valid;
+      for (const SensorEffect& e : SensorEffects()) valid += std::string(", ") + e.name;
+      throw std::invalid_argument("unknown sensors '" + name +
+                                  "' (valid: ideal, realistic, or a comma-separated list of" +
+                                  valid.substr(1) + ")");
+    }
     begin = end + 1;
   }
   return s;
 }
 
-void SensorOptions::Validate(int num_joints) const {
-  const std::string who = "SensorOptions";
-  auto fail = [&](const std::string& field, double value, const char* rule) {
-    throw std::invalid_argument(who + ": " + field + " = " + FormatNumber(value) + ", must be " +
-                                rule);
-  };
-  if (encoders)
-    CheckPerJoint(who, "counts_per_revolution", counts_per_revolution, num_joints, Positive, "> 0");
-  if (velocity_estimate)
-    CheckPerJoint(who, "velocity_cutoff_hz", velocity_cutoff_hz, num_joints, Positive, "> 0");
-  if (current_measurement) {
-    if (!(current_range_a > 0) || !std::isfinite(current_range_a))
-      fail("current_range_a", current_range_a, "> 0");
-    if (!(current_noise_a >= 0) || !std::isfinite(current_noise_a))
-      fail("current_noise_a", current_noise_a, ">= 0 and finite");
-    if (adc_bits < 1 || adc_bits > 32) fail("adc_bits", adc_bits, "between 1 and 32");
-  }
-  if (output_stage) {
-    if (dac_bits < 1 || dac_bits > 32) fail("dac_bits", dac_bits, "between 1 and 32");
-    if (!(dac_range_v > 0) || !std::isfinite(dac_range_v)) fail("dac_range_v", dac_range_v, "> 0");
-    if (!(amplifier_gain > 0) || !std::isfinite(amplifier_gain))
-      fail("amplifier_gain", amplifier_gain, "> 0");
-    if (!(amplifier_limit_v > 0) || !std::isfinite(amplifier_limit_v))
-      fail("amplifier_limit_v", amplifier_limit_v, "> 0");
-  }
-}
+void SensorOptions::Validate(int num_joints) const { CheckFields(*this, "SensorOptions", num_joints); }
 
 }  // namespace blocksim

@@ -9,7 +9,9 @@
 // All off (SensorOptions::Ideal) is CONTROL.md exactly: the controller sees q, q̇ and i as they
 // are and its voltage acts from the sample it was computed at.
 #include <string>
+#include <vector>
 
+#include "framework/fields.h"
 #include "framework/types.h"
 
 namespace blocksim {
@@ -43,20 +45,47 @@ struct SensorOptions {
   double amplifier_gain = 6;
   double amplifier_limit_v = 60;
 
-  /// Every effect off: the controller sees the plant exactly (CONTROL.md).
+  /// Every effect off, every value above filled in: the controller sees the plant exactly
+  /// (CONTROL.md).
   static SensorOptions Ideal(int num_joints = 2);
   /// Every effect on, with the values above.
   static SensorOptions Realistic(int num_joints = 2);
-  /// "ideal", "realistic", or a comma-separated list of the effects to switch on: encoders,
-  /// velocity, current, delay, output. Anything else throws listing the valid names.
+  /// "ideal", "realistic", or a comma-separated list of the effects to switch on
+  /// (SensorEffects: encoders, velocity, current, delay, output). Anything else throws listing
+  /// the valid names.
   static SensorOptions ByName(const std::string& name, int num_joints = 2);
-  bool any() const {
-    return encoders || velocity_estimate || current_measurement || computation_delay ||
-           output_stage;
-  }
-  /// Throws naming the field and the value: counts > 0, cut-off > 0, noise ≥ 0 and finite, bits
-  /// in [1, 32], ranges, gain and limit > 0, one entry per joint where per joint.
+  /// Whether any effect is on.
+  bool any() const;
+  /// Throws naming the field and the value (Serialize's limits; one entry per joint where per
+  /// joint), whether its effect is on or not.
   void Validate(int num_joints) const;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("encoders", encoders);
+    a->Visit("counts_per_revolution", counts_per_revolution, "1/rev", Limits::Positive());
+    a->Visit("velocity_estimate", velocity_estimate);
+    a->Visit("velocity_cutoff_hz", velocity_cutoff_hz, "Hz", Limits::Positive());
+    a->Visit("current_measurement", current_measurement);
+    a->Visit("current_range_a", current_range_a, "A", Limits::Positive());
+    a->Visit("current_noise_a", current_noise_a, "A", Limits::NonNegative());
+    a->Visit("adc_bits", adc_bits, "bit", Limits::Between(1, 32));
+    a->Visit("computation_delay", computation_delay);
+    a->Visit("output_stage", output_stage);
+    a->Visit("dac_bits", dac_bits, "bit", Limits::Between(1, 32));
+    a->Visit("dac_range_v", dac_range_v, "V", Limits::Positive());
+    a->Visit("amplifier_gain", amplifier_gain, "V/V", Limits::Positive());
+    a->Visit("amplifier_limit_v", amplifier_limit_v, "V", Limits::Positive());
+  }
 };
+
+/// The effects of the chain by the names `--sensors` takes, each with its switch and what it
+/// models: the one list ByName, any() and the help texts read.
+struct SensorEffect {
+  const char* name;
+  bool SensorOptions::*flag;
+  const char* what;
+};
+const std::vector<SensorEffect>& SensorEffects();
 
 }  // namespace blocksim

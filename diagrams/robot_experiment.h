@@ -37,6 +37,14 @@ struct RobotRunOptions {
   double preroll_s = 2.0;     // at rest at qd(0), held by the current that balances gravity
   Divergence divergence;
   ClosedLoopLogging logging;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("simulator", simulator);
+    a->Visit("preroll_s", preroll_s, "s", Limits::NonNegative());
+    a->Visit("divergence", divergence);
+    a->Visit("logging", logging);
+  }
 };
 
 /// Builds the loop for `variant` (W2 warm-started from the nominal gravity at qd(0)), starts it at

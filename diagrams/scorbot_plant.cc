@@ -79,10 +79,14 @@ Eigen::Vector2d ScorbotParams::HoldingCurrent(const Eigen::Vector2d& q) const {
   return HoldingCurrentFor(Vector(TwoLinkModel(arm).Gravity(q)), motor, deadzone);
 }
 
+const NameTable<ArmBackend>& ArmBackendNames() {
+  static const NameTable<ArmBackend> names = {{ArmBackend::kSimbody, "simbody"},
+                                              {ArmBackend::kAnalytic, "analytic"}};
+  return names;
+}
+
 ArmBackend ParseArmBackend(const std::string& name) {
-  if (name == "simbody") return ArmBackend::kSimbody;
-  if (name == "analytic") return ArmBackend::kAnalytic;
-  throw std::invalid_argument("unknown plant '" + name + "' (valid: simbody, analytic)");
+  return ParseName(ArmBackendNames(), name, "plant");
 }
 
 void ArmPlant::SetState(Context& context, const Vector& q, const Vector& qdot,

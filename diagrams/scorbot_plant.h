@@ -31,10 +31,20 @@ struct ScorbotParams {
   /// The current that holds the arm at rest at q with z = 0 (CONTROL.md 6):
   /// n k_t i = G/m_r + B_r if G ≥ 0, else G/m_l + B_l (true masses, payload included).
   Eigen::Vector2d HoldingCurrent(const Eigen::Vector2d& q) const;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("arm", arm);
+    a->Visit("motor", motor);
+    a->Visit("deadzone", deadzone);
+    a->Visit("friction", friction);
+  }
 };
 
 enum class ArmBackend { kSimbody, kAnalytic };
-/// "simbody" or "analytic"; anything else throws listing the valid names.
+/// Their names: "simbody", "analytic".
+const NameTable<ArmBackend>& ArmBackendNames();
+/// The backend named `name`; anything else throws listing the valid names.
 ArmBackend ParseArmBackend(const std::string& name);
 
 /// An actuated arm as a diagram with input V [n] and outputs q [n], qdot [n], i [n], plus its
@@ -70,6 +80,14 @@ struct RobotPlantParams {
   /// The current that holds the robot at rest at q with z = 0 (CONTROL.md 6 for n joints), from
   /// the robot's own gravity G(q) (Simbody).
   Vector HoldingCurrent(const Vector& q) const;
+
+  /// The actuators (the robot comes from its URDF file).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("motor", motor);
+    a->Visit("deadzone", deadzone);
+    a->Visit("friction", friction);
+  }
 };
 
 /// The plant of RobotPlantParams: V → motors → deadzones → SimbodyArm, friction subtracted.

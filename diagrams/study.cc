@@ -11,107 +11,63 @@
 #include <stdexcept>
 
 #include "framework/format.h"
+#include "framework/yaml_fields.h"
 
 namespace blocksim {
 
 namespace {
 
-// Errors name the file, the line (1-based) and the key.
+// Errors name the file, the line (1-based) and the key (YamlFile::Fail).
 class StudyReader {
  public:
-  explicit StudyReader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
-                         const std::string& what) const {
-    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw std::invalid_argument(source_ + (line > 0 ? ":" + std::to_string(line) : "") +
-                                ": key '" + key + "': " + what);
-  }
-
-  // A map's keys must all be among `known`, each written once (YAML keeps the last of two).
-  void CheckKeys(const YAML::Node& map, const std::string& where,
-                 const std::vector<std::string>& known) const {
-    if (!map.IsMap()) Fail(map, where, "must be a map");
-    std::map<std::string, int> lines;
-    for (const auto& entry : map) {
-      const std::string key = entry.first.Scalar();
-      const int line = entry.first.Mark().line + 1;
-      if (const auto [first, fresh] = lines.emplace(key, line); !fresh) {
-        Fail(entry.first, where.empty() ? key : where + "." + key,
-             "written twice (first on line " + std::to_string(first->second) + ")");
-      }
-      bool ok = false;
-      for (const auto& k : known) ok = ok || k == key;
-      if (ok) continue;
-      std::string valid;
-      for (const auto& k : known) valid += (valid.empty() ? "" : ", ") + k;
-      Fail(entry.first, where.empty() ? key : where + "." + key,
-           "unknown key (valid: " + valid + ")");
-    }
-  }
-
-  template <typename T>
-  T Scalar(const YAML::Node& node, const std::string& key, const char* type) const {
-    if (!node.IsScalar()) Fail(node, key, std::string("must be ") + type);
-    try {
-      return node.as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(node, key, std::string("'") + node.Scalar() + "' is not " + type);
-    }
-  }
-
-  double Number(const YAML::Node& node, const std::string& key) const {
-    const double v = Scalar<double>(node, key, "a number");
-    if (!std::isfinite(v)) Fail(node, key, "'" + node.Scalar() + "' is not finite");
-    return v;
-  }
+  explicit StudyReader(const YamlFile& file) : file_(file) {}
 
   std::vector<std::string> Names(const YAML::Node& node, const std::string& key) const {
     std::vector<std::string> names;
     if (node.IsScalar()) return {node.Scalar()};
-    if (!node.IsSequence() || node.size() == 0) Fail(node, key, "must be a non-empty list");
+    if (!node.IsSequence() || node.size() == 0) file_.Fail(node, key, "must be a non-empty list");
     std::set<std::string> seen;
     for (const auto& item : node) {
-      const std::string name = Scalar<std::string>(item, key, "a name");
-      if (!seen.insert(name).second) Fail(item, key, "'" + name + "' is listed twice");
+      const std::string name = file_.Scalar<std::string>(item, key, "a name");
+      if (!seen.insert(name).second) file_.Fail(item, key, "'" + name + "' is listed twice");
       names.push_back(name);
     }
     return names;
   }
 
   Distribution ReadDistribution(const YAML::Node& node, const std::string& key) const {
-    CheckKeys(node, key, {"fixed", "uniform_percent", "uniform", "normal_percent", "truncate_percent"});
+    file_.CheckKeys(node, key, {"fixed", "uniform_percent", "uniform", "normal_percent", "truncate_percent"});
     const bool normal = bool(node["normal_percent"]);
     const int kinds = bool(node["fixed"]) + bool(node["uniform_percent"]) + bool(node["uniform"]) +
                       normal;
     if (kinds != 1)
-      Fail(node, key, "needs exactly one of fixed, uniform_percent, uniform, normal_percent");
+      file_.Fail(node, key, "needs exactly one of fixed, uniform_percent, uniform, normal_percent");
     if (node["truncate_percent"] && !normal)
-      Fail(node["truncate_percent"], key + ".truncate_percent", "only with normal_percent");
+      file_.Fail(node["truncate_percent"], key + ".truncate_percent", "only with normal_percent");
     Distribution d;
-    if (node["fixed"]) d = Distribution::Fixed(Number(node["fixed"], key + ".fixed"));
+    if (node["fixed"]) d = Distribution::Fixed(file_.Number(node["fixed"], key + ".fixed"));
     if (node["uniform_percent"])
-      d = Distribution::UniformPercent(Number(node["uniform_percent"], key + ".uniform_percent"));
+      d = Distribution::UniformPercent(file_.Number(node["uniform_percent"], key + ".uniform_percent"));
     if (node["uniform"]) {
       const YAML::Node range = node["uniform"];
-      if (!range.IsSequence() || range.size() != 2) Fail(range, key + ".uniform", "must be [low, high]");
-      d = Distribution::Uniform(Number(range[0], key + ".uniform"), Number(range[1], key + ".uniform"));
+      if (!range.IsSequence() || range.size() != 2) file_.Fail(range, key + ".uniform", "must be [low, high]");
+      d = Distribution::Uniform(file_.Number(range[0], key + ".uniform"), file_.Number(range[1], key + ".uniform"));
     }
     if (normal) {
       d = Distribution::NormalPercent(
-          Number(node["normal_percent"], key + ".normal_percent"),
-          node["truncate_percent"] ? Number(node["truncate_percent"], key + ".truncate_percent") : 0);
+          file_.Number(node["normal_percent"], key + ".normal_percent"),
+          node["truncate_percent"] ? file_.Number(node["truncate_percent"], key + ".truncate_percent") : 0);
     }
     try {
       d.Validate(key);
     } catch (const std::invalid_argument& e) {
-      Fail(node, key, e.what());
+      file_.Fail(node, key, e.what());
     }
     return d;
   }
 
  private:
-  std::string source_;
+  const YamlFile& file_;
 };
 
 }  // namespace
@@ -151,16 +107,11 @@ std::vector<std::pair<std::string, std::string>> Study::Identity() const {
 }
 
 Study ParseStudy(const std::string& text, const std::string& source) {
-  const StudyReader r(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) +
-                                ": YAML syntax: " + e.msg);
-  }
+  const YamlFile file = YamlFile::FromText(text, source);
+  const StudyReader r(file);
+  const YAML::Node& root = file.root();
   if (!root.IsMap()) throw std::invalid_argument(source + ": a study is a YAML map of settings");
-  r.CheckKeys(root, "", {"scenarios", "variants", "samples_per_cell", "seed", "plant",
+  file.CheckKeys(root, "", {"scenarios", "variants", "samples_per_cell", "seed", "plant",
                          "integrator", "uncertainty", "database"});
   for (const char* required : {"scenarios", "variants", "samples_per_cell", "database"}) {
     if (!root[required])
@@ -172,7 +123,7 @@ Study ParseStudy(const std::string& text, const std::string& source) {
     try {
       ScenarioByName(name);
     } catch (const std::invalid_argument& e) {
-      r.Fail(root["scenarios"], "scenarios", e.what());
+      file.Fail(root["scenarios"], "scenarios", e.what());
     }
     s.scenarios.push_back(name);
   }
@@ -184,43 +135,43 @@ Study ParseStudy(const std::string& text, const std::string& source) {
       try {
         s.variants.push_back(ParseVariant(name));
       } catch (const std::invalid_argument& e) {
-        r.Fail(root["variants"], "variants", e.what());
+        file.Fail(root["variants"], "variants", e.what());
       }
     }
   }
   const YAML::Node samples = root["samples_per_cell"];
-  s.samples_per_cell = r.Scalar<std::int64_t>(samples, "samples_per_cell", "an integer");
-  if (s.samples_per_cell < 1) r.Fail(samples, "samples_per_cell", "must be >= 1");
-  if (root["seed"]) s.seed = r.Scalar<std::uint64_t>(root["seed"], "seed", "an integer >= 0");
+  s.samples_per_cell = file.Scalar<std::int64_t>(samples, "samples_per_cell", "an integer");
+  if (s.samples_per_cell < 1) file.Fail(samples, "samples_per_cell", "must be >= 1");
+  if (root["seed"]) s.seed = file.Scalar<std::uint64_t>(root["seed"], "seed", "an integer >= 0");
   if (root["plant"]) {
-    const std::string plant = r.Scalar<std::string>(root["plant"], "plant", "a name");
+    const std::string plant = file.Scalar<std::string>(root["plant"], "plant", "a name");
     try {
       s.backend = ParseArmBackend(plant);
     } catch (const std::invalid_argument& e) {
-      r.Fail(root["plant"], "plant", e.what());
+      file.Fail(root["plant"], "plant", e.what());
     }
   }
   if (const YAML::Node integrator = root["integrator"]) {
-    r.CheckKeys(integrator, "integrator", {"scheme", "step_s", "rtol", "atol"});
+    file.CheckKeys(integrator, "integrator", {"scheme", "step_s", "rtol", "atol"});
     if (integrator["scheme"]) {
-      const std::string scheme = r.Scalar<std::string>(integrator["scheme"], "integrator.scheme", "a name");
+      const std::string scheme = file.Scalar<std::string>(integrator["scheme"], "integrator.scheme", "a name");
       try {
         s.simulator.scheme = ParseIntegrationScheme(scheme);
       } catch (const std::invalid_argument& e) {
-        r.Fail(integrator["scheme"], "integrator.scheme", e.what());
+        file.Fail(integrator["scheme"], "integrator.scheme", e.what());
       }
     }
     auto positive = [&](const char* key, double& value) {
       if (!integrator[key]) return;
-      value = r.Number(integrator[key], std::string("integrator.") + key);
-      if (!(value > 0)) r.Fail(integrator[key], std::string("integrator.") + key, "must be > 0");
+      value = file.Number(integrator[key], std::string("integrator.") + key);
+      if (!(value > 0)) file.Fail(integrator[key], std::string("integrator.") + key, "must be > 0");
     };
     positive("step_s", s.simulator.rk4_step_s);
     positive("rtol", s.simulator.rk45.rtol);
     positive("atol", s.simulator.rk45.atol);
   }
   if (const YAML::Node uncertainty = root["uncertainty"]) {
-    r.CheckKeys(uncertainty, "uncertainty", PlantUncertainty::ParameterNames());
+    file.CheckKeys(uncertainty, "uncertainty", PlantUncertainty::ParameterNames());
     for (const auto& entry : uncertainty) {
       const std::string key = "uncertainty." + entry.first.Scalar();
       s.uncertainty.Set(entry.first.Scalar(), r.ReadDistribution(entry.second, key));
@@ -228,11 +179,11 @@ Study ParseStudy(const std::string& text, const std::string& source) {
     try {  // around Table 1; a payload distribution adds to the scenario's (circle_dist: 1.8 kg)
       s.uncertainty.Validate(ScorbotParams::Paper());
     } catch (const std::invalid_argument& e) {
-      r.Fail(uncertainty, "uncertainty", e.what());
+      file.Fail(uncertainty, "uncertainty", e.what());
     }
   }
-  s.database = r.Scalar<std::string>(root["database"], "database", "a path");
-  if (s.database.empty()) r.Fail(root["database"], "database", "must not be empty");
+  s.database = file.Scalar<std::string>(root["database"], "database", "a path");
+  if (s.database.empty()) file.Fail(root["database"], "database", "must not be empty");
   return s;
 }
 

@@ -4,3 +4,9 @@ blocksim_add_library(blocksim_framework
           program.cc simulator.cc system.cc analysis/monte_carlo.cc
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS Boost::boost Threads::Threads)
+
+# YAML reading and writing of parameter structs (yaml_fields.h): for the programs, the study and
+# the Python package; not part of the installed package, whose users need no yaml-cpp.
+find_package(yaml-cpp REQUIRED)
+add_library(blocksim_yaml yaml_fields.cc)
+target_link_libraries(blocksim_yaml PUBLIC blocksim_framework yaml-cpp PRIVATE blocksim_warnings)

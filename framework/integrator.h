@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/fields.h"
 #include "framework/types.h"
 
 namespace blocksim {
@@ -76,6 +77,15 @@ struct Rk45Settings {
   double min_step_s = 1e-14;
   double max_step_s = 0.1;
   double initial_step_s = 1e-4;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rtol", rtol, "-", Limits::Positive());
+    a->Visit("atol", atol, "-", Limits::Positive());
+    a->Visit("min_step_s", min_step_s, "s", Limits::Positive());
+    a->Visit("max_step_s", max_step_s, "s", Limits::Positive());
+    a->Visit("initial_step_s", initial_step_s, "s", Limits::Positive());
+  }
 };
 
 /// Dormand–Prince 5(4) with error control (5th-order solution, embedded 4th-order error

@@ -12,15 +12,17 @@
 
 namespace blocksim {
 
-IntegrationScheme ParseIntegrationScheme(const std::string& name) {
-  if (name == "rk4") return IntegrationScheme::kRk4;
-  if (name == "rk45") return IntegrationScheme::kRk45;
-  throw std::invalid_argument("unknown integrator '" + name + "' (valid: rk4, rk45)");
+const NameTable<IntegrationScheme>& IntegrationSchemeNames() {
+  static const NameTable<IntegrationScheme> names = {{IntegrationScheme::kRk4, "rk4"},
+                                                     {IntegrationScheme::kRk45, "rk45"}};
+  return names;
 }
 
-std::string ToString(IntegrationScheme scheme) {
-  return scheme == IntegrationScheme::kRk4 ? "rk4" : "rk45";
+IntegrationScheme ParseIntegrationScheme(const std::string& name) {
+  return ParseName(IntegrationSchemeNames(), name, "integrator");
 }
+
+std::string ToString(IntegrationScheme scheme) { return NameOf(IntegrationSchemeNames(), scheme); }
 
 namespace {
 std::unique_ptr<IntegratorBase> MakeIntegrator(const SimulatorConfig& config) {

@@ -18,7 +18,9 @@
 namespace blocksim {
 
 enum class IntegrationScheme { kRk4, kRk45 };
-/// "rk4" or "rk45"; anything else throws listing the valid names.
+/// Their names: "rk4", "rk45".
+const NameTable<IntegrationScheme>& IntegrationSchemeNames();
+/// The scheme named `name`; anything else throws listing the valid names.
 IntegrationScheme ParseIntegrationScheme(const std::string& name);
 std::string ToString(IntegrationScheme scheme);
 
@@ -26,6 +28,13 @@ struct SimulatorConfig {
   IntegrationScheme scheme = IntegrationScheme::kRk4;
   double rk4_step_s = 1e-4;  // 10 kHz: CONTROL.md section 7's reference scheme
   Rk45Settings rk45;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("scheme", scheme, IntegrationSchemeNames());
+    a->Visit("rk4_step_s", rk4_step_s, "s", Limits::Positive());
+    a->Visit("rk45", rk45);
+  }
 };
 
 /// Thrown when a run stops because a value became NaN/Inf or a monitor said stop.

@@ -17,19 +17,8 @@ double ArmModel::tip_mass_kg(int j) const {
 }
 
 void ArmModel::Validate(const std::string& who) const {
-  auto fail = [&](const std::string& field, double value, const char* rule) {
-    std::ostringstream msg;
-    msg << who << ": " << field << " = " << value << ", must be " << rule;
-    throw std::invalid_argument(msg.str());
-  };
   if (links.empty()) throw std::invalid_argument(who + ": the arm needs at least one link");
-  for (std::size_t j = 0; j < links.size(); ++j) {
-    const std::string link = "links[" + std::to_string(j) + "]";
-    if (!(links[j].length_m > 0) || !std::isfinite(links[j].length_m)) fail(link + ".length_m", links[j].length_m, "> 0");
-    if (!(links[j].mass_kg > 0) || !std::isfinite(links[j].mass_kg)) fail(link + ".mass_kg", links[j].mass_kg, "> 0");
-  }
-  if (!(payload_kg >= 0) || !std::isfinite(payload_kg)) fail("payload_kg", payload_kg, ">= 0");
-  if (!(gravity_m_s2 >= 0) || !std::isfinite(gravity_m_s2)) fail("gravity_m_s2", gravity_m_s2, ">= 0");
+  CheckFields(*this, who, -1);
 }
 
 RobotDescription PlanarArmDescription(const ArmModel& arm) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/fields.h"
 #include "multibody/robot_description.h"
 
 namespace blocksim {
@@ -12,6 +13,12 @@ namespace blocksim {
 struct ArmLink {
   double length_m = 0;
   double mass_kg = 0;  // point mass at the link's tip
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("length_m", length_m, "m", Limits::Positive());
+    a->Visit("mass_kg", mass_kg, "kg", Limits::Positive());
+  }
 };
 
 struct ArmModel {
@@ -26,6 +33,13 @@ struct ArmModel {
   int num_joints() const { return static_cast<int>(links.size()); }
   /// Mass at the tip of link j, payload included on the last link.
   double tip_mass_kg(int j) const;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("links", links);
+    a->Visit("payload_kg", payload_kg, "kg", Limits::NonNegative());
+    a->Visit("gravity_m_s2", gravity_m_s2, "m/s^2", Limits::NonNegative());
+  }
 };
 
 /// The arm as a rigid-body tree: root link "base", joints "joint1" … about z (pins in the x–y

@@ -17,11 +17,7 @@ DcMotorParams DcMotorParams::Paper() {
 void DcMotorParams::Validate(const std::string& who) const {
   const int n = num_joints();
   if (n == 0) throw std::invalid_argument(who + ": gear_ratio is empty");
-  CheckPerJoint(who, "gear_ratio", gear_ratio, n, Positive, "> 0");
-  CheckPerJoint(who, "inductance_h", inductance_h, n, Positive, "> 0");
-  CheckPerJoint(who, "resistance_ohm", resistance_ohm, n, Positive, "> 0");
-  CheckPerJoint(who, "torque_constant", torque_constant, n, Positive, "> 0");
-  CheckPerJoint(who, "back_emf_constant", back_emf_constant, n, NonNegative, ">= 0");
+  CheckFields(*this, who, n);
 }
 
 DcMotor::DcMotor(const DcMotorParams& params, std::string name)

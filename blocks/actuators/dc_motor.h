@@ -2,6 +2,7 @@
 // DcMotor: armature circuit of one geared DC motor per joint (CONTROL.md 2.2, eq. 2–3).
 #include <string>
 
+#include "framework/fields.h"
 #include "framework/leaf_system.h"
 
 namespace blocksim {
@@ -16,8 +17,17 @@ struct DcMotorParams {
   /// Table 1: n = 65.5, L_m = 0.6292 mH, R_m = 0.8294 Ω, k_t = k_b = 0.0182, both joints.
   static DcMotorParams Paper();
   int num_joints() const { return static_cast<int>(gear_ratio.size()); }
-  /// Every field positive, one entry per joint; throws naming the field.
+  /// Every field within its limits, one entry per joint; throws naming the field.
   void Validate(const std::string& who) const;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("gear_ratio", gear_ratio, "-", Limits::Positive());
+    a->Visit("inductance_h", inductance_h, "H", Limits::Positive());
+    a->Visit("resistance_ohm", resistance_ohm, "ohm", Limits::Positive());
+    a->Visit("torque_constant", torque_constant, "Nm/A", Limits::Positive());
+    a->Visit("back_emf_constant", back_emf_constant, "V s/rad", Limits::NonNegative());
+  }
 };
 
 /// DcMotor   L_m di/dt = V − R_m i − k_b n q̇ ;  torque = n k_t i   (back-EMF through the gear)

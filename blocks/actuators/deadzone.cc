@@ -16,15 +16,12 @@ DeadzoneParams DeadzoneParams::Paper() {
 void DeadzoneParams::Validate(const std::string& who) const {
   const int n = num_joints();
   if (n == 0) throw std::invalid_argument(who + ": slope_right is empty");
-  CheckPerJoint(who, "slope_right", slope_right, n, Positive, "> 0");
-  CheckPerJoint(who, "slope_left", slope_left, n, Positive, "> 0");
-  CheckPerJoint(who, "break_right", break_right, n, [](double) { return true; }, "finite");
-  CheckPerJoint(who, "break_left", break_left, n, [](double) { return true; }, "finite");
+  CheckFields(*this, who, n);
   for (int j = 0; j < n; ++j) {
     if (break_left[j] > break_right[j]) {
       throw std::invalid_argument(who + ": break_left[" + std::to_string(j) + "] = " +
-                                  std::to_string(break_left[j]) + " > break_right[" +
-                                  std::to_string(j) + "] = " + std::to_string(break_right[j]));
+                                  FormatNumber(break_left[j]) + " > break_right[" +
+                                  std::to_string(j) + "] = " + FormatNumber(break_right[j]));
     }
   }
 }

@@ -2,6 +2,7 @@
 // Deadzone: the timing belt between motor and joint, at torque level (CONTROL.md 2.3, eq. 6).
 #include <string>
 
+#include "framework/fields.h"
 #include "framework/leaf_system.h"
 
 namespace blocksim {
@@ -15,7 +16,16 @@ struct DeadzoneParams {
   /// Table 1: m_r = m_l = 1; B_r = (0.28, 0.25) Nm, B_l = −B_r.
   static DeadzoneParams Paper();
   int num_joints() const { return static_cast<int>(slope_right.size()); }
+  /// Every field within its limits, one entry per joint, B_l ≤ B_r; throws naming the field.
   void Validate(const std::string& who) const;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("slope_right", slope_right, "-", Limits::Positive());
+    a->Visit("slope_left", slope_left, "-", Limits::Positive());
+    a->Visit("break_right", break_right, "Nm");
+    a->Visit("break_left", break_left, "Nm");
+  }
   /// τ = D(u) of eq. 6 for joint j. Inline: the plant's deadzone calls it every evaluation.
   double Apply(int j, double u) const {
     if (u >= break_right[j]) return slope_right[j] * (u - break_right[j]);

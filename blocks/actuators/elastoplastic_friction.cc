@@ -22,13 +22,7 @@ FrictionParams FrictionParams::Paper() {
 void FrictionParams::Validate(const std::string& who) const {
   const int n = num_joints();
   if (n == 0) throw std::invalid_argument(who + ": coulomb_nm is empty");
-  CheckPerJoint(who, "coulomb_nm", coulomb_nm, n, Positive, "> 0");
-  CheckPerJoint(who, "static_nm", static_nm, n, Positive, "> 0");
-  CheckPerJoint(who, "stribeck_rad_s", stribeck_rad_s, n, Positive, "> 0");
-  CheckPerJoint(who, "sigma0", sigma0, n, Positive, "> 0");
-  CheckPerJoint(who, "sigma1", sigma1, n, NonNegative, ">= 0");
-  CheckPerJoint(who, "sigma2", sigma2, n, NonNegative, ">= 0");
-  CheckPerJoint(who, "theta", theta, n, Positive, "> 0");
+  CheckFields(*this, who, n);
 }
 
 ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::string name)

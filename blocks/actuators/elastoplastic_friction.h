@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "framework/fields.h"
 #include "framework/leaf_system.h"
 
 namespace blocksim {
@@ -19,7 +20,19 @@ struct FrictionParams {
   /// Table 1 (F_c, F_s in Nm).
   static FrictionParams Paper();
   int num_joints() const { return static_cast<int>(coulomb_nm.size()); }
+  /// Every field within its limits, one entry per joint; throws naming the field.
   void Validate(const std::string& who) const;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("coulomb_nm", coulomb_nm, "Nm", Limits::Positive());
+    a->Visit("static_nm", static_nm, "Nm", Limits::Positive());
+    a->Visit("stribeck_rad_s", stribeck_rad_s, "rad/s", Limits::Positive());
+    a->Visit("sigma0", sigma0, "Nm/rad", Limits::Positive());
+    a->Visit("sigma1", sigma1, "Nm s/rad", Limits::NonNegative());
+    a->Visit("sigma2", sigma2, "Nm s/rad", Limits::NonNegative());
+    a->Visit("theta", theta, "-", Limits::Positive());
+  }
   /// g_j(v) = F_c + (F_s − F_c) e^(−(v/v_s)²)
   double Stribeck(int j, double v) const {
     const double r = v / stribeck_rad_s[j];
