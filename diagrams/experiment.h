@@ -27,6 +27,16 @@ struct Scenario {
   double payload_kg = 0;   // plant only (2.5)
   bool pulses = false;     // voltage pulses of 2.5
   bool gravity = true;     // false: g = 0 in plant and controller
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("name", name);
+    a->Visit("circle", circle);
+    a->Visit("duration_s", duration_s, "s", Limits::Positive());
+    a->Visit("payload_kg", payload_kg, "kg", Limits::NonNegative());
+    a->Visit("pulses", pulses);
+    a->Visit("gravity", gravity);
+  }
 };
 
 /// sine, circle, circle_dist (the paper's three) and sine_nograv (diagnostic, CONTROL.md 9).

@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "multibody/two_link_model.h"
 
 namespace blocksim {
 
@@ -58,45 +57,6 @@ RobotSetup PaperActuatorsAndGains(const RobotDescription& plant, const RobotDesc
   c.friction = s.plant.friction;
   c.deadzone = s.plant.deadzone;
   c.laws = EstimateLaws::Paper(c.friction, c.deadzone);
-  return s;
-}
-
-RobotSetup ThreeLinkArmSetup(const RobotDescription& plant, const RobotDescription& nominal) {
-  RobotSetup s = PaperActuatorsAndGains(plant, nominal);
-  if (plant.num_joints() != 3) {
-    throw std::invalid_argument("ThreeLinkArmSetup: " + plant.source + " has " +
-                                std::to_string(plant.num_joints()) +
-                                " joints, the three-link arm 3");
-  }
-  // The wrist's drive is joint 2's scaled by k = M33(0) / M22 of the paper (m2 L2²): every torque
-  // (friction, deadzone) and the inertia scale by k, the winding's R and L by 1/k (the same
-  // L/R), so the wrist's dynamics in acceleration units, the ones the controller's gains are
-  // designed in, are the elbow's. The laws whose rate reads φ = g_nᵀ s (∝ 1/k) on an estimate
-  // ∝ k get their gain scaled by k², B̂'s bounds by k.
-  const int w = 2;  // the wrist pitch
-  const double elbow = TwoLinkModel(ArmModel::ScorbotPaper()).MassMatrix(Eigen::Vector2d::Zero())(1, 1);
-  const double k = SimbodyNominalDynamics(plant).MassMatrix(Vector::Zero(3))(w, w) / elbow;
-  DcMotorParams& m = s.plant.motor;
-  m.resistance_ohm[w] /= k;
-  m.inductance_h[w] /= k;
-  FrictionParams& f = s.plant.friction;
-  for (Vector* torque : {&f.coulomb_nm, &f.static_nm, &f.sigma0, &f.sigma1, &f.sigma2})
-    (*torque)[w] *= k;
-  DeadzoneParams& d = s.plant.deadzone;
-  d.break_right[w] *= k;
-  d.break_left[w] *= k;
-  ControllerParams& c = s.controller;
-  c.motor = m;
-  c.friction = f;
-  c.deadzone = d;
-  c.laws = EstimateLaws::Paper(f, d);
-  EstimateLaws& l = c.laws;
-  for (EstimateLaw* law : {&l.sigma0, &l.sigma1, &l.sigma2, &l.b_right, &l.b_left})
-    law->gain[w] *= k * k;
-  for (EstimateLaw* law : {&l.b_right, &l.b_left}) {
-    law->lower[w] *= k;
-    law->upper[w] *= k;
-  }
   return s;
 }
 

@@ -15,22 +15,22 @@ namespace blocksim {
 struct RobotSetup {
   RobotPlantParams plant;
   ControllerParams controller;  // its model: the nominal dynamics the blocks see
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("plant", plant);
+    a->Visit("controller", controller);
+  }
 };
 
-/// The paper's actuators and gains carried over to any robot, as a starting point: joint 1 takes
+/// The paper's actuators and gains carried over to any robot, as a starting point (a robot's
+/// parameter file changes what its joints need: diagrams/params_files.h): joint 1 takes
 /// Table 1's joint-1 motor, deadzone and friction and CONTROL.md 4.10's joint-1 gains, every other
 /// joint those of joint 2; the estimate laws follow from them (EstimateLaws::Paper). The
 /// controller's model is Simbody's of `nominal` (pass the plant's robot for an exact model, or
 /// another description for a deliberately wrong one). Throws if the two have different numbers
 /// of joints.
 RobotSetup PaperActuatorsAndGains(const RobotDescription& plant, const RobotDescription& nominal);
-
-/// models/three_link_arm.urdf's setup: PaperActuatorsAndGains for joints 1–2, and for the wrist
-/// pitch (joint 3) a friction and deadzone the size of the wrist's (see the definition for the
-/// values and why): the paper's joint-2 friction on the wrist's 0.0035 kg m² would give a viscous
-/// time constant M/σ2 of 0.3 ms, shorter than the 1 ms sample, which no sampled compensation
-/// can follow.
-RobotSetup ThreeLinkArmSetup(const RobotDescription& plant, const RobotDescription& nominal);
 
 struct RobotRunOptions {
   SimulatorConfig simulator;  // RK4 at 10 kHz by default

@@ -15,7 +15,7 @@ target_link_libraries(reproduce_paper PRIVATE blocksim CLI11::CLI11 Threads::Thr
 add_executable(urdf_info urdf_info/urdf_info.cc)
 target_link_libraries(urdf_info PRIVATE blocksim CLI11::CLI11 blocksim_warnings)
 add_executable(urdf_tracking urdf_tracking/urdf_tracking.cc)
-target_link_libraries(urdf_tracking PRIVATE blocksim CLI11::CLI11 blocksim_warnings)
+target_link_libraries(urdf_tracking PRIVATE blocksim_study CLI11::CLI11 blocksim_warnings)
 
 # Robustness studies: threads always; MPI ranks where MPI is found (BLOCKSIM_WITH_MPI).
 if(BLOCKSIM_WITH_MPI_WANTED)

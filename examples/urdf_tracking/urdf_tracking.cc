@@ -14,7 +14,7 @@
 #include "blocks/trajectories/csv_joint_trajectory.h"
 #include "blocks/trajectories/sine_trajectory.h"
 #include "blocks/trajectories/waypoint_trajectory.h"
-#include "diagrams/robot_experiment.h"
+#include "diagrams/params_files.h"
 #include "examples/common/command_line.h"
 #include "multibody/urdf_loader.h"
 
@@ -103,17 +103,33 @@ int main(int argc, char** argv) {
       ->check(cli::kPositive)
       ->capture_default_str();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
+  std::string params_path;
+  bool print_params = false;
+  app.add_option("--params", params_path,
+                 "the robot's actuators, gains and run options (YAML; default: the .yaml beside "
+                 "the URDF file, if there is one)");
+  app.add_flag("--print-params", print_params,
+               "write the parameters in force as YAML to stdout and exit");
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   try {
     const Variant variant = ParseVariant(variant_name);
     const RobotDescription robot = LoadUrdf(urdf);
     const RobotDescription nominal = nominal_urdf.empty() ? robot : LoadUrdf(nominal_urdf);
-    // models/three_link_arm.urdf's wrist needs its own drive (ThreeLinkArmSetup); any other robot
-    // starts from the paper's actuators and gains.
-    const bool three_link = robot.name == "three_link_arm";
-    const RobotSetup setup =
-        three_link ? ThreeLinkArmSetup(robot, nominal) : PaperActuatorsAndGains(robot, nominal);
+    // The paper's actuators and gains on every joint, with the robot's own file over them.
+    if (params_path.empty() && fs::exists(RobotParamsPathFor(urdf)))
+      params_path = RobotParamsPathFor(urdf);
+    RobotParams params;
+    if (params_path.empty()) {
+      params.setup = PaperActuatorsAndGains(robot, nominal);
+    } else {
+      params = ReadRobotParams(params_path, robot, nominal);
+    }
+    if (print_params) {
+      std::fputs(RobotParamsYaml(params).c_str(), stdout);
+      return 0;
+    }
+    const RobotSetup& setup = params.setup;
     const int n = robot.num_joints();
     auto reference = MakeReference(trajectory, n, amplitude, omega, duration);
     const fs::path out(out_dir);
@@ -131,9 +147,8 @@ int main(int argc, char** argv) {
       }
     }
 
-    RobotRunOptions options;
     const ClosedLoopRun r =
-        RunRobotTracking(setup, variant, std::move(reference), duration, options);
+        RunRobotTracking(setup, variant, std::move(reference), duration, params.run);
     const std::string log = (out / "log.csv").string();
     WriteCsv(log, {&r.tracking, &r.estimates});
     if (HaveCommand("gnuplot"))
@@ -141,7 +156,9 @@ int main(int argc, char** argv) {
 
     std::printf("%s (%d joints), %s, %s for %g s:\n", robot.name.c_str(), n, variant_name.c_str(),
                 trajectory.c_str(), duration);
-    std::printf("  actuators and gains: %s\n", three_link ? "ThreeLinkArmSetup" : "PaperActuatorsAndGains");
+    std::printf("  actuators and gains: %s\n",
+                params_path.empty() ? "the paper's on every joint (no params file)"
+                                    : params_path.c_str());
     const auto joints = robot.movable_joints();
     for (int j = 0; j < n; ++j) {
       std::printf("  %-12s RMS error %.4e rad, max %.4e rad\n", joints[j]->name.c_str(),

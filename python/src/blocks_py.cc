@@ -46,6 +46,7 @@
 #include "blocks/trajectories/sine_trajectory.h"
 #include "blocks/trajectories/waypoint_trajectory.h"
 #include "python/src/bindings.h"
+#include "python/src/fields_py.h"
 
 namespace blocksim::python {
 
@@ -201,42 +202,23 @@ void BindPrimitives(py::module_& m) {
 }
 
 void BindActuatorsSensors(py::module_& m) {
-  py::class_<DcMotorParams>(m, "DcMotorParams")
-      .def(py::init<>())
+  BindFields(py::class_<DcMotorParams>(m, "DcMotorParams"))
       .def_static("Paper", &DcMotorParams::Paper)
-      .def_readwrite("gear_ratio", &DcMotorParams::gear_ratio)
-      .def_readwrite("inductance_h", &DcMotorParams::inductance_h)
-      .def_readwrite("resistance_ohm", &DcMotorParams::resistance_ohm)
-      .def_readwrite("torque_constant", &DcMotorParams::torque_constant)
-      .def_readwrite("back_emf_constant", &DcMotorParams::back_emf_constant)
       .def("num_joints", &DcMotorParams::num_joints)
       .def("Validate", &DcMotorParams::Validate, "who"_a = "DcMotorParams");
   BlockClass<DcMotor>(m, "DcMotor")
       .def(py::init<const DcMotorParams&, std::string>(), "params"_a, "name"_a = "motor");
 
-  py::class_<DeadzoneParams>(m, "DeadzoneParams")
-      .def(py::init<>())
+  BindFields(py::class_<DeadzoneParams>(m, "DeadzoneParams"))
       .def_static("Paper", &DeadzoneParams::Paper)
-      .def_readwrite("slope_right", &DeadzoneParams::slope_right)
-      .def_readwrite("slope_left", &DeadzoneParams::slope_left)
-      .def_readwrite("break_right", &DeadzoneParams::break_right)
-      .def_readwrite("break_left", &DeadzoneParams::break_left)
       .def("num_joints", &DeadzoneParams::num_joints)
       .def("Validate", &DeadzoneParams::Validate, "who"_a = "DeadzoneParams")
       .def("Apply", &DeadzoneParams::Apply, "joint"_a, "u"_a);
   BlockClass<Deadzone>(m, "Deadzone")
       .def(py::init<const DeadzoneParams&, std::string>(), "params"_a, "name"_a = "deadzone");
 
-  py::class_<FrictionParams>(m, "FrictionParams")
-      .def(py::init<>())
+  BindFields(py::class_<FrictionParams>(m, "FrictionParams"))
       .def_static("Paper", &FrictionParams::Paper)
-      .def_readwrite("coulomb_nm", &FrictionParams::coulomb_nm)
-      .def_readwrite("static_nm", &FrictionParams::static_nm)
-      .def_readwrite("stribeck_rad_s", &FrictionParams::stribeck_rad_s)
-      .def_readwrite("sigma0", &FrictionParams::sigma0)
-      .def_readwrite("sigma1", &FrictionParams::sigma1)
-      .def_readwrite("sigma2", &FrictionParams::sigma2)
-      .def_readwrite("theta", &FrictionParams::theta)
       .def("num_joints", &FrictionParams::num_joints)
       .def("Validate", &FrictionParams::Validate, "who"_a = "FrictionParams")
       .def("Stribeck", &FrictionParams::Stribeck, "joint"_a, "v"_a);

@@ -6,6 +6,7 @@
 #include "framework/log.h"
 #include "framework/simulator.h"
 #include "python/src/bindings.h"
+#include "python/src/fields_py.h"
 
 namespace blocksim::python {
 namespace {
@@ -190,29 +191,8 @@ void BindFramework(py::module_& m) {
       .value("kRk45", IntegrationScheme::kRk45);
   m.def("ParseIntegrationScheme", &ParseIntegrationScheme, "name"_a);
 
-  py::class_<Rk45Settings>(m, "Rk45Settings")
-      .def(py::init([](double rtol, double atol, double min_step_s, double max_step_s,
-                       double initial_step_s) {
-             return Rk45Settings{rtol, atol, min_step_s, max_step_s, initial_step_s};
-           }),
-           "rtol"_a = Rk45Settings{}.rtol, "atol"_a = Rk45Settings{}.atol,
-           "min_step_s"_a = Rk45Settings{}.min_step_s, "max_step_s"_a = Rk45Settings{}.max_step_s,
-           "initial_step_s"_a = Rk45Settings{}.initial_step_s)
-      .def_readwrite("rtol", &Rk45Settings::rtol)
-      .def_readwrite("atol", &Rk45Settings::atol)
-      .def_readwrite("min_step_s", &Rk45Settings::min_step_s)
-      .def_readwrite("max_step_s", &Rk45Settings::max_step_s)
-      .def_readwrite("initial_step_s", &Rk45Settings::initial_step_s);
-
-  py::class_<SimulatorConfig>(m, "SimulatorConfig")
-      .def(py::init([](IntegrationScheme scheme, double rk4_step_s, const Rk45Settings& rk45) {
-             return SimulatorConfig{scheme, rk4_step_s, rk45};
-           }),
-           "scheme"_a = IntegrationScheme::kRk4, "rk4_step_s"_a = SimulatorConfig{}.rk4_step_s,
-           "rk45"_a = Rk45Settings{})
-      .def_readwrite("scheme", &SimulatorConfig::scheme)
-      .def_readwrite("rk4_step_s", &SimulatorConfig::rk4_step_s)
-      .def_readwrite("rk45", &SimulatorConfig::rk45);
+  BindFields(py::class_<Rk45Settings>(m, "Rk45Settings"));
+  BindFields(py::class_<SimulatorConfig>(m, "SimulatorConfig"));
 
   py::class_<IntegratorStats>(m, "IntegratorStats")
       .def_readonly("steps", &IntegratorStats::steps)

@@ -9,6 +9,7 @@
 #include "multibody/two_link_model.h"
 #include "multibody/urdf_loader.h"
 #include "python/src/bindings.h"
+#include "python/src/fields_py.h"
 
 namespace blocksim::python {
 namespace {
@@ -113,19 +114,9 @@ void BindMultibody(py::module_& m) {
   m.def("LoadUrdf", &LoadUrdf, "path"_a, "options"_a = UrdfOptions{});
   m.def("ParseUrdf", &ParseUrdf, "xml"_a, "source"_a, "options"_a = UrdfOptions{});
 
-  py::class_<ArmLink>(m, "ArmLink")
-      .def(py::init([](double length_m, double mass_kg) {
-             return ArmLink{length_m, mass_kg};
-           }),
-           "length_m"_a = 0.0, "mass_kg"_a = 0.0)
-      .def_readwrite("length_m", &ArmLink::length_m)
-      .def_readwrite("mass_kg", &ArmLink::mass_kg);
-  py::class_<ArmModel>(m, "ArmModel")
-      .def(py::init<>())
+  BindFields(py::class_<ArmLink>(m, "ArmLink"));
+  BindFields(py::class_<ArmModel>(m, "ArmModel"))
       .def_static("ScorbotPaper", &ArmModel::ScorbotPaper)
-      .def_readwrite("links", &ArmModel::links)
-      .def_readwrite("payload_kg", &ArmModel::payload_kg)
-      .def_readwrite("gravity_m_s2", &ArmModel::gravity_m_s2)
       .def("num_joints", &ArmModel::num_joints)
       .def("tip_mass_kg", &ArmModel::tip_mass_kg, "joint"_a)
       .def("Validate", &ArmModel::Validate, "who"_a = "ArmModel");

@@ -7,6 +7,7 @@
 #include "blocks/primitives/constant_source.h"
 #include "blocks/trajectories/sine_trajectory.h"
 #include "diagrams/experiment.h"
+#include "diagrams/params_files.h"
 #include "diagrams/robot_experiment.h"
 #include "framework/diagram_builder.h"
 #include "multibody/urdf_loader.h"
@@ -53,7 +54,7 @@ TEST(RobotTracking, PaperArmFromUrdfReproducesThePaperRuns) {
 // 5e-3 rad and the 20 s run measures 1.1e-6 to 4.6e-6 RMS) and no estimate leaves its bounds.
 TEST(RobotTracking, ThreeJointArmTracksWithEveryEstimateInsideItsBounds) {
   const RobotDescription arm = LoadUrdf(kModels + "/three_link_arm.urdf");
-  const RobotSetup setup = ThreeLinkArmSetup(arm, arm);
+  const RobotSetup setup = ReadRobotParams(kModels + "/three_link_arm.yaml", arm, arm).setup;
   RobotRunOptions options;
   options.logging.w2_period_s = 0;
   const ClosedLoopRun r = RunRobotTracking(setup, Variant::kAfDsmcDf, PaperSine(3), 8.0, options);
@@ -84,7 +85,7 @@ TEST(RobotTracking, ThreeJointArmTracksWithEveryEstimateInsideItsBounds) {
 
 TEST(RobotTracking, ControllerForAnotherNumberOfJointsIsRefusedNamingBothPorts) {
   const RobotDescription arm = LoadUrdf(kModels + "/three_link_arm.urdf");
-  const RobotSetup three = ThreeLinkArmSetup(arm, arm);
+  const RobotSetup three = ReadRobotParams(kModels + "/three_link_arm.yaml", arm, arm).setup;
   EXPECT_THAT(
       [&] {
         BuildClosedLoop("mismatch", MakeRobotPlant(three.plant),

@@ -79,7 +79,7 @@ expect_error "$info" "joint 'j': type 'floating' is not supported" "$scratch/flo
 # --- urdf_tracking ---------------------------------------------------------------------------
 run=$("$tracking" --urdf "$models/three_link_arm.urdf" --trajectory waypoints --amplitude 0.02 --duration 2 \
       --out "$scratch/run") || fail "urdf_tracking exited $?: $run"
-printf '%s\n' "$run" | grep -q "actuators and gains: ThreeLinkArmSetup" || fail "setup line: $run"
+printf '%s\n' "$run" | grep -q "actuators and gains: $models/three_link_arm.yaml" || fail "setup line: $run"
 for joint in shoulder elbow wrist_pitch; do
   printf '%s\n' "$run" | grep -q "$joint *RMS error" || fail "no RMS line for $joint: $run"
 done

@@ -92,7 +92,7 @@ def test_log_accessors_and_take_log():
 
 def test_robot_descriptions_by_hand_and_from_text():
     arm = bs.ArmModel()
-    arm.links = [bs.ArmLink(0.3, 12.1), bs.ArmLink(0.41, 3.59)]
+    arm.links = [bs.ArmLink(length_m=0.3, mass_kg=12.1), bs.ArmLink(length_m=0.41, mass_kg=3.59)]
     arm.Validate()
     assert arm.tip_mass_kg(1) == pytest.approx(3.59) and arm.gravity_m_s2 == 9.81
     planar = bs.PlanarArmDescription(arm)
@@ -175,7 +175,7 @@ def test_closed_loop_run_of_a_robot_carries_its_logs():
     options.logging.w2_period_s = 0.0
     options.divergence.error_rad = 0.5
     reference = bs.SineTrajectory(np.full(3, 0.005), np.full(3, 1.2566), np.zeros(3), np.array([0.3, 0.2, 0.1]))
-    run = bs.RunRobotTracking(bs.ThreeLinkArmSetup(robot, robot), bs.Variant.kAfDsc, reference, 1.0, options)
+    run = bs.RunRobotTracking(bs.ReadRobotParams(str(ROOT / "models/three_link_arm.yaml"), robot, robot).setup, bs.Variant.kAfDsc, reference, 1.0, options)
     assert run.tracking.times[0] == pytest.approx(-0.5) and len(run.w2) == 0
     assert (run.max_abs_error_rad >= run.rms_rad).all()
     assert run.rms_samples == 1000  # [0, 1 s) at 1 kHz
@@ -189,7 +189,7 @@ STRUCTS = [bs.ControllerParams.Paper, bs.ScorbotParams.Paper, bs.DcMotorParams.P
            bs.Rk45Settings, bs.RobotRunOptions, bs.ClosedLoopLogging, bs.Divergence, bs.Scenario, bs.ArmModel.ScorbotPaper,
            bs.ArmLink, bs.LinkDescription, bs.JointDescription, bs.JointLimits, bs.RobotDescription, bs.UrdfOptions,
            lambda: bs.EstimateLaws.Paper(bs.FrictionParams.Paper(), bs.DeadzoneParams.Paper()), bs.EstimateLaw,
-           bs.RobotPlantParams, bs.RobotSetup, lambda: bs.StateSpace(np.eye(1), np.eye(1), np.eye(1)),
+           bs.RobotPlantParams, bs.RobotSetup, bs.RobotParams, lambda: bs.StateSpace(np.eye(1), np.eye(1), np.eye(1)),
            lambda: bs.PidGains(np.ones(1), np.ones(1), np.ones(1), np.ones(1)), bs.RandomParams,
            lambda: bs.ProjectionAdaptationParams(np.ones(1), np.zeros(1), np.ones(1), np.zeros(1)),
            lambda: bs.DscControlLawParams(np.ones(1), np.ones(1), np.ones(1), np.ones(1), np.ones(1)),

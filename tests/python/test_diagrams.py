@@ -131,7 +131,7 @@ def test_sensor_chain_options():
 
 def test_tracking_on_a_urdf_robot():
     robot = bs.LoadUrdf(str(ROOT / "models" / "three_link_arm.urdf"))
-    setup = bs.ThreeLinkArmSetup(robot, robot)
+    setup = bs.ReadRobotParams(str(ROOT / "models/three_link_arm.yaml"), robot, robot).setup
     assert setup.controller.num_joints() == 3
 
     reference = bs.SineTrajectory(np.full(3, 0.005), np.full(3, 1.2566), np.zeros(3), np.array([0.3, 0.2, 0.1]))

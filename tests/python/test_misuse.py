@@ -155,7 +155,7 @@ CASES = {
         options.divergence.error_rad = float("nan")
         robot = bs.LoadUrdf(MODELS + "/three_link_arm.urdf")
         reference = bs.SineTrajectory(np.full(3, 0.005), np.full(3, 1.2566), np.zeros(3), np.zeros(3))
-        bs.RunRobotTracking(bs.ThreeLinkArmSetup(robot, robot), bs.Variant.kAfDsc, reference, 1.0, options)
+        bs.RunRobotTracking(bs.ReadRobotParams(MODELS + "/three_link_arm.yaml", robot, robot).setup, bs.Variant.kAfDsc, reference, 1.0, options)
         """, "ValueError", "RobotRunOptions.divergence error_rad = nan"),
     "advance_beyond_the_step_counter": ("""
         x = bs.Integrator(np.ones(1), "x")
