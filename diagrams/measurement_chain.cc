@@ -64,6 +64,23 @@ SensorOptions SensorOptions::ByName(const std::string& name, int num_joints) {
   return s;
 }
 
+SensorOptions SensorOptions::SwitchedTo(const std::string& name) const {
+  const SensorOptions switches = ByName(name, static_cast<int>(counts_per_revolution.size()));
+  SensorOptions s = *this;
+  for (const SensorEffect& e : SensorEffects()) s.*e.flag = switches.*e.flag;
+  return s;
+}
+
+std::string SensorOptions::EffectsName() const {
+  std::string on;
+  bool all = true;
+  for (const SensorEffect& e : SensorEffects()) {
+    if (this->*e.flag) on += (on.empty() ? "" : ",") + std::string(e.name);
+    all = all && this->*e.flag;
+  }
+  return on.empty() ? "ideal" : all ? "realistic" : on;
+}
+
 void SensorOptions::Validate(int num_joints) const { CheckFields(*this, "SensorOptions", num_joints); }
 
 }  // namespace blocksim

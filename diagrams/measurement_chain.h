@@ -54,6 +54,10 @@ struct SensorOptions {
   /// (SensorEffects: encoders, velocity, current, delay, output). Anything else throws listing
   /// the valid names.
   static SensorOptions ByName(const std::string& name, int num_joints = 2);
+  /// These values with the effects `name` says (as ByName) on and the others off.
+  SensorOptions SwitchedTo(const std::string& name) const;
+  /// The name ByName reads back to these switches: "ideal", "realistic" or a list.
+  std::string EffectsName() const;
   /// Whether any effect is on.
   bool any() const;
   /// Throws naming the field and the value (Serialize's limits; one entry per joint where per

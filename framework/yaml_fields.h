@@ -186,9 +186,9 @@ class YamlFieldWriter {
     WriteValue(value);
     if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> ||
                   std::is_same_v<T, std::uint64_t> || std::is_same_v<T, Vector>) {
-      const std::string bounds = limits.Describe();
-      const std::string comment = (*unit ? std::string("[") + unit + "] " : std::string()) +
-                                  (bounds == "finite" ? std::string() : bounds);
+      std::string comment = *unit ? std::string("[") + unit + "]" : std::string();
+      if (const std::string bounds = limits.Describe(); bounds != "finite")
+        comment += (comment.empty() ? "" : " ") + bounds;
       if (!comment.empty()) out_ << YAML::Comment(comment);
     }
   }

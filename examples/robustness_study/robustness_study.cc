@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -19,6 +18,9 @@
 
 #include "diagrams/study_database.h"
 #include "examples/common/command_line.h"
+#include "examples/common/external_tools.h"
+#include "examples/common/progress.h"
+#include "examples/common/text_output.h"
 #include "examples/robustness_study/study_runner.h"
 
 #ifdef BLOCKSIM_HAVE_MPI
@@ -38,13 +40,6 @@ double Quantile(std::vector<double> v, double p) {
   const std::size_t lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
-std::string Sci(double v) {
-  if (std::isnan(v)) return "";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3e", v);
-  return text;
 }
 
 struct CellSummary {
@@ -94,7 +89,7 @@ std::string SummaryTable(const std::vector<CellSummary>& cells) {
 }
 
 void WriteSummaryCsv(const fs::path& path, const std::vector<CellSummary>& cells) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out.precision(17);
   out << "cell,samples,diverged,divergence_rate,rms_q1_median_rad,rms_q1_p95_rad,rms_q1_max_rad,"
          "rms_q2_median_rad,rms_q2_p95_rad,rms_q2_max_rad\n";
@@ -108,7 +103,7 @@ void WriteSummaryCsv(const fs::path& path, const std::vector<CellSummary>& cells
     }
     out << '\n';
   }
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  WriteFileAtomically(path, out.str());
 }
 
 // Box plots of the RMS per variant, one panel per scenario and link (gnuplot; log scale).
@@ -118,7 +113,7 @@ bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<Cel
   std::size_t rows = 0;
   for (const auto& c : cells) rows = std::max({rows, c.rms[0].size(), c.rms[1].size()});
   {
-    std::ofstream csv(data);
+    std::ostringstream csv;
     csv.precision(17);
     for (std::size_t k = 0; k < cells.size(); ++k)
       csv << (k ? "," : "") << cells[k].cell << " q1," << cells[k].cell << " q2";
@@ -133,6 +128,7 @@ bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<Cel
       }
       csv << "\n";
     }
+    WriteFileAtomically(data, csv.str());
   }
   const int variants = static_cast<int>(study.variants.size());
   std::ostringstream gp;
@@ -158,33 +154,9 @@ bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<Cel
     }
   }
   gp << "unset multiplot\n";
-  { std::ofstream(script) << gp.str(); }
-  fs::remove(png);
-  const std::string command = "gnuplot '" + script.string() + "' 2>/dev/null";
-  return std::system(command.c_str()) == 0 && fs::exists(png);
+  WriteFileAtomically(script, gp.str());
+  return DrawFigure(script, png);
 }
-
-// "[ 120/3000] 8.1 samples/s, 5 min 55 s left" on stderr, at most every 2 s and at the end.
-class Progress {
- public:
-  Progress(std::int64_t total, std::int64_t done) : total_(total), done_(done), start_done_(done) {}
-  void Count() {
-    ++done_;
-    const auto now = std::chrono::steady_clock::now();
-    if (done_ < total_ && now - last_ < std::chrono::seconds(2)) return;
-    last_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double rate = elapsed > 0 ? static_cast<double>(done_ - start_done_) / elapsed : 0;
-    const double left = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0;
-    std::fprintf(stderr, "[%5lld/%lld] %.1f samples/s, %d min %02d s left\n",
-                 static_cast<long long>(done_), static_cast<long long>(total_), rate,
-                 static_cast<int>(left) / 60, static_cast<int>(left) % 60);
-  }
-
- private:
-  std::int64_t total_, done_, start_done_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
-};
 
 // The samples to run are listed in memory before the first one runs (a StudyItem each, and the
 // finished ones in a set): a study may list at most what a quarter of this machine's memory

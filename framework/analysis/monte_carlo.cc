@@ -1,13 +1,10 @@
 #include "framework/analysis/monte_carlo.h"
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 
+#include "framework/analysis/job_pool.h"
 #include "framework/random.h"
 
 namespace blocksim {
@@ -46,35 +43,21 @@ std::vector<MonteCarloResult> RunMonteCarlo(std::int64_t num_samples, const Samp
   std::vector<std::int64_t> todo;
   for (std::int64_t i = 0; i < num_samples; ++i)
     if (!options.skip || !options.skip(i)) todo.push_back(i);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = std::max(
-      1, std::min<int>(options.num_threads > 0 ? options.num_threads : cores,
-                       static_cast<int>(std::min<std::size_t>(todo.size(), 1 << 20))));
-
   std::vector<MonteCarloResult> results(todo.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex report;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    for (std::size_t k = next++; k < todo.size() && !stop; k = next++) {
-      results[k] = RunSample(run, todo[k], SampleSeed(options.base_seed, todo[k]));
-      if (!options.on_result) continue;
-      std::lock_guard<std::mutex> lock(report);
-      if (stop) break;
-      try {
-        options.on_result(results[k]);
-      } catch (...) {
-        failure = std::current_exception();
-        stop = true;
-      }
+  std::mutex report;         // on_result: one call at a time,
+  bool report_failed = false;  // and none after one threw
+  RunJobs(todo.size(), options.num_threads, [&](std::size_t k) {
+    results[k] = RunSample(run, todo[k], SampleSeed(options.base_seed, todo[k]));
+    if (!options.on_result) return;
+    std::lock_guard<std::mutex> lock(report);
+    if (report_failed) return;
+    try {
+      options.on_result(results[k]);
+    } catch (...) {
+      report_failed = true;
+      throw;
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  });
   return results;
 }
 

@@ -26,7 +26,12 @@ expect_error "rtol = 1e-300 is below 100 eps" --integrator rk45 --rtol 1e-300 --
 expect_error "--seed: '-1' must be a whole number >= 0" --seed -1 --out "$scratch/i"
 touch "$scratch/file"
 expect_error "cannot create output folder '$scratch/file/out'" --out "$scratch/file/out"
-for d in a b c d e f g h i; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
+printf 'controller:\n  k1: [300, 300]\n  k3: [1, 1]\n' >"$scratch/typo.yaml"
+expect_error "$scratch/typo.yaml:3: key 'controller.k3': unknown key (valid: period_s, c1," --params "$scratch/typo.yaml" --out "$scratch/j"
+printf 'sensors:\n  adc_bits: 40\n' >"$scratch/bits.yaml"
+expect_error "$scratch/bits.yaml:2: key 'sensors.adc_bits': 40, must be in \[1, 32\]" --params "$scratch/bits.yaml" --out "$scratch/k"
+expect_error "cannot open '$scratch/none.yaml'" --params "$scratch/none.yaml" --out "$scratch/l"
+for d in a b c d e f g h i j k l; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
 
 # A good run of one scenario and variant writes the files the README promises.
 "$bin" --only sine,AF_DSC --plant analytic --out "$scratch/ok" >/dev/null 2>"$scratch/progress" || fail "good run failed"
@@ -45,6 +50,22 @@ fi
 # The run's outcome: completed at T = 20 s, no reason.
 sed -n 2p "$scratch/ok/summary.csv" | grep -Eq '^sine,AF_DSC,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,completed,20,$' \
   || fail "summary.csv row: $(sed -n 2p "$scratch/ok/summary.csv")"
+
+# --print-params → edit → --params: the file's values are the run's, and a file that repeats the
+# defaults gives the same run bit for bit; options given on the command line win over the file.
+"$bin" --print-params --plant analytic >"$scratch/params.yaml" || fail "--print-params failed"
+grep -q "^backend: analytic" "$scratch/params.yaml" || fail "--print-params lost --plant: $(grep backend "$scratch/params.yaml")"
+"$bin" --only sine,AF_DSC --params "$scratch/params.yaml" --out "$scratch/same" >/dev/null 2>&1 || fail "run from the params file failed"
+[ "$(cut -d, -f1-4 "$scratch/same/summary.csv")" = "$(cut -d, -f1-4 "$scratch/ok/summary.csv")" ] || fail "the defaults' params file changed the run"
+grep -q "controller from \`$scratch/params.yaml\`" "$scratch/same/report.md" || fail "report.md does not name the params file"
+sed 's/^  k1: \[300, 300\]/  k1: [150, 150]/' "$scratch/params.yaml" >"$scratch/edited.yaml"
+grep -q "k1: \[150, 150\]" "$scratch/edited.yaml" || fail "the test could not edit k1"
+"$bin" --print-params --params "$scratch/edited.yaml" --integrator rk45 >"$scratch/reread.yaml" || fail "--print-params of the edited file failed"
+grep -q "k1: \[150, 150\]" "$scratch/reread.yaml" || fail "the edited k1 is not in force"
+grep -q "scheme: rk45" "$scratch/reread.yaml" || fail "--integrator did not win over the file"
+"$bin" --only sine,AF_DSC --params "$scratch/edited.yaml" --out "$scratch/edited" >/dev/null 2>&1 || fail "run from the edited file failed"
+[ "$(cut -d, -f3 "$scratch/edited/summary.csv" | sed -n 2p)" != "$(cut -d, -f3 "$scratch/ok/summary.csv" | sed -n 2p)" ] \
+  || fail "the edited k1 did not change the run"
 
 # The sine runs draw Figs 3-5; each figure's data holds what it plots, from t = 0.
 if command -v gnuplot >/dev/null; then
