@@ -10,7 +10,7 @@ namespace blocksim {
 
 Rk4Integrator::Rk4Integrator(double step_s) : step_(step_s) {
   if (!(step_s > 0) || !std::isfinite(step_s)) {
-    throw std::invalid_argument("Rk4Integrator: step_s = " + std::to_string(step_s) +
+    throw std::invalid_argument("Rk4Integrator: step_s = " + FormatNumber(step_s) +
                                 ", must be > 0");
   }
 }

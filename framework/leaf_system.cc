@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "framework/format.h"
 #include "framework/program.h"
 #include "framework/random.h"
 
@@ -44,7 +45,7 @@ void LeafSystem::AddPeriodicEvent(double period_s, double offset_s, UpdateMethod
                                   PublishMethod publish) {
   CheckStillDeclarable("a periodic event declared");
   if (!(period_s > 0) || !std::isfinite(period_s)) {
-    ThrowInvalid("periodic event period_s = " + std::to_string(period_s) + ", must be > 0");
+    ThrowInvalid("periodic event period_s = " + FormatNumber(period_s) + ", must be > 0");
   }
   if (!std::isfinite(offset_s)) ThrowInvalid("periodic event offset_s must be finite");
   periodic_events_.push_back({period_s, offset_s, update, publish});

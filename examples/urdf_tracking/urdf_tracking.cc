@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 
 #include "blocks/trajectories/csv_joint_trajectory.h"
@@ -16,6 +16,8 @@
 #include "blocks/trajectories/waypoint_trajectory.h"
 #include "diagrams/params_files.h"
 #include "examples/common/command_line.h"
+#include "examples/common/external_tools.h"
+#include "examples/common/text_output.h"
 #include "multibody/urdf_loader.h"
 
 using namespace blocksim;
@@ -54,28 +56,26 @@ std::unique_ptr<JointTrajectory> MakeReference(const std::string& kind, int n, d
   return csv;
 }
 
-bool HaveCommand(const std::string& name) {
-  return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
-}
-
-// Tracking error of each joint against t, from the log's columns (q_j at j, qd_j at n + j).
-void DrawErrors(const fs::path& out, const std::string& csv, int n, const std::string& title) {
+// Tracking error of each joint against t, from the log's columns q_j and qd_j (by name).
+bool DrawErrors(const fs::path& out, const std::string& csv, int n, const std::string& title) {
   const fs::path script = out / "errors.gp";
-  std::ofstream gp(script);
+  std::ostringstream gp;
   gp << "set terminal pngcairo noenhanced size 1000," << 250 + 150 * n << "\nset output '"
      << (out / "errors.png").string()
-     << "'\nset datafile separator ','\nset key autotitle columnhead\nset multiplot layout " << n
+     << "'\nset datafile separator ','\nset datafile columnheaders\nset multiplot layout " << n
      << ",1 title '" << title << "'\nset grid\nset autoscale xfix\n";
-  for (int j = 0; j < n; ++j) {
-    gp << "set ylabel 'e" << j + 1 << " [rad]'\n"
-       << (j + 1 == n ? "set xlabel 't [s]'\n" : "") << "plot '" << csv << "' using 1:($" << j + 2
-       << "-$" << n + j + 2 << ") with lines lw 1.5 title 'q" << j + 1 << " - qd" << j + 1 << "'\n";
+  for (int j = 1; j <= n; ++j) {
+    const std::string q = "q" + std::to_string(j), qd = "qd" + std::to_string(j);
+    gp << "set ylabel 'e" << j << " [rad]'\n" << (j == n ? "set xlabel 't [s]'\n" : "") << "plot '"
+       << csv << "' using 1:(column('" << q << "') - column('" << qd << "')) with lines lw 1.5 title '"
+       << q << " - " << qd << "'\n";
   }
   gp << "unset multiplot\n";
-  gp.close();
-  if (std::system(("gnuplot '" + script.string() + "' 2>/dev/null").c_str()) != 0) {
-    std::fprintf(stderr, "warning: gnuplot failed on %s; no errors.png\n", script.string().c_str());
-  }
+  WriteFileAtomically(script, gp.str());
+  if (DrawFigure(script, out / "errors.png")) return true;
+  std::fprintf(stderr, "warning: could not draw %s (gnuplot '%s')\n", (out / "errors.png").string().c_str(),
+               script.string().c_str());
+  return false;
 }
 
 }  // namespace
@@ -136,23 +136,16 @@ int main(int argc, char** argv) {
     fs::create_directories(out);
 
     // The controller's picture (the same wiring the run uses).
-    ControllerParams pictured = setup.controller;
-    const std::string dot = (out / "controller.dot").string();
-    std::ofstream(dot) << MakeController(variant, pictured)->GetGraphvizString();
-    if (HaveCommand("dot")) {
-      if (std::system(
-              ("dot -Tsvg '" + dot + "' -o '" + (out / "controller.svg").string() + "'").c_str()) !=
-          0) {
-        std::fprintf(stderr, "warning: dot failed on %s\n", dot.c_str());
-      }
-    }
+    const fs::path dot = out / "controller.dot";
+    WriteFileAtomically(dot, MakeController(variant, setup.controller)->GetGraphvizString());
+    for (const fs::path& svg : DrawDiagrams({dot}))
+      std::fprintf(stderr, "warning: could not draw %s (dot)\n", svg.string().c_str());
 
     const ClosedLoopRun r =
         RunRobotTracking(setup, variant, std::move(reference), duration, params.run);
     const std::string log = (out / "log.csv").string();
     WriteCsv(log, {&r.tracking, &r.estimates});
-    if (HaveCommand("gnuplot"))
-      DrawErrors(out, log, n, robot.name + ", " + variant_name + ", " + trajectory);
+    DrawErrors(out, log, n, robot.name + ", " + variant_name + ", " + trajectory);
 
     std::printf("%s (%d joints), %s, %s for %g s:\n", robot.name.c_str(), n, variant_name.c_str(),
                 trajectory.c_str(), duration);
@@ -166,7 +159,7 @@ int main(int argc, char** argv) {
     }
     std::printf("  %lld derivative evaluations; wrote %s, %s, %s\n",
                 static_cast<long long>(r.integrator.derivative_evaluations), log.c_str(),
-                (out / "errors.png").string().c_str(), dot.c_str());
+                (out / "errors.png").string().c_str(), dot.string().c_str());
     if (r.diverged) std::printf("stopped: %s\n", r.stop_reason.c_str());
     return r.diverged ? 1 : 0;
   } catch (const std::exception& e) {

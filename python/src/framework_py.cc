@@ -5,6 +5,7 @@
 #include "framework/diagram_builder.h"
 #include "framework/log.h"
 #include "framework/simulator.h"
+#include "framework/format.h"
 #include "python/src/bindings.h"
 #include "python/src/fields_py.h"
 
@@ -183,7 +184,7 @@ void BindFramework(py::module_& m) {
       .def("SetRandomSeed", &Context::SetRandomSeed, "seed"_a)
       .def("random_seed", &Context::random_seed)
       .def("__repr__", [](const Context& c) {
-        return "<Context of '" + c.system().path() + "' at t = " + std::to_string(c.time()) + ">";
+        return "<Context of '" + c.system().path() + "' at t = " + FormatNumber(c.time()) + ">";
       });
 
   py::enum_<IntegrationScheme>(m, "IntegrationScheme")
