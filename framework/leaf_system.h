@@ -5,11 +5,12 @@
 //   class Doubler : public LeafSystem {
 //    public:
 //     Doubler() : LeafSystem("doubler") {
-//       DeclareInputPort("u", 1);
+//       u_ = DeclareInputPort("u", 1).index();  // keep what the declaration returns
 //       DeclareOutputPort("y", 1, &Doubler::CalcY, DirectFeedthrough::All());
 //     }
 //    private:
-//     void CalcY(const LeafContext& c, VectorRef y) const { y = 2 * c.input(0); }
+//     void CalcY(const LeafContext& c, VectorRef y) const { y = 2 * c.input(u_); }
+//     int u_ = 0;  // input port
 //   };
 #include <cassert>
 #include <cstddef>

@@ -22,6 +22,7 @@ class AnalyticTwoLinkArm final : public LeafSystem {
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const override;
 
   TwoLinkModel model_;
+  int tau_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -23,7 +23,7 @@ SimbodyArm::SimbodyArm(const RobotDescription& robot, std::string name)
     ThrowInvalid(e.what());
   }
   if (num_joints_ == 0) ThrowInvalid("the robot '" + robot_.name + "' has no movable joint");
-  DeclareInputPort("tau", num_joints_);
+  tau_ = DeclareInputPort("tau", num_joints_).index();
   DeclareOutputPort("q", num_joints_, &SimbodyArm::CalcQ, DirectFeedthrough::None());
   DeclareOutputPort("qdot", num_joints_, &SimbodyArm::CalcQdot, DirectFeedthrough::None());
   DeclareContinuousState(Vector::Zero(2 * num_joints_));
@@ -43,7 +43,7 @@ void SimbodyArm::DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) con
   auto& workspace = *c.records_as<SimbodyScratch>().workspace;
   const auto x = c.continuous_state();
   xdot.head(num_joints_) = x.tail(num_joints_);
-  engine_->CalcAccelerations(workspace, x.data(), x.data() + num_joints_, c.input(0).data(),
+  engine_->CalcAccelerations(workspace, x.data(), x.data() + num_joints_, c.input(tau_).data(),
                              xdot.data() + num_joints_);
 }
 

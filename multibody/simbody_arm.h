@@ -39,6 +39,7 @@ class SimbodyArm final : public LeafSystem {
   RobotDescription robot_;
   int num_joints_;
   std::unique_ptr<SimbodyEngine> engine_;
+  int tau_ = 0;  // input port
 };
 
 }  // namespace blocksim

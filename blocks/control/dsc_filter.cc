@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "blocks/actuators/per_joint.h"
+#include "framework/format.h"
 
 namespace blocksim {
 
@@ -11,10 +12,10 @@ DscFilter::DscFilter(const Vector& time_constant_s, double period_s, std::string
   if (n_ == 0) ThrowInvalid("time_constant_s is empty");
   CheckPerJoint(path(), "time_constant_s", tau_, n_, Positive, "> 0");
   if (!(period_s > 0) || !std::isfinite(period_s)) {
-    ThrowInvalid("period_s = " + std::to_string(period_s) + ", must be > 0");
+    ThrowInvalid("period_s = " + FormatNumber(period_s) + ", must be > 0");
   }
   decay_ = (-period_s / tau_.array()).exp();
-  DeclareInputPort("u", n_);
+  u_ = DeclareInputPort("u", n_).index();
   DeclareOutputPort("xi", n_, &DscFilter::CalcXi, DirectFeedthrough::All());
   DeclareOutputPort("xi_dot", n_, &DscFilter::CalcXiDot, DirectFeedthrough::All());
   DeclareDiscreteState(Vector::Zero(n_ + 1));
@@ -22,15 +23,15 @@ DscFilter::DscFilter(const Vector& time_constant_s, double period_s, std::string
 }
 
 ConstVectorRef DscFilter::Xi(const LeafContext& c) const {
-  return Started(c) ? ConstVectorRef(c.discrete_state().data(), n_) : c.input(0);
+  return Started(c) ? ConstVectorRef(c.discrete_state().data(), n_) : c.input(u_);
 }
 
 void DscFilter::CalcXiDot(const LeafContext& c, VectorRef xi_dot) const {
-  xi_dot = (c.input(0) - Xi(c)).cwiseQuotient(tau_);  // eq. (31): ξ̇ = (α − ξ)/ς
+  xi_dot = (c.input(u_) - Xi(c)).cwiseQuotient(tau_);  // eq. (31): ξ̇ = (α − ξ)/ς
 }
 
 void DscFilter::Step(const LeafContext& c, VectorRef next) const {
-  const auto u = c.input(0);
+  const auto u = c.input(u_);
   next.head(n_) = u + (Xi(c) - u).cwiseProduct(decay_);
   next[n_] = 1.0;
 }

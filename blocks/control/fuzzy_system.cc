@@ -15,8 +15,8 @@ FuzzySystem::FuzzySystem(const Vector& spacing, std::string name)
   CheckPerJoint(path(), "spacing", spacing_, n, Positive, "> 0");
   num_rules_ = 1;
   for (int i = 0; i < n; ++i) num_rules_ *= kSets;
-  DeclareInputPort("x", n);
-  DeclareInputPort("weights", num_rules_);
+  x_ = DeclareInputPort("x", n).index();
+  weights_ = DeclareInputPort("weights", num_rules_).index();
   DeclareOutputPort("f", 1, &FuzzySystem::CalcF, DirectFeedthrough::All());
   DeclareOutputPort("basis", num_rules_, &FuzzySystem::CalcBasis, DirectFeedthrough::On({"x"}));
   basis_ = DeclareCacheEntry(num_rules_, &FuzzySystem::CalcBasisEntry);
@@ -51,7 +51,7 @@ void FuzzySystem::Basis(const double* x, double* basis) const {
 }
 
 void FuzzySystem::CalcF(const LeafContext& c, VectorRef f) const {
-  f[0] = c.input(1).dot(c.cache(basis_));  // eq. (22): f̂ = Wᵀ X
+  f[0] = c.input(weights_).dot(c.cache(basis_));  // eq. (22): f̂ = Wᵀ X
 }
 
 }  // namespace blocksim

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "framework/format.h"
+
 namespace blocksim {
 
 ProjectionAdaptation::ProjectionAdaptation(const ProjectionAdaptationParams& params, std::string name)
@@ -13,7 +15,7 @@ ProjectionAdaptation::ProjectionAdaptation(const ProjectionAdaptationParams& par
     ThrowInvalid("gain, lower, upper and initial must have the same size (" + std::to_string(n) + ")");
   }
   if (!(p_.period_s > 0) || !std::isfinite(p_.period_s)) {
-    ThrowInvalid("period_s = " + std::to_string(p_.period_s) + ", must be > 0");
+    ThrowInvalid("period_s = " + FormatNumber(p_.period_s) + ", must be > 0");
   }
   if (p_.signal_size != 0 && p_.signal_size != 1 && p_.signal_size != n) {
     ThrowInvalid("signal_size = " + std::to_string(p_.signal_size) + ", must be 0, 1 or " +
@@ -23,16 +25,16 @@ ProjectionAdaptation::ProjectionAdaptation(const ProjectionAdaptationParams& par
     const std::string at = "[" + std::to_string(i) + "]";
     if (!std::isfinite(p_.gain[i])) ThrowInvalid("gain" + at + " is not finite");
     if (!(p_.lower[i] <= p_.upper[i])) {
-      ThrowInvalid("lower" + at + " = " + std::to_string(p_.lower[i]) + " > upper" + at + " = " +
-                   std::to_string(p_.upper[i]));
+      ThrowInvalid("lower" + at + " = " + FormatNumber(p_.lower[i]) + " > upper" + at + " = " +
+                   FormatNumber(p_.upper[i]));
     }
     if (!(p_.initial[i] >= p_.lower[i] && p_.initial[i] <= p_.upper[i])) {
-      ThrowInvalid("initial" + at + " = " + std::to_string(p_.initial[i]) + " is outside [" +
-                   std::to_string(p_.lower[i]) + ", " + std::to_string(p_.upper[i]) + "]");
+      ThrowInvalid("initial" + at + " = " + FormatNumber(p_.initial[i]) + " is outside [" +
+                   FormatNumber(p_.lower[i]) + ", " + FormatNumber(p_.upper[i]) + "]");
     }
   }
-  DeclareInputPort("regressor", static_cast<int>(n));
-  if (p_.signal_size > 0) DeclareInputPort("signal", p_.signal_size);
+  regressor_ = DeclareInputPort("regressor", static_cast<int>(n)).index();
+  if (p_.signal_size > 0) signal_ = DeclareInputPort("signal", p_.signal_size).index();
   DeclareOutputPort("estimate", static_cast<int>(n), &ProjectionAdaptation::CalcEstimate,
                     DirectFeedthrough::None());
   DeclareDiscreteState(p_.initial);
@@ -41,14 +43,14 @@ ProjectionAdaptation::ProjectionAdaptation(const ProjectionAdaptationParams& par
 
 void ProjectionAdaptation::Step(const LeafContext& c, VectorRef next) const {
   const double* theta = c.discrete_state().data();
-  const double* regressor = c.input(0).data();
+  const double* regressor = c.input(regressor_).data();
   const double* gain = p_.gain.data();
   const double* lower = p_.lower.data();
   const double* upper = p_.upper.data();
   const Eigen::Index n = next.size();
   // signal: none, one value for all elements, or one per element (stride 0 or 1)
   const double one = 1.0;
-  const double* signal = p_.signal_size == 0 ? &one : c.input(1).data();
+  const double* signal = p_.signal_size == 0 ? &one : c.input(signal_).data();
   const Eigen::Index stride = p_.signal_size > 1 ? 1 : 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double rate = gain[i] * regressor[i] * signal[i * stride];

@@ -34,6 +34,7 @@ class ProjectionAdaptation final : public LeafSystem {
   void Step(const LeafContext& c, VectorRef next) const;
 
   ProjectionAdaptationParams p_;
+  int regressor_ = 0, signal_ = 0;  // input ports
 };
 
 }  // namespace blocksim

@@ -16,7 +16,7 @@ class DiscreteDerivative final : public LeafSystem {
     if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty())
       ThrowInvalid(problem);
     if (size <= 0) ThrowInvalid("size = " + std::to_string(size) + ", must be > 0");
-    DeclareInputPort("u", n_);
+    u_ = DeclareInputPort("u", n_).index();
     DeclareOutputPort("y", n_, &DiscreteDerivative::CalcY, DirectFeedthrough::None(),
                       ReadsTimeOrState::kNo);
     DeclareDiscreteState(Vector::Zero(2 * n_ + 1));
@@ -27,7 +27,7 @@ class DiscreteDerivative final : public LeafSystem {
   void CalcY(const LeafContext& c, VectorRef y) const { y = c.discrete_state().segment(n_, n_); }
   void Sample(const LeafContext& c, VectorRef next) const {
     const auto x = c.discrete_state();
-    const auto u = c.input(0);
+    const auto u = c.input(u_);
     const bool started = x[2 * n_] != 0.0;
     next.segment(n_, n_) = started ? Vector((u - x.head(n_)) / period_) : Vector(Vector::Zero(n_));
     next.head(n_) = u;
@@ -35,6 +35,7 @@ class DiscreteDerivative final : public LeafSystem {
   }
   int n_;
   double period_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -22,7 +22,7 @@ class DiscreteTimeDelay final : public LeafSystem {
       ThrowInvalid("delay_samples = " + std::to_string(delay_samples) + ", must be >= 0");
     if (n_ == 0 || !initial.allFinite())
       ThrowInvalid("initial must be finite with at least one element");
-    DeclareInputPort("u", n_);
+    u_ = DeclareInputPort("u", n_).index();
     DeclareOutputPort("y", n_, &DiscreteTimeDelay::CalcY, DirectFeedthrough::None(),
                       ReadsTimeOrState::kNo);
     DeclareDiscreteState(initial.replicate(slots_, 1));
@@ -37,9 +37,10 @@ class DiscreteTimeDelay final : public LeafSystem {
   void Shift(const LeafContext& c, VectorRef next) const {
     const auto x = c.discrete_state();
     next.head((slots_ - 1) * n_) = x.tail((slots_ - 1) * n_);
-    next.tail(n_) = c.input(0);
+    next.tail(n_) = c.input(u_);
   }
   int n_, slots_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -19,7 +19,7 @@ class FirstOrderLowPassFilter final : public LeafSystem {
       ThrowInvalid("time_constant_s = " + FormatNumber(time_constant_s) + ", must be > 0");
     }
     if (size <= 0) ThrowInvalid("size = " + std::to_string(size) + ", must be > 0");
-    DeclareInputPort("u", size);
+    u_ = DeclareInputPort("u", size).index();
     DeclareOutputPort("y", size, &FirstOrderLowPassFilter::CalcY, DirectFeedthrough::None());
     DeclareContinuousState(Vector::Zero(size));
   }
@@ -27,9 +27,10 @@ class FirstOrderLowPassFilter final : public LeafSystem {
  private:
   void CalcY(const LeafContext& c, VectorRef y) const { y = c.continuous_state(); }
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef ydot) const override {
-    ydot = (c.input(0) - c.continuous_state()) / tau_;
+    ydot = (c.input(u_) - c.continuous_state()) / tau_;
   }
   double tau_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

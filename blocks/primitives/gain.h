@@ -15,15 +15,16 @@ class Gain final : public LeafSystem {
   explicit Gain(const Matrix& k, std::string name = "gain") : LeafSystem(std::move(name)), k_(k) {
     if (k.size() == 0) ThrowInvalid("gain matrix is empty");
     if (!k.allFinite()) ThrowInvalid("gain must be finite");
-    DeclareInputPort("u", static_cast<int>(k.cols()));
+    u_ = DeclareInputPort("u", static_cast<int>(k.cols())).index();
     DeclareOutputPort("y", static_cast<int>(k.rows()), &Gain::CalcY, DirectFeedthrough::All(),
                       ReadsTimeOrState::kNo);
   }
   const Matrix& k() const { return k_; }
 
  private:
-  void CalcY(const LeafContext& c, VectorRef y) const { y.noalias() = k_ * c.input(0); }
+  void CalcY(const LeafContext& c, VectorRef y) const { y.noalias() = k_ * c.input(u_); }
   Matrix k_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -12,7 +12,7 @@ class Integrator final : public LeafSystem {
       : LeafSystem(std::move(name)) {
     if (initial.size() == 0) ThrowInvalid("initial state must have at least one element");
     const int n = static_cast<int>(initial.size());
-    DeclareInputPort("u", n);
+    u_ = DeclareInputPort("u", n).index();
     DeclareOutputPort("y", n, &Integrator::CalcY, DirectFeedthrough::None());
     DeclareContinuousState(initial);
   }
@@ -22,8 +22,9 @@ class Integrator final : public LeafSystem {
  private:
   void CalcY(const LeafContext& c, VectorRef y) const { y = c.continuous_state(); }
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const override {
-    xdot = c.input(0);
+    xdot = c.input(u_);
   }
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -29,7 +29,7 @@ void StateSpace::Validate(const std::string& who) const {
 LinearSystem::LinearSystem(const StateSpace& ss, std::string name)
     : LeafSystem(std::move(name)), ss_(ss) {
   ss_.Validate(path());
-  DeclareInputPort("u", static_cast<int>(ss_.B.cols()));
+  u_ = DeclareInputPort("u", static_cast<int>(ss_.B.cols())).index();
   DeclareOutputPort("y", static_cast<int>(ss_.C.rows()), &LinearSystem::CalcY,
                     ss_.HasFeedthrough() ? DirectFeedthrough::All() : DirectFeedthrough::None());
   if (ss_.A.rows() > 0) DeclareContinuousState(Vector::Zero(ss_.A.rows()));  // none: a pure gain
@@ -37,12 +37,12 @@ LinearSystem::LinearSystem(const StateSpace& ss, std::string name)
 
 void LinearSystem::CalcY(const LeafContext& c, VectorRef y) const {
   y.noalias() = ss_.C * c.continuous_state();
-  if (ss_.HasFeedthrough()) y.noalias() += ss_.D * c.input(0);
+  if (ss_.HasFeedthrough()) y.noalias() += ss_.D * c.input(u_);
 }
 
 void LinearSystem::DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const {
   xdot.noalias() = ss_.A * c.continuous_state();
-  xdot.noalias() += ss_.B * c.input(0);
+  xdot.noalias() += ss_.B * c.input(u_);
 }
 
 DiscreteLinearSystem::DiscreteLinearSystem(const StateSpace& ss, double period_s, std::string name)
@@ -50,7 +50,7 @@ DiscreteLinearSystem::DiscreteLinearSystem(const StateSpace& ss, double period_s
   ss_.Validate(path());
   if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty())
     ThrowInvalid(problem);
-  DeclareInputPort("u", static_cast<int>(ss_.B.cols()));
+  u_ = DeclareInputPort("u", static_cast<int>(ss_.B.cols())).index();
   DeclareOutputPort("y", static_cast<int>(ss_.C.rows()), &DiscreteLinearSystem::CalcY,
                     ss_.HasFeedthrough() ? DirectFeedthrough::All() : DirectFeedthrough::None(),
                     ReadsTimeOrState::kNo);
@@ -62,12 +62,12 @@ DiscreteLinearSystem::DiscreteLinearSystem(const StateSpace& ss, double period_s
 
 void DiscreteLinearSystem::CalcY(const LeafContext& c, VectorRef y) const {
   y.noalias() = ss_.C * c.discrete_state();
-  if (ss_.HasFeedthrough()) y.noalias() += ss_.D * c.input(0);
+  if (ss_.HasFeedthrough()) y.noalias() += ss_.D * c.input(u_);
 }
 
 void DiscreteLinearSystem::Step(const LeafContext& c, VectorRef next) const {
   next.noalias() = ss_.A * c.discrete_state();
-  next.noalias() += ss_.B * c.input(0);
+  next.noalias() += ss_.B * c.input(u_);
 }
 
 }  // namespace blocksim

@@ -27,6 +27,7 @@ class LinearSystem : public LeafSystem {
   void CalcY(const LeafContext& c, VectorRef y) const;
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const override;
   StateSpace ss_;
+  int u_ = 0;  // input port
 };
 
 /// DiscreteLinearSystem   at t_k = k·period: x ← A x + B u(t_k);  y = C x + D u
@@ -43,6 +44,7 @@ class DiscreteLinearSystem final : public LeafSystem {
   void CalcY(const LeafContext& c, VectorRef y) const;
   void Step(const LeafContext& c, VectorRef next) const;
   StateSpace ss_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -18,7 +18,7 @@ class LogSink final : public LeafSystem {
           double offset_s = 0.0)
       : LeafSystem(std::move(name)), column_names_(std::move(column_names)) {
     if (column_names_.empty()) ThrowInvalid("needs at least one column name");
-    DeclareInputPort("u", static_cast<int>(column_names_.size()));
+    u_ = DeclareInputPort("u", static_cast<int>(column_names_.size())).index();
     DeclarePeriodicPublish(period_s, offset_s, &LogSink::Record);
   }
 
@@ -53,11 +53,12 @@ class LogSink final : public LeafSystem {
   void Record(const LeafContext& c, LeafRecords& records) const {
     auto& log = AsLog(records);
     log.times.push_back(c.time());
-    const auto u = c.input(0);
+    const auto u = c.input(u_);
     log.values.insert(log.values.end(), u.data(), u.data() + u.size());
   }
 
   std::vector<std::string> column_names_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

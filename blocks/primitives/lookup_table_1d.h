@@ -37,7 +37,7 @@ class LookupTable1d final : public LeafSystem {
                      "] = " + FormatNumber(x_[k]) + " after " + FormatNumber(x_[k - 1]));
       }
     }
-    DeclareInputPort("u", size);
+    u_ = DeclareInputPort("u", size).index();
     DeclareOutputPort("y", size, &LookupTable1d::CalcY, DirectFeedthrough::All(),
                       ReadsTimeOrState::kNo);
   }
@@ -54,11 +54,12 @@ class LookupTable1d final : public LeafSystem {
 
  private:
   void CalcY(const LeafContext& c, VectorRef y) const {
-    const auto u = c.input(0);
+    const auto u = c.input(u_);
     for (Eigen::Index i = 0; i < y.size(); ++i) y[i] = Lookup(u[i]);
   }
   std::vector<double> x_, y_;
   Outside outside_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

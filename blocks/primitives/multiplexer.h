@@ -50,11 +50,11 @@ class Demultiplexer final : public LeafSystem {
       starts_.push_back(total);
       total += s;
     }
-    DeclareInputPort("u", total);
+    u_ = DeclareInputPort("u", total).index();
     for (std::size_t i = 0; i < sizes.size(); ++i) {
       DeclareOutputPort("y" + std::to_string(i), sizes[i],
                         [this, i](const LeafContext& c, VectorRef y) {
-                          y = c.input(0).segment(starts_[i], y.size());
+                          y = c.input(u_).segment(starts_[i], y.size());
                         },
                         DirectFeedthrough::All(), ReadsTimeOrState::kNo);
     }
@@ -62,6 +62,7 @@ class Demultiplexer final : public LeafSystem {
 
  private:
   std::vector<int> starts_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

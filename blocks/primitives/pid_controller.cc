@@ -50,14 +50,14 @@ bool HoldIntegral(double unsaturated, double lower, double upper, double error) 
 PidController::PidController(const PidGains& gains, std::string name)
     : LeafSystem(std::move(name)), g_(gains), n_(gains.num_channels()) {
   g_.Validate(path());
-  DeclareInputPort("e", n_);
+  e_ = DeclareInputPort("e", n_).index();
   DeclareOutputPort("u", n_, &PidController::CalcU, DirectFeedthrough::All());
   DeclareContinuousState(Vector::Zero(2 * n_));
 }
 
 double PidController::Unsaturated(const LeafContext& c, int i) const {
   const auto x = c.continuous_state();
-  const double e = c.input(0)[i];
+  const double e = c.input(e_)[i];
   const double d = (g_.kd[i] * e - x[n_ + i]) / g_.derivative_filter_s[i];
   return g_.kp[i] * e + x[i] + d;
 }
@@ -69,7 +69,7 @@ void PidController::CalcU(const LeafContext& c, VectorRef u) const {
 void PidController::DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const {
   const auto x = c.continuous_state();
   for (int i = 0; i < n_; ++i) {
-    const double e = c.input(0)[i];
+    const double e = c.input(e_)[i];
     const bool hold = HoldIntegral(Unsaturated(c, i), g_.lower[i], g_.upper[i], e);
     xdot[i] = hold ? 0.0 : g_.ki[i] * e;                                    // İ = ki e
     xdot[n_ + i] = (g_.kd[i] * e - x[n_ + i]) / g_.derivative_filter_s[i];  // ẇ = D
@@ -82,7 +82,7 @@ DiscretePidController::DiscretePidController(const PidGains& gains, double perio
   g_.Validate(path());
   if (const std::string problem = SamplePeriodProblem(period_s); !problem.empty())
     ThrowInvalid(problem);
-  DeclareInputPort("e", n_);
+  e_ = DeclareInputPort("e", n_).index();
   DeclareOutputPort("u", n_, &DiscretePidController::CalcU, DirectFeedthrough::None(),
                     ReadsTimeOrState::kNo);
   DeclareDiscreteState(Vector::Zero(4 * n_ + 1));
@@ -91,7 +91,7 @@ DiscretePidController::DiscretePidController(const PidGains& gains, double perio
 
 void DiscretePidController::Sample(const LeafContext& c, VectorRef next) const {
   const auto x = c.discrete_state();
-  const auto e = c.input(0);
+  const auto e = c.input(e_);
   const bool started = x[4 * n_] != 0.0;
   for (int i = 0; i < n_; ++i) {
     const double integral = x[i], tau = g_.derivative_filter_s[i];

@@ -31,6 +31,7 @@ class PidController final : public LeafSystem {
   double Unsaturated(const LeafContext& c, int i) const;
   PidGains g_;
   int n_;
+  int e_ = 0;  // input port
 };
 
 /// DiscretePidController   at t_k = k·Ts, held over [t_k, t_k+1):
@@ -54,6 +55,7 @@ class DiscretePidController final : public LeafSystem {
   PidGains g_;
   int n_;
   double period_;
+  int e_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "framework/format.h"
 #include "framework/leaf_system.h"
 
 namespace blocksim {
@@ -26,8 +27,8 @@ class Pulse final : public LeafSystem {
     }
     if (!std::isfinite(start_s)) ThrowInvalid("start_s must be finite");
     if (!(width_s > 0) || !(period_s > width_s) || !std::isfinite(period_s)) {
-      ThrowInvalid("needs 0 < width_s < period_s; got width_s = " + std::to_string(width_s) +
-                   ", period_s = " + std::to_string(period_s));
+      ThrowInvalid("needs 0 < width_s < period_s; got width_s = " + FormatNumber(width_s) +
+                   ", period_s = " + FormatNumber(period_s));
     }
     if (count < 0) ThrowInvalid("count = " + std::to_string(count) + ", must be >= 0");
     DeclareOutputPort("y", static_cast<int>(amplitude.size()), &Pulse::CalcY,

@@ -18,7 +18,7 @@ class Quantizer final : public LeafSystem {
       ThrowInvalid("step = " + FormatNumber(step) + ", must be > 0");
     if (!std::isfinite(offset))
       ThrowInvalid("offset = " + FormatNumber(offset) + ", must be finite");
-    DeclareInputPort("u", size);
+    u_ = DeclareInputPort("u", size).index();
     DeclareOutputPort("y", size, &Quantizer::CalcY, DirectFeedthrough::All(),
                       ReadsTimeOrState::kNo);
   }
@@ -26,10 +26,11 @@ class Quantizer final : public LeafSystem {
 
  private:
   void CalcY(const LeafContext& c, VectorRef y) const {
-    const auto u = c.input(0);
+    const auto u = c.input(u_);
     for (Eigen::Index i = 0; i < y.size(); ++i) y[i] = Quantize(u[i]);
   }
   double step_, offset_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -26,7 +26,7 @@ class RateLimiter final : public LeafSystem {
       ThrowInvalid("rising_per_s = " + FormatNumber(rising_per_s) +
                    ", falling_per_s = " + FormatNumber(falling_per_s) + ": both must be > 0");
     }
-    DeclareInputPort("u", n_);
+    u_ = DeclareInputPort("u", n_).index();
     DeclareOutputPort("y", n_, &RateLimiter::CalcY, DirectFeedthrough::None(),
                       ReadsTimeOrState::kNo);
     DeclareDiscreteState(Vector::Zero(n_ + 1));  // [y, started]
@@ -37,7 +37,7 @@ class RateLimiter final : public LeafSystem {
   void CalcY(const LeafContext& c, VectorRef y) const { y = c.discrete_state().head(n_); }
   void Sample(const LeafContext& c, VectorRef next) const {
     const auto x = c.discrete_state();
-    const auto u = c.input(0);
+    const auto u = c.input(u_);
     const bool started = x[n_] != 0.0;
     for (int i = 0; i < n_; ++i)
       next[i] = started ? x[i] + std::clamp(u[i] - x[i], -down_, up_) : u[i];
@@ -45,6 +45,7 @@ class RateLimiter final : public LeafSystem {
   }
   int n_;
   double up_, down_;  // the largest rise and fall per sample
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -19,16 +19,17 @@ class Saturation final : public LeafSystem {
                      " > upper[" + std::to_string(i) + "] = " + std::to_string(upper[i]));
       }
     }
-    DeclareInputPort("u", static_cast<int>(lower.size()));
+    u_ = DeclareInputPort("u", static_cast<int>(lower.size())).index();
     DeclareOutputPort("y", static_cast<int>(lower.size()), &Saturation::CalcY,
                       DirectFeedthrough::All(), ReadsTimeOrState::kNo);
   }
 
  private:
   void CalcY(const LeafContext& c, VectorRef y) const {
-    y = c.input(0).cwiseMax(lower_).cwiseMin(upper_);
+    y = c.input(u_).cwiseMax(lower_).cwiseMin(upper_);
   }
   Vector lower_, upper_;
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

@@ -1,6 +1,7 @@
 #pragma once
 #include <cmath>
 
+#include "framework/format.h"
 #include "framework/leaf_system.h"
 
 namespace blocksim {
@@ -19,10 +20,10 @@ class ZeroOrderHold final : public LeafSystem {
                 double offset_s = 0.0)
       : LeafSystem(std::move(name)) {
     if (!(period_s > 0) || !std::isfinite(period_s)) {
-      ThrowInvalid("period_s = " + std::to_string(period_s) + ", must be > 0");
+      ThrowInvalid("period_s = " + FormatNumber(period_s) + ", must be > 0");
     }
     const int n = static_cast<int>(initial.size());
-    DeclareInputPort("u", n);
+    u_ = DeclareInputPort("u", n).index();
     DeclareOutputPort("y", n, &ZeroOrderHold::CalcY, DirectFeedthrough::None(),
                       ReadsTimeOrState::kNo);
     DeclareDiscreteState(initial);
@@ -31,7 +32,8 @@ class ZeroOrderHold final : public LeafSystem {
 
  private:
   void CalcY(const LeafContext& c, VectorRef y) const { y = c.discrete_state(); }
-  void Latch(const LeafContext& c, VectorRef next) const { next = c.input(0); }
+  void Latch(const LeafContext& c, VectorRef next) const { next = c.input(u_); }
+  int u_ = 0;  // input port
 };
 
 }  // namespace blocksim

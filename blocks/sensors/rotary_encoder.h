@@ -25,7 +25,7 @@ class RotaryEncoder final : public LeafSystem {
     CheckPerJoint(
         path(), "offset_rad", offset_, n, [](double) { return true; }, "finite");
     increment_ = (2 * M_PI) / counts_per_revolution.array();
-    DeclareInputPort("q", n);
+    q_ = DeclareInputPort("q", n).index();
     DeclareOutputPort("y", n, &RotaryEncoder::CalcY, DirectFeedthrough::All(),
                       ReadsTimeOrState::kNo);
   }
@@ -36,12 +36,13 @@ class RotaryEncoder final : public LeafSystem {
 
  private:
   void CalcY(const LeafContext& c, VectorRef y) const {
-    const auto q = c.input(0);
+    const auto q = c.input(q_);
     for (Eigen::Index j = 0; j < y.size(); ++j) {
       y[j] = offset_[j] + increment_[j] * std::floor((q[j] - offset_[j]) / increment_[j]);
     }
   }
   Vector offset_, increment_;
+  int q_ = 0;  // input port
 };
 
 }  // namespace blocksim
