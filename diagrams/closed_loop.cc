@@ -104,6 +104,19 @@ Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, 
 
 }  // namespace
 
+const std::vector<LoggedSignal>& TrackingSignals() {
+  static const std::vector<LoggedSignal> signals{
+      {"q", SignalSource::kPlant, "q"},
+      {"qd", SignalSource::kReference, "qd"},
+      {"dq", SignalSource::kPlant, "qdot"},
+      {"V", SignalSource::kController, "V"},
+      {"i", SignalSource::kPlant, "i"},
+      {"chi", SignalSource::kController, "chi"},
+      {"Tf_hat", SignalSource::kController, "friction_hat"},
+  };
+  return signals;
+}
+
 ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
                            std::unique_ptr<Diagram> controller,
                            std::shared_ptr<JointTrajectory> reference,
@@ -149,21 +162,28 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
     return loop;
   }
   // Loggers at every controller sample.
-  auto& tracking = b.AddSystem<Multiplexer>(std::vector<int>(7, n), "tracking_signals");
-  b.Connect(plant.get_output_port("q"), tracking.get_input_port("u0"));
-  b.Connect(loop.reference->get_output_port("qd"), tracking.get_input_port("u1"));
-  b.Connect(plant.get_output_port("qdot"), tracking.get_input_port("u2"));
-  b.Connect(ctrl.get_output_port("V"), tracking.get_input_port("u3"));
-  b.Connect(plant.get_output_port("i"), tracking.get_input_port("u4"));
-  b.Connect(ctrl.get_output_port("chi"), tracking.get_input_port("u5"));
-  b.Connect(ctrl.get_output_port("friction_hat"), tracking.get_input_port("u6"));
-  loop.tracking_log = &b.AddSystem<LogSink>(
-      JointColumns({"q", "qd", "dq", "V", "i", "chi", "Tf_hat"}, n), period_s, "tracking_log");
+  const std::vector<LoggedSignal>& signals = TrackingSignals();
+  auto& tracking = b.AddSystem<Multiplexer>(std::vector<int>(signals.size(), n), "tracking_signals");
+  auto source_of = [&](SignalSource source) -> const System& {
+    switch (source) {
+      case SignalSource::kPlant: return plant;
+      case SignalSource::kReference: return *loop.reference;
+      case SignalSource::kController: break;
+    }
+    return ctrl;
+  };
+  std::vector<std::string> stems;
+  for (std::size_t k = 0; k < signals.size(); ++k) {
+    const OutputPort& out = source_of(signals[k].source).get_output_port(signals[k].port);
+    b.Connect(out, tracking.get_input_port("u" + std::to_string(k)));
+    stems.push_back(signals[k].stem);
+  }
+  loop.tracking_log = &b.AddSystem<LogSink>(JointColumns(stems, n), period_s, "tracking_log");
   b.Connect(tracking.get_output_port("y"), loop.tracking_log->get_input_port("u"));
 
   if (logging.estimates_period_s > 0) {
-    const std::vector<std::string>& names = EstimateOutputNames();
-    const std::vector<std::string> per_joint(names.begin(), names.end() - 1);  // all but W2
+    std::vector<std::string> per_joint;
+    for (const EstimateOutput& e : EstimateOutputs()) per_joint.push_back(e.port);
     auto& estimates =
         b.AddSystem<Multiplexer>(std::vector<int>(per_joint.size(), n), "estimate_signals");
     for (std::size_t k = 0; k < per_joint.size(); ++k) {
@@ -251,15 +271,17 @@ ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start
   if (loop.tracking_log) r.tracking = loop.tracking_log->TakeLog(c);
   if (loop.estimates_log) r.estimates = loop.estimates_log->TakeLog(c);
   if (loop.w2_log) r.w2 = loop.w2_log->TakeLog(c);
-  // RMS over the samples t_k ∈ [0, T) that were reached.
+  // RMS over the samples t_k ∈ [0, T) that were reached, of q − qd.
   Vector sum = Vector::Zero(n);
+  const int q1 = r.tracking.num_samples() ? r.tracking.ColumnIndex("q1") : 0;
+  const int qd1 = r.tracking.num_samples() ? r.tracking.ColumnIndex("qd1") : 0;
   r.max_abs_error_rad = Vector::Zero(n);
   std::size_t count = 0;
   for (std::size_t k = 0; k < r.tracking.num_samples(); ++k) {
     const double t = r.tracking.times[k];
     if (t < 0 || t >= duration_s) continue;
     for (int j = 0; j < n; ++j) {
-      const double err = r.tracking.value(k, j) - r.tracking.value(k, n + j);
+      const double err = r.tracking.value(k, q1 + j) - r.tracking.value(k, qd1 + j);
       sum[j] += err * err;
       r.max_abs_error_rad[j] = std::max(r.max_abs_error_rad[j], std::abs(err));
     }

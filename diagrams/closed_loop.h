@@ -34,14 +34,26 @@ struct ClosedLoopLogging {
   }
 };
 
+/// A signal of the tracking log: n columns (stem and joint: "q1" … "qn") from an output port of
+/// the plant, the reference or the controller.
+enum class SignalSource { kPlant, kReference, kController };
+struct LoggedSignal {
+  const char* stem;
+  SignalSource source;
+  const char* port;
+};
+/// The tracking log's signals in column order: the loggers, the column names, the RMS and the
+/// programs' logs and figures read this list.
+const std::vector<LoggedSignal>& TrackingSignals();
+
 struct ClosedLoop {
   std::unique_ptr<Diagram> diagram;
   int num_joints = 0;
   ArmPlant plant;  // leaves inside `diagram`
   const JointTrajectory* reference = nullptr;
   const Diagram* controller = nullptr;
-  const LogSink* tracking_log = nullptr;   // q, qd, dq, V, i, chi, Tf_hat (n each)
-  const LogSink* estimates_log = nullptr;  // rho2, rho3, sigma0..2, theta, B_*, m_* (n each)
+  const LogSink* tracking_log = nullptr;   // TrackingSignals() (n each)
+  const LogSink* estimates_log = nullptr;  // EstimateOutputs() (n each)
   const LogSink* w2_log = nullptr;         // every fuzzy weight, joint by joint
   /// The one-sample computation delay of the chain (SensorOptions::computation_delay), or null.
   const DiscreteTimeDelay* computation_delay = nullptr;

@@ -1,5 +1,6 @@
 #include "diagrams/controllers.h"
 
+#include <map>
 #include <stdexcept>
 
 #include "blocks/control/deadzone_inverse.h"
@@ -18,53 +19,84 @@
 
 namespace blocksim {
 
+const std::vector<VariantInfo>& VariantTable() {
+  //                                              sliding  deadzone  friction
+  static const std::vector<VariantInfo> table{
+      {Variant::kAfDsc, "AF_DSC", {false, false, false}},
+      {Variant::kAfDsmc, "AF_DSMC", {true, false, false}},
+      {Variant::kAfDsmcD, "AF_DSMC_D", {true, true, false}},
+      {Variant::kAfDsmcDf, "AF_DSMC_DF", {true, true, true}},
+      {Variant::kAfDscDf, "AF_DSC_DF", {false, true, true}},
+  };
+  return table;
+}
+
+const NameTable<Variant>& VariantNames() {
+  static const NameTable<Variant> names = [] {
+    NameTable<Variant> n;
+    for (const VariantInfo& v : VariantTable()) n.emplace_back(v.variant, v.name);
+    return n;
+  }();
+  return names;
+}
+
 const std::vector<Variant>& AllVariants() {
-  static const std::vector<Variant> all{Variant::kAfDsc, Variant::kAfDsmc, Variant::kAfDsmcD,
-                                        Variant::kAfDsmcDf, Variant::kAfDscDf};
+  static const std::vector<Variant> all = [] {
+    std::vector<Variant> v;
+    for (const VariantInfo& info : VariantTable()) v.push_back(info.variant);
+    return v;
+  }();
   return all;
 }
 
-std::string VariantName(Variant variant) {
-  switch (variant) {
-    case Variant::kAfDsc: return "AF_DSC";
-    case Variant::kAfDsmc: return "AF_DSMC";
-    case Variant::kAfDsmcD: return "AF_DSMC_D";
-    case Variant::kAfDsmcDf: return "AF_DSMC_DF";
-    case Variant::kAfDscDf: return "AF_DSC_DF";
-  }
-  throw std::logic_error("unknown variant");
+std::string VariantName(Variant variant) { return NameOf(VariantNames(), variant); }
+
+Variant ParseVariant(const std::string& name) { return ParseName(VariantNames(), name, "variant"); }
+
+const std::vector<std::string>& ControllerInputNames() {
+  static const std::vector<std::string> names{"qd", "qd_dot", "q", "qdot", "i"};
+  return names;
 }
 
-Variant ParseVariant(const std::string& name) {
-  std::string valid;
-  for (Variant v : AllVariants()) {
-    if (VariantName(v) == name) return v;
-    valid += (valid.empty() ? "" : ", ") + VariantName(v);
-  }
-  throw std::invalid_argument("unknown variant '" + name + "' (valid: " + valid + ")");
+const std::vector<EstimateOutput>& EstimateOutputs() {
+  static const std::vector<EstimateOutput> outputs{
+      {"rho2", &EstimateLaws::rho2, AdaptedBy::kEveryVariant},
+      {"rho3", &EstimateLaws::rho3, AdaptedBy::kEveryVariant},
+      {"sigma0", &EstimateLaws::sigma0, AdaptedBy::kFrictionObserver},
+      {"sigma1", &EstimateLaws::sigma1, AdaptedBy::kFrictionObserver},
+      {"sigma2", &EstimateLaws::sigma2, AdaptedBy::kFrictionObserver},
+      {"theta", &EstimateLaws::theta, AdaptedBy::kFrictionObserver},
+      {"B_right", &EstimateLaws::b_right, AdaptedBy::kDeadzoneInverse},
+      {"B_left", &EstimateLaws::b_left, AdaptedBy::kDeadzoneInverse},
+      {"m_right", &EstimateLaws::m_right, AdaptedBy::kDeadzoneInverse},
+      {"m_left", &EstimateLaws::m_left, AdaptedBy::kDeadzoneInverse},
+  };
+  return outputs;
 }
 
 const std::vector<std::string>& EstimateOutputNames() {
-  static const std::vector<std::string> names{"rho2",  "rho3",    "sigma0", "sigma1",
-                                              "sigma2", "theta",  "B_right", "B_left",
-                                              "m_right", "m_left", "W2"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const EstimateOutput& e : EstimateOutputs()) n.push_back(e.port);
+    n.push_back("W2");
+    return n;
+  }();
   return names;
 }
 
 namespace {
 
-// Which blocks a variant wires in.
-struct Features {
-  bool sliding_surface;
-  bool deadzone_inverse;
-  bool friction_observer;
-};
+const EstimateOutput& EstimateByPort(const std::string& port) {
+  for (const EstimateOutput& e : EstimateOutputs())
+    if (port == e.port) return e;
+  throw std::logic_error("no estimate output '" + port + "'");
+}
 
 // One controller diagram being wired: one method per feature of CONTROL.md 4, each adding its
 // blocks and keeping the output ports the later features read.
 class ControllerWiring {
  public:
-  ControllerWiring(const std::string& name, const ControllerParams& params, Features features)
+  ControllerWiring(const std::string& name, const ControllerParams& params, VariantFeatures features)
       : b_(name), p_(params), f_(features), n_(params.num_joints()) {}
 
   std::unique_ptr<Diagram> Wire() {
@@ -87,15 +119,28 @@ class ControllerWiring {
                                    signal_size},
         name);
   }
-  const OutputPort& Constant(const Vector& value, const std::string& name) {
-    return b_.AddSystem<ConstantSource>(value, name).get_output_port("y");
+  // The law of estimate `port`, its estimate exported as `port`.
+  ProjectionAdaptation& AddEstimate(const std::string& port, int signal_size) {
+    auto& law = AddLaw(p_.laws.*EstimateByPort(port).law, signal_size, port);
+    estimates_[port] = &law.get_output_port("estimate");
+    return law;
   }
+  // The estimates of a feature the variant does not wire in: constant at their initial values.
+  void ConstantEstimates(AdaptedBy feature) {
+    for (const EstimateOutput& e : EstimateOutputs()) {
+      if (e.adapted_by != feature) continue;
+      estimates_[e.port] =
+          &b_.AddSystem<ConstantSource>((p_.laws.*e.law).initial, e.port).get_output_port("y");
+    }
+  }
+  // An input of the diagram; exported in ControllerInputNames' order by ExportSignals.
+  void Input(const InputPort& port, const std::string& name) { inputs_[name].push_back(&port); }
   Vector Gains(const Vector& v) const { return f_.sliding_surface ? v : Vector::Zero(n_); }
 
   // M_n(q) and g_n = M_n(q)⁻¹ (4.1), once per sample for every block that needs them.
   void AddNominalModel() {
     auto& nominal = b_.AddSystem<NominalMassMatrix>(p_.model, "nominal_model");
-    b_.ExportInput(nominal.get_input_port("q"), "q");
+    Input(nominal.get_input_port("q"), "q");
     m_n_ = &nominal.get_output_port("M_n");
     g_n_ = &nominal.get_output_port("g_n");
   }
@@ -149,13 +194,13 @@ class ControllerWiring {
                  w2.get_input_port("u" + std::to_string(j)));
     }
     w2_out_ = &w2.get_output_port("y");
-    rho2_ = &AddLaw(p_.laws.rho2, 0, "rho2");
-    b_.Connect(step2_->get_output_port("rho2_regressor"), rho2_->get_input_port("regressor"));
+    auto& rho2 = AddEstimate("rho2", 0);
+    b_.Connect(step2_->get_output_port("rho2_regressor"), rho2.get_input_port("regressor"));
     b_.Connect(step1_->get_output_port("S1"), step2_->get_input_port("S1"));
     b_.Connect(xi2_->get_output_port("xi"), step2_->get_input_port("xi2"));
     b_.Connect(xi2_->get_output_port("xi_dot"), step2_->get_input_port("xi2_dot"));
     b_.Connect(f2.get_output_port("y"), step2_->get_input_port("f2"));
-    b_.Connect(rho2_->get_output_port("estimate"), step2_->get_input_port("rho2"));
+    b_.Connect(rho2.get_output_port("estimate"), step2_->get_input_port("rho2"));
   }
 
   // The sliding surface (4.7) gives the adaptation signals s and φ = g_nᵀ s.
@@ -168,59 +213,48 @@ class ControllerWiring {
 
   // Friction observer (4.2) with its σ̂, θ̂ laws, or no friction estimate (and constant σ̂, θ̂).
   void AddFrictionEstimate() {
-    const EstimateLaws& l = p_.laws;
     if (!f_.friction_observer) {
-      friction_hat_ = &Constant(Vector::Zero(n_), "no_friction_estimate");
-      sigma0_ = &Constant(l.sigma0.initial, "sigma0");
-      sigma1_ = &Constant(l.sigma1.initial, "sigma1");
-      sigma2_ = &Constant(l.sigma2.initial, "sigma2");
-      theta_ = &Constant(l.theta.initial, "theta");
+      friction_hat_ =
+          &b_.AddSystem<ConstantSource>(Vector::Zero(n_), "no_friction_estimate").get_output_port("y");
+      ConstantEstimates(AdaptedBy::kFrictionObserver);
     } else {
       auto& observer =
           b_.AddSystem<FrictionObserver>(p_.friction, p_.period_s, "friction_observer");
-      auto& sigma0 = AddLaw(l.sigma0, n_, "sigma0");
-      auto& sigma1 = AddLaw(l.sigma1, n_, "sigma1");
-      auto& sigma2 = AddLaw(l.sigma2, n_, "sigma2");
-      auto& theta = AddLaw(l.theta, n_, "theta");
+      auto& sigma0 = AddEstimate("sigma0", n_);
+      auto& sigma1 = AddEstimate("sigma1", n_);
+      auto& sigma2 = AddEstimate("sigma2", n_);
+      auto& theta = AddEstimate("theta", n_);
       b_.Connect(observer.get_output_port("z_hat"), sigma0.get_input_port("regressor"));
       b_.Connect(observer.get_output_port("zdot_hat"), sigma1.get_input_port("regressor"));
-      b_.ExportInput(sigma2.get_input_port("regressor"), "qdot");
+      Input(sigma2.get_input_port("regressor"), "qdot");
       b_.Connect(observer.get_output_port("theta_regressor"), theta.get_input_port("regressor"));
       for (auto* law : {&sigma0, &sigma1, &sigma2, &theta}) {
         b_.Connect(surface_->get_output_port("phi"), law->get_input_port("signal"));
       }
-      b_.ExportInput(observer.get_input_port("qdot"), "qdot");
+      Input(observer.get_input_port("qdot"), "qdot");
       b_.Connect(sigma0.get_output_port("estimate"), observer.get_input_port("sigma0"));
       b_.Connect(sigma1.get_output_port("estimate"), observer.get_input_port("sigma1"));
       b_.Connect(sigma2.get_output_port("estimate"), observer.get_input_port("sigma2"));
       b_.Connect(theta.get_output_port("estimate"), observer.get_input_port("theta"));
       friction_hat_ = &observer.get_output_port("friction");
-      sigma0_ = &sigma0.get_output_port("estimate");
-      sigma1_ = &sigma1.get_output_port("estimate");
-      sigma2_ = &sigma2.get_output_port("estimate");
-      theta_ = &theta.get_output_port("estimate");
     }
     b_.Connect(*friction_hat_, step2_->get_input_port("friction"));
   }
 
   // Deadzone inverse (4.6) with its m̂, B̂ laws, or α2 straight to the ξ3 filter.
   void AddDeadzoneInverse() {
-    const EstimateLaws& l = p_.laws;
     if (!f_.deadzone_inverse) {
       alpha2_c_ = &step2_->get_output_port("alpha2");
-      b_right_ = &Constant(l.b_right.initial, "B_right");
-      b_left_ = &Constant(l.b_left.initial, "B_left");
-      m_right_ = &Constant(l.m_right.initial, "m_right");
-      m_left_ = &Constant(l.m_left.initial, "m_left");
+      ConstantEstimates(AdaptedBy::kDeadzoneInverse);
       return;
     }
     auto& inverse = b_.AddSystem<DeadzoneInverse>(n_, "deadzone_inverse");
     b_.Connect(*m_n_, inverse.get_input_port("M_n"));
     b_.Connect(*g_n_, inverse.get_input_port("g_n"));
-    auto& b_right = AddLaw(l.b_right, n_, "B_right");
-    auto& b_left = AddLaw(l.b_left, n_, "B_left");
-    auto& m_right = AddLaw(l.m_right, n_, "m_right");
-    auto& m_left = AddLaw(l.m_left, n_, "m_left");
+    auto& b_right = AddEstimate("B_right", n_);
+    auto& b_left = AddEstimate("B_left", n_);
+    auto& m_right = AddEstimate("m_right", n_);
+    auto& m_left = AddEstimate("m_left", n_);
     b_.Connect(step2_->get_output_port("alpha2"), inverse.get_input_port("alpha2"));
     b_.Connect(b_right.get_output_port("estimate"), inverse.get_input_port("B_right"));
     b_.Connect(b_left.get_output_port("estimate"), inverse.get_input_port("B_left"));
@@ -234,10 +268,6 @@ class ControllerWiring {
       b_.Connect(surface_->get_output_port("phi"), law->get_input_port("signal"));
     }
     alpha2_c_ = &inverse.get_output_port("alpha2_c");
-    b_right_ = &b_right.get_output_port("estimate");
-    b_left_ = &b_left.get_output_port("estimate");
-    m_right_ = &m_right.get_output_port("estimate");
-    m_left_ = &m_left.get_output_port("estimate");
   }
 
   // The ξ3 filter, the surface's inputs, ρ̂3 and the final control law (4.8).
@@ -247,8 +277,8 @@ class ControllerWiring {
     b_.Connect(xi3.get_output_port("xi"), surface_->get_input_port("xi3"));
     b_.Connect(step1_->get_output_port("S1"), surface_->get_input_port("S1"));
     b_.Connect(step2_->get_output_port("S2"), surface_->get_input_port("S2"));
-    rho3_ = &AddLaw(p_.laws.rho3, 0, "rho3");
-    b_.Connect(surface_->get_output_port("chi"), rho3_->get_input_port("regressor"));
+    auto& rho3 = AddEstimate("rho3", 0);
+    b_.Connect(surface_->get_output_port("chi"), rho3.get_input_port("regressor"));
     const DscControlLawParams law_params{p_.c2, Gains(p_.gamma1), Gains(p_.gamma2), p_.k1,
                                          Gains(p_.k2)};
     law_ = &b_.AddSystem<DscControlLaw>(law_params, p_.motor, "control_law");
@@ -263,40 +293,34 @@ class ControllerWiring {
     b_.Connect(xi3.get_output_port("xi"), law_->get_input_port("xi3"));
     b_.Connect(xi3.get_output_port("xi_dot"), law_->get_input_port("xi3_dot"));
     b_.Connect(*alpha2_c_, law_->get_input_port("alpha2_c"));
-    b_.Connect(rho3_->get_output_port("estimate"), law_->get_input_port("rho3"));
+    b_.Connect(rho3.get_output_port("estimate"), law_->get_input_port("rho3"));
   }
 
-  // The measured and reference signals in, the voltage and the estimates out.
+  // The measured and reference signals in, the voltage and the estimates out, in the order of
+  // the header's list.
   void ExportSignals() {
-    b_.ExportInput(step1_->get_input_port("qd"), "qd");
-    b_.ExportInput(step1_->get_input_port("qd_dot"), "qd_dot");
-    b_.ExportInput(step1_->get_input_port("q"), "q");
+    Input(step1_->get_input_port("qd"), "qd");
+    Input(step1_->get_input_port("qd_dot"), "qd_dot");
+    Input(step1_->get_input_port("q"), "q");
     for (const InputPort* in : {&step1_->get_input_port("qdot"), &step2_->get_input_port("qdot"),
                                 &law_->get_input_port("qdot")}) {
-      b_.ExportInput(*in, "qdot");
+      Input(*in, "qdot");
     }
-    b_.ExportInput(surface_->get_input_port("i"), "i");
-    b_.ExportInput(law_->get_input_port("i"), "i");
+    Input(surface_->get_input_port("i"), "i");
+    Input(law_->get_input_port("i"), "i");
+    for (const std::string& name : ControllerInputNames())
+      for (const InputPort* port : inputs_.at(name)) b_.ExportInput(*port, name);
 
     b_.ExportOutput(law_->get_output_port("V"), "V");
     b_.ExportOutput(surface_->get_output_port("chi"), "chi");
     b_.ExportOutput(*friction_hat_, "friction_hat");
-    b_.ExportOutput(rho2_->get_output_port("estimate"), "rho2");
-    b_.ExportOutput(rho3_->get_output_port("estimate"), "rho3");
-    b_.ExportOutput(*sigma0_, "sigma0");
-    b_.ExportOutput(*sigma1_, "sigma1");
-    b_.ExportOutput(*sigma2_, "sigma2");
-    b_.ExportOutput(*theta_, "theta");
-    b_.ExportOutput(*b_right_, "B_right");
-    b_.ExportOutput(*b_left_, "B_left");
-    b_.ExportOutput(*m_right_, "m_right");
-    b_.ExportOutput(*m_left_, "m_left");
+    for (const EstimateOutput& e : EstimateOutputs()) b_.ExportOutput(*estimates_.at(e.port), e.port);
     b_.ExportOutput(*w2_out_, "W2");
   }
 
   DiagramBuilder b_;
   const ControllerParams& p_;
-  Features f_;
+  VariantFeatures f_;
   int n_;
   DscStep1* step1_ = nullptr;
   DscFilter* xi2_ = nullptr;
@@ -304,46 +328,19 @@ class ControllerWiring {
   Demultiplexer* s_parts_ = nullptr;
   SlidingSurface* surface_ = nullptr;
   DscControlLaw* law_ = nullptr;
-  ProjectionAdaptation *rho2_ = nullptr, *rho3_ = nullptr;
   const OutputPort *m_n_ = nullptr, *g_n_ = nullptr;
   const OutputPort *w2_out_ = nullptr, *friction_hat_ = nullptr, *alpha2_c_ = nullptr;
-  const OutputPort *sigma0_ = nullptr, *sigma1_ = nullptr, *sigma2_ = nullptr, *theta_ = nullptr;
-  const OutputPort *b_right_ = nullptr, *b_left_ = nullptr, *m_right_ = nullptr, *m_left_ = nullptr;
+  std::map<std::string, const OutputPort*> estimates_;            // by port name
+  std::map<std::string, std::vector<const InputPort*>> inputs_;  // by diagram input name
 };
-
-std::unique_ptr<Diagram> MakeVariant(const std::string& name, const ControllerParams& params,
-                                     Features features) {
-  params.Validate();
-  return ControllerWiring(name, params, features).Wire();
-}
 
 }  // namespace
 
-std::unique_ptr<Diagram> MakeAfDsc(const ControllerParams& params) {
-  return MakeVariant("AF_DSC", params, {false, false, false});
-}
-std::unique_ptr<Diagram> MakeAfDsmc(const ControllerParams& params) {
-  return MakeVariant("AF_DSMC", params, {true, false, false});
-}
-std::unique_ptr<Diagram> MakeAfDsmcD(const ControllerParams& params) {
-  return MakeVariant("AF_DSMC_D", params, {true, true, false});
-}
-std::unique_ptr<Diagram> MakeAfDsmcDf(const ControllerParams& params) {
-  return MakeVariant("AF_DSMC_DF", params, {true, true, true});
-}
-std::unique_ptr<Diagram> MakeAfDscDf(const ControllerParams& params) {
-  return MakeVariant("AF_DSC_DF", params, {false, true, true});
-}
-
 std::unique_ptr<Diagram> MakeController(Variant variant, const ControllerParams& params) {
-  switch (variant) {
-    case Variant::kAfDsc: return MakeAfDsc(params);
-    case Variant::kAfDsmc: return MakeAfDsmc(params);
-    case Variant::kAfDsmcD: return MakeAfDsmcD(params);
-    case Variant::kAfDsmcDf: return MakeAfDsmcDf(params);
-    case Variant::kAfDscDf: return MakeAfDscDf(params);
-  }
-  throw std::logic_error("unknown variant");
+  params.Validate();
+  for (const VariantInfo& v : VariantTable())
+    if (v.variant == variant) return ControllerWiring(v.name, params, v.features).Wire();
+  throw std::logic_error("MakeController: a variant missing from VariantTable");
 }
 
 }  // namespace blocksim

@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
   app.add_option("--urdf", urdf, "the robot (URDF file); gravity along -z")->required();
   app.add_option("--nominal-urdf", nominal_urdf,
                  "the controller's model (default: the plant's file)");
-  app.add_option("--variant", variant_name, "AF_DSC | AF_DSMC | AF_DSMC_D | AF_DSMC_DF | AF_DSC_DF")
+  app.add_option("--variant", variant_name, JoinNames(VariantNames()))
       ->capture_default_str();
   app.add_option("--trajectory", trajectory,
                  "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")

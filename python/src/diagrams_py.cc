@@ -46,9 +46,7 @@ void BindPlants(py::module_& m) {
       .def("Validate", &ScorbotParams::Validate)
       .def("HoldingCurrent", &ScorbotParams::HoldingCurrent, "q"_a);
 
-  py::enum_<ArmBackend>(m, "ArmBackend")
-      .value("kSimbody", ArmBackend::kSimbody)
-      .value("kAnalytic", ArmBackend::kAnalytic);
+  BindEnum(m, "ArmBackend", ArmBackendNames());
   m.def("ParseArmBackend", &ParseArmBackend, "name"_a);
 
   py::class_<ArmPlant>(m, "ArmPlant",
@@ -77,21 +75,12 @@ void BindPlants(py::module_& m) {
 }
 
 void BindVariants(py::module_& m) {
-  py::enum_<Variant>(m, "Variant")
-      .value("kAfDsc", Variant::kAfDsc)
-      .value("kAfDsmc", Variant::kAfDsmc)
-      .value("kAfDsmcD", Variant::kAfDsmcD)
-      .value("kAfDsmcDf", Variant::kAfDsmcDf)
-      .value("kAfDscDf", Variant::kAfDscDf);
+  BindEnum(m, "Variant", VariantNames());
   m.def("AllVariants", &AllVariants);
   m.def("VariantName", &VariantName, "variant"_a);
   m.def("ParseVariant", &ParseVariant, "name"_a);
-  m.def("MakeAfDsc", &MakeAfDsc, "params"_a);
-  m.def("MakeAfDsmc", &MakeAfDsmc, "params"_a);
-  m.def("MakeAfDsmcD", &MakeAfDsmcD, "params"_a);
-  m.def("MakeAfDsmcDf", &MakeAfDsmcDf, "params"_a);
-  m.def("MakeAfDscDf", &MakeAfDscDf, "params"_a);
   m.def("MakeController", &MakeController, "variant"_a, "params"_a);
+  m.def("ControllerInputNames", &ControllerInputNames);
   m.def("EstimateOutputNames", &EstimateOutputNames);
 }
 

@@ -6,6 +6,7 @@
 // a TypeError listing the fields), a docstring listing each field with its unit and limits,
 // and `to_yaml()` (framework/yaml_fields.h).
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -73,6 +74,26 @@ class FieldBinder {
   std::vector<std::string> names_;
   std::string doc_;
 };
+
+/// A Python enum from the C++ name table: "AF_DSMC_DF" → Variant.kAfDsmcDf, "rk45" → kRk45.
+template <class E>
+py::enum_<E> BindEnum(py::module_& m, const char* name, const NameTable<E>& table) {
+  py::enum_<E> e(m, name);
+  for (const auto& [value, text] : table) {
+    std::string id = "k";
+    bool word_start = true;
+    for (const char* c = text; *c; ++c) {
+      if (*c == '_') {
+        word_start = true;
+        continue;
+      }
+      id += word_start ? static_cast<char>(std::toupper(*c)) : static_cast<char>(std::tolower(*c));
+      word_start = false;
+    }
+    e.value(id.c_str(), value);
+  }
+  return e;
+}
 
 template <class S>
 py::class_<S> BindFields(py::class_<S> c) {

@@ -187,9 +187,7 @@ void BindFramework(py::module_& m) {
         return "<Context of '" + c.system().path() + "' at t = " + FormatNumber(c.time()) + ">";
       });
 
-  py::enum_<IntegrationScheme>(m, "IntegrationScheme")
-      .value("kRk4", IntegrationScheme::kRk4)
-      .value("kRk45", IntegrationScheme::kRk45);
+  BindEnum(m, "IntegrationScheme", IntegrationSchemeNames());
   m.def("ParseIntegrationScheme", &ParseIntegrationScheme, "name"_a);
 
   BindFields(py::class_<Rk45Settings>(m, "Rk45Settings"));

@@ -23,19 +23,34 @@ TEST(Controllers, EveryVariantBuildsWithTheSamePorts) {
   }
 }
 
+// CONTROL.md 5's table, written here independently of VariantTable: which variant wires in
+// which blocks, and the ports every variant has, in one order.
 TEST(Controllers, VariantsDifferInTheBlocksWiredIn) {
   auto has = [](const Diagram& d, const char* name) {
     for (const auto& s : d.subsystems())
       if (s->name() == name) return true;
     return false;
   };
-  auto dsc = MakeAfDsc(ControllerParams::Paper()), dsmc_df = MakeAfDsmcDf(ControllerParams::Paper());
-  EXPECT_FALSE(has(*dsc, "deadzone_inverse"));
-  EXPECT_FALSE(has(*dsc, "friction_observer"));
-  EXPECT_TRUE(has(*dsmc_df, "deadzone_inverse"));
-  EXPECT_TRUE(has(*dsmc_df, "friction_observer"));
-  EXPECT_TRUE(has(*MakeAfDsmcD(ControllerParams::Paper()), "deadzone_inverse"));
-  EXPECT_FALSE(has(*MakeAfDsmcD(ControllerParams::Paper()), "friction_observer"));
+  struct Row {
+    Variant variant;
+    bool deadzone_inverse, friction_observer, sigma0_adapted;
+  };
+  for (const Row& row : {Row{Variant::kAfDsc, false, false, false}, Row{Variant::kAfDsmc, false, false, false},
+                         Row{Variant::kAfDsmcD, true, false, false}, Row{Variant::kAfDsmcDf, true, true, true},
+                         Row{Variant::kAfDscDf, true, true, true}}) {
+    const auto d = MakeController(row.variant, ControllerParams::Paper());
+    EXPECT_EQ(has(*d, "deadzone_inverse"), row.deadzone_inverse) << d->name();
+    EXPECT_EQ(has(*d, "friction_observer"), row.friction_observer) << d->name();
+    std::vector<std::string> inputs;
+    for (int k = 0; k < d->num_input_ports(); ++k) inputs.push_back(d->get_input_port(k).name());
+    EXPECT_EQ(inputs, (std::vector<std::string>{"qd", "qd_dot", "q", "qdot", "i"})) << d->name();
+    std::vector<std::string> outputs;
+    for (int k = 0; k < d->num_output_ports(); ++k) outputs.push_back(d->get_output_port(k).name());
+    EXPECT_EQ(outputs, (std::vector<std::string>{"V", "chi", "friction_hat", "rho2", "rho3", "sigma0",
+                                                 "sigma1", "sigma2", "theta", "B_right", "B_left",
+                                                 "m_right", "m_left", "W2"}))
+        << d->name();
+  }
 }
 
 TEST(ClosedLoop, EveryVariantTracksTheSineBoundedBelowAMilliradian) {
@@ -96,24 +111,24 @@ TEST(ClosedLoop, UnknownVariantAndScenarioListTheValidNames) {
 TEST(ClosedLoop, BadControllerParametersAreNamed) {
   ControllerParams p = ControllerParams::Paper();
   p.tau3[1] = 0;
-  EXPECT_THAT([&] { MakeAfDsmc(p); },
+  EXPECT_THAT([&] { MakeController(Variant::kAfDsmc, p); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("tau3[1] = 0")));
   p = ControllerParams::Paper();
   p.period_s = -1e-3;
-  EXPECT_THAT([&] { MakeAfDsc(p); },
+  EXPECT_THAT([&] { MakeController(Variant::kAfDsc, p); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("period_s = -0.001")));
   p = ControllerParams::Paper();
   p.laws.rho2.initial[0] = 3;
-  EXPECT_THAT([&] { MakeAfDsc(p); },
+  EXPECT_THAT([&] { MakeController(Variant::kAfDsc, p); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   HasSubstr("laws.rho2.initial[0] = 3, must be within [lower, upper] = [0, 2]")));
   p = ControllerParams::Paper();
   p.c2 = Vector::Constant(3, 20.0);
-  EXPECT_THAT([&] { MakeAfDsmcDf(p); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr(
+  EXPECT_THAT([&] { MakeController(Variant::kAfDsmcDf, p); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr(
                                             "c2 has 3 entries, expected one per joint (2)")));
   p = ControllerParams::Paper();
   p.model = nullptr;
-  EXPECT_THAT([&] { MakeAfDsc(p); },
+  EXPECT_THAT([&] { MakeController(Variant::kAfDsc, p); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("model")));
 }
 

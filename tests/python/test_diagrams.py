@@ -74,14 +74,15 @@ def test_the_five_variants_have_the_same_ports():
     with pytest.raises(ValueError, match="AF_DSMC_DF"):
         bs.ParseVariant("PID")
     outputs = None
-    for make in (bs.MakeAfDsc, bs.MakeAfDsmc, bs.MakeAfDsmcD, bs.MakeAfDsmcDf, bs.MakeAfDscDf):
-        d = make(p)
+    for variant in bs.AllVariants():
+        d = bs.MakeController(variant, p)
+        assert d.name() == bs.VariantName(variant)
         ports = [d.get_output_port(i).name() for i in range(d.num_output_ports())]
         assert ports[:3] == ["V", "chi", "friction_hat"] and ports[3:] == bs.EstimateOutputNames()
         assert outputs in (None, ports)
         outputs = ports
-        inputs = {d.get_input_port(i).name() for i in range(d.num_input_ports())}
-        assert inputs == {"qd", "qd_dot", "q", "qdot", "i"}  # by name; the order is the wiring's
+        inputs = [d.get_input_port(i).name() for i in range(d.num_input_ports())]
+        assert inputs == ["qd", "qd_dot", "q", "qdot", "i"] == bs.ControllerInputNames()
     assert bs.MakeController(bs.Variant.kAfDsmcDf, p).get_output_port("W2").size() == 98
 
 
