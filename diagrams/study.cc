@@ -70,6 +70,27 @@ class StudyReader {
   const YamlFile& file_;
 };
 
+// A study's `plant:` map: the backend, then ScorbotParams' own fields.
+struct PlantSection {
+  ArmBackend backend;
+  ScorbotParams params;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("backend", backend, ArmBackendNames());
+    params.Serialize(a);
+  }
+};
+
+// A section's checks across its fields (ScorbotParams::Validate, …), named by its line.
+template <class F>
+void ValidateSection(const YamlFile& file, const YAML::Node& node, const std::string& key, F validate) {
+  try {
+    validate();
+  } catch (const std::invalid_argument& e) {
+    file.Fail(node, key, e.what());
+  }
+}
+
 }  // namespace
 
 std::vector<StudyCell> Study::Cells() const {
@@ -98,12 +119,20 @@ std::vector<std::pair<std::string, std::string>> Study::Identity() const {
     integrator << "rk45 rtol " << FormatNumber(simulator.rk45.rtol) << " atol "
                << FormatNumber(simulator.rk45.atol);
   }
-  return {{"scenarios", join(scenarios)},
-          {"variants", join(variant_names)},
-          {"seed", std::to_string(seed)},
-          {"plant", backend == ArmBackend::kAnalytic ? "analytic" : "simbody"},
-          {"integrator", integrator.str()},
-          {"uncertainty", uncertainty.Describe()}};
+  std::vector<std::pair<std::string, std::string>> identity = {
+      {"scenarios", join(scenarios)},
+      {"variants", join(variant_names)},
+      {"seed", std::to_string(seed)},
+      {"plant", NameOf(ArmBackendNames(), backend)},
+      {"integrator", integrator.str()},
+      {"uncertainty", uncertainty.Describe()}};
+  // Parameters other than the paper's are part of what the samples mean (the paper's are left
+  // out, so that a database of a study without them still matches).
+  if (const std::string p = FieldsToYaml(plant); p != FieldsToYaml(ScorbotParams::Paper()))
+    identity.emplace_back("plant_params", p);
+  if (const std::string c = FieldsToYaml(controller); c != FieldsToYaml(ControllerParams::Paper()))
+    identity.emplace_back("controller_params", c);
+  return identity;
 }
 
 Study ParseStudy(const std::string& text, const std::string& source) {
@@ -112,7 +141,7 @@ Study ParseStudy(const std::string& text, const std::string& source) {
   const YAML::Node& root = file.root();
   if (!root.IsMap()) throw std::invalid_argument(source + ": a study is a YAML map of settings");
   file.CheckKeys(root, "", {"scenarios", "variants", "samples_per_cell", "seed", "plant",
-                         "integrator", "uncertainty", "database"});
+                            "controller", "integrator", "uncertainty", "database"});
   for (const char* required : {"scenarios", "variants", "samples_per_cell", "database"}) {
     if (!root[required])
       throw std::invalid_argument(source + ": key '" + required + "': missing");
@@ -143,13 +172,23 @@ Study ParseStudy(const std::string& text, const std::string& source) {
   s.samples_per_cell = file.Scalar<std::int64_t>(samples, "samples_per_cell", "an integer");
   if (s.samples_per_cell < 1) file.Fail(samples, "samples_per_cell", "must be >= 1");
   if (root["seed"]) s.seed = file.Scalar<std::uint64_t>(root["seed"], "seed", "an integer >= 0");
-  if (root["plant"]) {
-    const std::string plant = file.Scalar<std::string>(root["plant"], "plant", "a name");
+  if (root["plant"] && root["plant"].IsMap()) {
+    PlantSection section{s.backend, s.plant};
+    file.Read(root["plant"], "plant", &section, 2);
+    s.backend = section.backend;
+    s.plant = section.params;
+    ValidateSection(file, root["plant"], "plant", [&] { s.plant.Validate(); });
+  } else if (root["plant"]) {
+    const std::string plant = file.Scalar<std::string>(root["plant"], "plant", "a name or a map");
     try {
       s.backend = ParseArmBackend(plant);
     } catch (const std::invalid_argument& e) {
       file.Fail(root["plant"], "plant", e.what());
     }
+  }
+  if (root["controller"]) {
+    file.Read(root["controller"], "controller", &s.controller, 2);
+    ValidateSection(file, root["controller"], "controller", [&] { s.controller.Validate(); });
   }
   if (const YAML::Node integrator = root["integrator"]) {
     file.CheckKeys(integrator, "integrator", {"scheme", "step_s", "rtol", "atol"});
@@ -176,8 +215,8 @@ Study ParseStudy(const std::string& text, const std::string& source) {
       const std::string key = "uncertainty." + entry.first.Scalar();
       s.uncertainty.Set(entry.first.Scalar(), r.ReadDistribution(entry.second, key));
     }
-    try {  // around Table 1; a payload distribution adds to the scenario's (circle_dist: 1.8 kg)
-      s.uncertainty.Validate(ScorbotParams::Paper());
+    try {  // around the nominal plant; a payload distribution adds to the scenario's (circle_dist: 1.8 kg)
+      s.uncertainty.Validate(s.plant);
     } catch (const std::invalid_argument& e) {
       file.Fail(uncertainty, "uncertainty", e.what());
     }
@@ -198,6 +237,8 @@ Study LoadStudy(const std::string& path) {
 SampleOutput RunStudySample(const Study& study, const StudyCell& cell, std::uint64_t seed) {
   ExperimentOptions options;
   options.backend = study.backend;
+  options.plant = study.plant;
+  options.controller = study.controller;
   options.simulator = study.simulator;
   options.reference_arm = options.plant.arm;  // the reference of the nominal arm
   options.estimates_log_period_s = 0;

@@ -1,7 +1,9 @@
 #pragma once
 // A robustness study of the paper's experiment (a YAML file, e.g. studies/robustness.yaml): the
 // variants and scenarios whose cells are run, the plant's uncertainty, samples per cell, the base
-// seed, the plant backend, the integrator and the results database. Sample i of every cell runs
+// seed, the plant (`plant: analytic`, or a map of its backend and ScorbotParams' fields over
+// Table 1's), the controller (`controller:`, ControllerParams' fields over CONTROL.md's), the
+// integrator and the results database. Sample i of every cell runs
 // on the same perturbed plant (SampleSeed(seed, i)), so variants are compared on equal plants;
 // the controller keeps its nominal model.
 #include <cstdint>
@@ -28,6 +30,8 @@ struct Study {
   std::int64_t samples_per_cell = 0;
   std::uint64_t seed = 0;
   ArmBackend backend = ArmBackend::kAnalytic;
+  ScorbotParams plant = ScorbotParams::Paper();              // the nominal plant (plant: map)
+  ControllerParams controller = ControllerParams::Paper();  // controller: (its model stays)
   SimulatorConfig simulator;
   PlantUncertainty uncertainty;
   std::string database;

@@ -7,7 +7,10 @@ scenarios: [sine, circle, circle_dist]
 variants: all
 samples_per_cell: 200
 seed: 1
-plant: analytic               # or simbody (about 40× slower)
+plant: analytic               # or simbody (about 40× slower); or a map: {backend: analytic,
+                              #   friction: {sigma0: [5400, 8700]}, ...} over Table 1's values
+# controller: {k1: [300, 300]}  # ControllerParams' fields over CONTROL.md's (reproduce_paper
+                              # --print-params shows them all)
 integrator: {scheme: rk4, step_s: 1.0e-4}
 database: out/robustness.sqlite
 uncertainty:

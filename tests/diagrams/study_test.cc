@@ -7,6 +7,7 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -131,6 +132,41 @@ TEST(Study, ReadsItsSettings) {
   ASSERT_EQ(s.Cells().size(), 2u);
   EXPECT_EQ(s.Cells()[1].Name(), "circle/AF_DSMC_DF");
   EXPECT_THAT(s.uncertainty.Describe(), HasSubstr("friction_sigma0: uniform_percent 20"));
+}
+
+// controller: and a plant: map overlay CONTROL.md's and Table 1's values; a study that gives
+// them is another study (its identity says so), one without them keeps the paper's identity.
+TEST(Study, ControllerAndPlantSectionsOverlayThePaper) {
+  std::string text = kStudy;
+  text.replace(text.find("plant: analytic"), 15,
+               "plant: {backend: simbody, friction: {sigma0: [5000, 8000]}}\ncontroller: {k1: [100, 200]}");
+  const Study s = ParseStudy(text, "sections.yaml");
+  EXPECT_EQ(s.backend, ArmBackend::kSimbody);
+  EXPECT_EQ(s.plant.friction.sigma0[0], 5000);
+  EXPECT_EQ(s.plant.friction.sigma0[1], 8000);
+  EXPECT_EQ(s.plant.friction.sigma1, FrictionParams::Paper().sigma1);
+  EXPECT_EQ(s.controller.k1[1], 200);
+  EXPECT_EQ(s.controller.c1, ControllerParams::Paper().c1);
+  const auto identity = s.Identity();
+  auto has = [&](const char* key) {
+    return std::any_of(identity.begin(), identity.end(), [&](const auto& kv) { return kv.first == key; });
+  };
+  EXPECT_TRUE(has("plant_params") && has("controller_params"));
+  const auto paper = ParseStudy(kStudy, "paper.yaml").Identity();
+  EXPECT_TRUE(std::none_of(paper.begin(), paper.end(), [](const auto& kv) { return kv.first == "controller_params"; }));
+
+  std::string bad = kStudy;
+  bad.replace(bad.find("plant: analytic"), 15, "plant: analytic\ncontroller:\n  k9: [1, 1]");
+  EXPECT_THAT([&] { ParseStudy(bad, "bad.yaml"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("bad.yaml:7: key 'controller.k9': unknown key")));
+  bad = kStudy;
+  bad.replace(bad.find("plant: analytic"), 15, "plant: {backend: fast}");
+  EXPECT_THAT([&] { ParseStudy(bad, "bad.yaml"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("bad.yaml:5: key 'plant.backend': unknown name 'fast'")));
+  bad = kStudy;
+  bad.replace(bad.find("plant: analytic"), 15, "plant: {deadzone: {break_left: [1, 1]}}");
+  EXPECT_THAT([&] { ParseStudy(bad, "bad.yaml"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("bad.yaml:5: key 'plant': ScorbotParams.deadzone: break_left[0] = 1 > break_right[0]")));
 }
 
 void ExpectStudyError(const std::string& text, const std::string& message) {
