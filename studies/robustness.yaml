@@ -1,4 +1,4 @@
-# The shipped robustness study (README "Robustness"): every controller variant on the paper's
+# The shipped robustness study (docs/studies.md): every controller variant on the paper's
 # three scenarios, on plants perturbed around Table 1 — ±20 % on the friction and deadzone
 # parameters, ±10 % on the link masses and the motor constants, uniform, each joint drawn on its
 # own. The controller keeps its nominal model. Sample i of every cell runs on the same plant.

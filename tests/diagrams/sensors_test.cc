@@ -43,7 +43,7 @@ TEST(Sensors, RealisticRunIsRepeatableForASeedAndDiffersAcrossSeeds) {
   const RunResult a = ShortSine(Variant::kAfDsc, SensorOptions::Realistic(), 1);
   const RunResult b = ShortSine(Variant::kAfDsc, SensorOptions::Realistic(), 1);
   const RunResult c = ShortSine(Variant::kAfDsc, SensorOptions::Realistic(), 2);
-  // (Realistic sine runs diverge — README "How close to the experiment"; a diverged run is
+  // (Realistic sine runs diverge — docs/sensors.md; a diverged run is
   // repeatable too.)
   ASSERT_GT(a.tracking.num_samples(), 100u);
   EXPECT_EQ(a.tracking.values, b.tracking.values);

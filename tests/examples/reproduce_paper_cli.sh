@@ -33,7 +33,7 @@ expect_error "$scratch/bits.yaml:2: key 'sensors.adc_bits': 40, must be in \[1, 
 expect_error "cannot open '$scratch/none.yaml'" --params "$scratch/none.yaml" --out "$scratch/l"
 for d in a b c d e f g h i j k l; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
 
-# A good run of one scenario and variant writes the files the README promises.
+# A good run of one scenario and variant writes the files docs/paper.md lists.
 "$bin" --only sine,AF_DSC --plant analytic --out "$scratch/ok" >/dev/null 2>"$scratch/progress" || fail "good run failed"
 grep -q "sine" "$scratch/progress" || fail "no progress line on stderr"
 for f in summary.csv report.md logs/sine_AF_DSC.csv diagrams/AF_DSMC_DF.dot; do
