@@ -117,51 +117,13 @@ const std::vector<LoggedSignal>& TrackingSignals() {
   return signals;
 }
 
-ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
-                           std::unique_ptr<Diagram> controller,
-                           std::shared_ptr<JointTrajectory> reference,
-                           std::unique_ptr<LeafSystem> disturbance, double period_s,
-                           const ClosedLoopLogging& logging, const SensorOptions& sensors) {
-  for (const auto& [field, period] :
-       {std::pair{"estimates_log_period_s", logging.estimates_period_s},
-        std::pair{"w2_log_period_s", logging.w2_period_s}}) {
-    if (!(period >= 0)) {
-      std::ostringstream msg;
-      msg << "ExperimentOptions: " << field << " = " << period << ", must be >= 0 (0: not logged)";
-      throw std::invalid_argument(msg.str());
-    }
-  }
-  ClosedLoop loop;
-  const int n = plant_parts.diagram->get_input_port("V").size();
-  loop.num_joints = n;
-  if (sensors.any()) sensors.Validate(n);  // all off: no chain, its values unused
-  DiagramBuilder b(name);
-  loop.reference = &b.AddSystem(std::move(reference));
-  auto& ctrl = b.AddSystem(std::move(controller));
-  loop.controller = &ctrl;
-  auto& plant = b.AddSystem(std::move(plant_parts.diagram));
-  loop.plant = std::move(plant_parts);
-  const Chain chain = WireChain(b, plant, sensors, period_s, n);
-  loop.computation_delay = chain.delay;
-  auto& volts = b.AddSystem<Adder>(std::vector<double>{1, 1}, n, "V_applied");
-  const OutputPort& extra =
-      disturbance ? b.AddSystem(std::move(disturbance)).get_output_port("y")
-                  : b.AddSystem<ConstantSource>(Vector::Zero(n), "no_pulses").get_output_port("y");
-  b.Connect(loop.reference->get_output_port("qd"), ctrl.get_input_port("qd"));
-  b.Connect(loop.reference->get_output_port("qd_dot"), ctrl.get_input_port("qd_dot"));
-  b.Connect(*chain.q, ctrl.get_input_port("q"));
-  b.Connect(*chain.qdot, ctrl.get_input_port("qdot"));
-  b.Connect(*chain.i, ctrl.get_input_port("i"));
-  b.Connect(ctrl.get_output_port("V"), *chain.command);
-  b.Connect(*chain.held, volts.get_input_port("u0"));
-  b.Connect(extra, volts.get_input_port("u1"));
-  b.Connect(volts.get_output_port("y"), plant.get_input_port("V"));
+namespace {
 
-  if (!logging.record) {
-    loop.diagram = b.Build();
-    return loop;
-  }
-  // Loggers at every controller sample.
+// Loggers at every controller sample: the tracking signals, the estimates and the fuzzy weights
+// (each of the last two only with a period > 0).
+void AddLoggers(DiagramBuilder& b, ClosedLoop& loop, const System& plant, const System& ctrl,
+                const ClosedLoopLogging& logging, double period_s) {
+  const int n = loop.num_joints;
   const std::vector<LoggedSignal>& signals = TrackingSignals();
   auto& tracking = b.AddSystem<Multiplexer>(std::vector<int>(signals.size(), n), "tracking_signals");
   auto source_of = [&](SignalSource source) -> const System& {
@@ -203,6 +165,43 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
     loop.w2_log = &b.AddSystem<LogSink>(w2_names, logging.w2_period_s, "w2_log");
     b.Connect(ctrl.get_output_port("W2"), loop.w2_log->get_input_port("u"));
   }
+}
+
+}  // namespace
+
+ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
+                           std::unique_ptr<Diagram> controller,
+                           std::shared_ptr<JointTrajectory> reference,
+                           std::unique_ptr<LeafSystem> disturbance, double period_s,
+                           const ClosedLoopLogging& logging, const SensorOptions& sensors) {
+  CheckFields(logging, "ClosedLoopLogging", -1);
+  ClosedLoop loop;
+  const int n = plant_parts.diagram->get_input_port("V").size();
+  loop.num_joints = n;
+  if (sensors.any()) sensors.Validate(n);  // all off: no chain, its values unused
+  DiagramBuilder b(name);
+  loop.reference = &b.AddSystem(std::move(reference));
+  auto& ctrl = b.AddSystem(std::move(controller));
+  loop.controller = &ctrl;
+  auto& plant = b.AddSystem(std::move(plant_parts.diagram));
+  loop.plant = std::move(plant_parts);
+  const Chain chain = WireChain(b, plant, sensors, period_s, n);
+  loop.computation_delay = chain.delay;
+  auto& volts = b.AddSystem<Adder>(std::vector<double>{1, 1}, n, "V_applied");
+  const OutputPort& extra =
+      disturbance ? b.AddSystem(std::move(disturbance)).get_output_port("y")
+                  : b.AddSystem<ConstantSource>(Vector::Zero(n), "no_pulses").get_output_port("y");
+  b.Connect(loop.reference->get_output_port("qd"), ctrl.get_input_port("qd"));
+  b.Connect(loop.reference->get_output_port("qd_dot"), ctrl.get_input_port("qd_dot"));
+  b.Connect(*chain.q, ctrl.get_input_port("q"));
+  b.Connect(*chain.qdot, ctrl.get_input_port("qdot"));
+  b.Connect(*chain.i, ctrl.get_input_port("i"));
+  b.Connect(ctrl.get_output_port("V"), *chain.command);
+  b.Connect(*chain.held, volts.get_input_port("u0"));
+  b.Connect(extra, volts.get_input_port("u1"));
+  b.Connect(volts.get_output_port("y"), plant.get_input_port("V"));
+
+  if (logging.record) AddLoggers(b, loop, plant, ctrl, logging, period_s);
   loop.diagram = b.Build();
   return loop;
 }

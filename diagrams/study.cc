@@ -17,6 +17,17 @@ namespace blocksim {
 
 namespace {
 
+// A study's `plant:` map: the backend, then ScorbotParams' own fields.
+struct PlantSection {
+  ArmBackend backend;
+  ScorbotParams params;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("backend", backend, ArmBackendNames());
+    params.Serialize(a);
+  }
+};
+
 // Errors name the file, the line (1-based) and the key (YamlFile::Fail).
 class StudyReader {
  public:
@@ -66,30 +77,99 @@ class StudyReader {
     return d;
   }
 
+  // scenarios: and variants: (a list, or `all`).
+  void ReadCells(const YAML::Node& root, Study& s) const {
+    for (const auto& name : Names(root["scenarios"], "scenarios")) {
+      try {
+        ScenarioByName(name);
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(root["scenarios"], "scenarios", e.what());
+      }
+      s.scenarios.push_back(name);
+    }
+    const std::vector<std::string> variants = Names(root["variants"], "variants");
+    if (variants == std::vector<std::string>{"all"}) {
+      s.variants = AllVariants();
+      return;
+    }
+    for (const auto& name : variants) {
+      try {
+        s.variants.push_back(ParseVariant(name));
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(root["variants"], "variants", e.what());
+      }
+    }
+  }
+
+  // plant: a backend's name, or a map of it and ScorbotParams' fields; controller: its fields.
+  void ReadPlantAndController(const YAML::Node& root, Study& s) const {
+    if (root["plant"] && root["plant"].IsMap()) {
+      PlantSection section{s.backend, s.plant};
+      file_.Read(root["plant"], "plant", &section, 2);
+      s.backend = section.backend;
+      s.plant = section.params;
+      ValidateSection(root["plant"], "plant", [&] { s.plant.Validate(); });
+    } else if (root["plant"]) {
+      const std::string plant = file_.Scalar<std::string>(root["plant"], "plant", "a name or a map");
+      try {
+        s.backend = ParseArmBackend(plant);
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(root["plant"], "plant", e.what());
+      }
+    }
+    if (root["controller"]) {
+      file_.Read(root["controller"], "controller", &s.controller, 2);
+      ValidateSection(root["controller"], "controller", [&] { s.controller.Validate(); });
+    }
+  }
+
+  // integrator: {scheme, step_s, rtol, atol}.
+  void ReadIntegrator(const YAML::Node& integrator, SimulatorConfig& config) const {
+    file_.CheckKeys(integrator, "integrator", {"scheme", "step_s", "rtol", "atol"});
+    if (integrator["scheme"]) {
+      const std::string scheme =
+          file_.Scalar<std::string>(integrator["scheme"], "integrator.scheme", "a name");
+      try {
+        config.scheme = ParseIntegrationScheme(scheme);
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(integrator["scheme"], "integrator.scheme", e.what());
+      }
+    }
+    auto positive = [&](const char* key, double& value) {
+      if (!integrator[key]) return;
+      value = file_.Number(integrator[key], std::string("integrator.") + key);
+      if (!(value > 0)) file_.Fail(integrator[key], std::string("integrator.") + key, "must be > 0");
+    };
+    positive("step_s", config.rk4_step_s);
+    positive("rtol", config.rk45.rtol);
+    positive("atol", config.rk45.atol);
+  }
+
+  // uncertainty: a distribution per parameter, checked around the nominal plant (a payload
+  // distribution adds to the scenario's: circle_dist's 1.8 kg).
+  void ReadUncertainty(const YAML::Node& uncertainty, Study& s) const {
+    file_.CheckKeys(uncertainty, "uncertainty", PlantUncertainty::ParameterNames());
+    for (const auto& entry : uncertainty) {
+      const std::string key = "uncertainty." + entry.first.Scalar();
+      s.uncertainty.Set(entry.first.Scalar(), ReadDistribution(entry.second, key));
+    }
+    ValidateSection(uncertainty, "uncertainty", [&] { s.uncertainty.Validate(s.plant); });
+  }
+
+  // A section's checks across its fields (ScorbotParams::Validate, …), named by its line.
+  template <class F>
+  void ValidateSection(const YAML::Node& node, const std::string& key, F validate) const {
+    try {
+      validate();
+    } catch (const std::invalid_argument& e) {
+      file_.Fail(node, key, e.what());
+    }
+  }
+
  private:
   const YamlFile& file_;
 };
 
-// A study's `plant:` map: the backend, then ScorbotParams' own fields.
-struct PlantSection {
-  ArmBackend backend;
-  ScorbotParams params;
-  template <class Archive>
-  void Serialize(Archive* a) {
-    a->Visit("backend", backend, ArmBackendNames());
-    params.Serialize(a);
-  }
-};
-
-// A section's checks across its fields (ScorbotParams::Validate, …), named by its line.
-template <class F>
-void ValidateSection(const YamlFile& file, const YAML::Node& node, const std::string& key, F validate) {
-  try {
-    validate();
-  } catch (const std::invalid_argument& e) {
-    file.Fail(node, key, e.what());
-  }
-}
 
 }  // namespace
 
@@ -148,79 +228,14 @@ Study ParseStudy(const std::string& text, const std::string& source) {
   }
   Study s;
   s.source = source;
-  for (const auto& name : r.Names(root["scenarios"], "scenarios")) {
-    try {
-      ScenarioByName(name);
-    } catch (const std::invalid_argument& e) {
-      file.Fail(root["scenarios"], "scenarios", e.what());
-    }
-    s.scenarios.push_back(name);
-  }
-  const std::vector<std::string> variants = r.Names(root["variants"], "variants");
-  if (variants == std::vector<std::string>{"all"}) {
-    s.variants = AllVariants();
-  } else {
-    for (const auto& name : variants) {
-      try {
-        s.variants.push_back(ParseVariant(name));
-      } catch (const std::invalid_argument& e) {
-        file.Fail(root["variants"], "variants", e.what());
-      }
-    }
-  }
+  r.ReadCells(root, s);
   const YAML::Node samples = root["samples_per_cell"];
   s.samples_per_cell = file.Scalar<std::int64_t>(samples, "samples_per_cell", "an integer");
   if (s.samples_per_cell < 1) file.Fail(samples, "samples_per_cell", "must be >= 1");
   if (root["seed"]) s.seed = file.Scalar<std::uint64_t>(root["seed"], "seed", "an integer >= 0");
-  if (root["plant"] && root["plant"].IsMap()) {
-    PlantSection section{s.backend, s.plant};
-    file.Read(root["plant"], "plant", &section, 2);
-    s.backend = section.backend;
-    s.plant = section.params;
-    ValidateSection(file, root["plant"], "plant", [&] { s.plant.Validate(); });
-  } else if (root["plant"]) {
-    const std::string plant = file.Scalar<std::string>(root["plant"], "plant", "a name or a map");
-    try {
-      s.backend = ParseArmBackend(plant);
-    } catch (const std::invalid_argument& e) {
-      file.Fail(root["plant"], "plant", e.what());
-    }
-  }
-  if (root["controller"]) {
-    file.Read(root["controller"], "controller", &s.controller, 2);
-    ValidateSection(file, root["controller"], "controller", [&] { s.controller.Validate(); });
-  }
-  if (const YAML::Node integrator = root["integrator"]) {
-    file.CheckKeys(integrator, "integrator", {"scheme", "step_s", "rtol", "atol"});
-    if (integrator["scheme"]) {
-      const std::string scheme = file.Scalar<std::string>(integrator["scheme"], "integrator.scheme", "a name");
-      try {
-        s.simulator.scheme = ParseIntegrationScheme(scheme);
-      } catch (const std::invalid_argument& e) {
-        file.Fail(integrator["scheme"], "integrator.scheme", e.what());
-      }
-    }
-    auto positive = [&](const char* key, double& value) {
-      if (!integrator[key]) return;
-      value = file.Number(integrator[key], std::string("integrator.") + key);
-      if (!(value > 0)) file.Fail(integrator[key], std::string("integrator.") + key, "must be > 0");
-    };
-    positive("step_s", s.simulator.rk4_step_s);
-    positive("rtol", s.simulator.rk45.rtol);
-    positive("atol", s.simulator.rk45.atol);
-  }
-  if (const YAML::Node uncertainty = root["uncertainty"]) {
-    file.CheckKeys(uncertainty, "uncertainty", PlantUncertainty::ParameterNames());
-    for (const auto& entry : uncertainty) {
-      const std::string key = "uncertainty." + entry.first.Scalar();
-      s.uncertainty.Set(entry.first.Scalar(), r.ReadDistribution(entry.second, key));
-    }
-    try {  // around the nominal plant; a payload distribution adds to the scenario's (circle_dist: 1.8 kg)
-      s.uncertainty.Validate(s.plant);
-    } catch (const std::invalid_argument& e) {
-      file.Fail(uncertainty, "uncertainty", e.what());
-    }
-  }
+  r.ReadPlantAndController(root, s);
+  if (root["integrator"]) r.ReadIntegrator(root["integrator"], s.simulator);
+  if (root["uncertainty"]) r.ReadUncertainty(root["uncertainty"], s);
   s.database = file.Scalar<std::string>(root["database"], "database", "a path");
   if (s.database.empty()) file.Fail(root["database"], "database", "must not be empty");
   return s;

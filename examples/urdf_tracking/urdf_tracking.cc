@@ -78,90 +78,96 @@ bool DrawErrors(const fs::path& out, const std::string& csv, int n, const std::s
   return false;
 }
 
+struct Settings {
+  std::string urdf, nominal_urdf, variant = "AF_DSMC_DF", trajectory = "sine",
+                                  out = "out/urdf_tracking", params;
+  double duration = 10, amplitude = 0.005, omega = 1.2566;
+  bool print_params = false;
+};
+
+void AddOptions(CLI::App& app, Settings& s) {
+  app.add_option("--urdf", s.urdf, "the robot (URDF file); gravity along -z")->required();
+  app.add_option("--nominal-urdf", s.nominal_urdf, "the controller's model (default: the plant's file)");
+  app.add_option("--variant", s.variant, JoinNames(VariantNames()))->capture_default_str();
+  app.add_option("--trajectory", s.trajectory, "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")
+      ->capture_default_str();
+  app.add_option("--duration", s.duration, "simulated time after the 2 s pre-roll [s]")
+      ->check(cli::kPositive)
+      ->capture_default_str();
+  app.add_option("--amplitude", s.amplitude, "sine amplitude, or waypoint step, per joint [rad]")
+      ->check(cli::kFinite)
+      ->capture_default_str();
+  app.add_option("--frequency", s.omega, "sine frequency [rad/s]")->check(cli::kPositive)->capture_default_str();
+  app.add_option("--out", s.out, "output folder")->capture_default_str();
+  app.add_option("--params", s.params,
+                 "the robot's actuators, gains and run options (YAML; default: the .yaml beside "
+                 "the URDF file, if there is one)");
+  app.add_flag("--print-params", s.print_params, "write the parameters in force as YAML to stdout and exit");
+}
+
+// The paper's actuators and gains on every joint, with the robot's own file over them (the
+// one given, else the one beside the URDF, if any). `s.params` is set to the file read.
+RobotParams ParamsInForce(Settings& s, const RobotDescription& robot, const RobotDescription& nominal) {
+  if (s.params.empty() && fs::exists(RobotParamsPathFor(s.urdf))) s.params = RobotParamsPathFor(s.urdf);
+  if (s.params.empty()) {
+    RobotParams params;
+    params.setup = PaperActuatorsAndGains(robot, nominal);
+    return params;
+  }
+  return ReadRobotParams(s.params, robot, nominal);
+}
+
+// Runs and reports; the exit code: 0 tracked, 1 diverged.
+int Track(const Settings& s, const RobotDescription& robot, const RobotParams& params) {
+  const Variant variant = ParseVariant(s.variant);
+  const int n = robot.num_joints();
+  auto reference = MakeReference(s.trajectory, n, s.amplitude, s.omega, s.duration);
+  const fs::path out(s.out);
+  fs::create_directories(out);
+  // The controller's picture (the same wiring the run uses).
+  const fs::path dot = out / "controller.dot";
+  WriteFileAtomically(dot, MakeController(variant, params.setup.controller)->GetGraphvizString());
+  for (const fs::path& svg : DrawDiagrams({dot}))
+    std::fprintf(stderr, "warning: could not draw %s (dot)\n", svg.string().c_str());
+
+  const ClosedLoopRun r = RunRobotTracking(params.setup, variant, std::move(reference), s.duration, params.run);
+  const std::string log = (out / "log.csv").string();
+  WriteCsv(log, {&r.tracking, &r.estimates});
+  DrawErrors(out, log, n, robot.name + ", " + s.variant + ", " + s.trajectory);
+
+  std::printf("%s (%d joints), %s, %s for %g s:\n", robot.name.c_str(), n, s.variant.c_str(),
+              s.trajectory.c_str(), s.duration);
+  std::printf("  actuators and gains: %s\n",
+              s.params.empty() ? "the paper's on every joint (no params file)" : s.params.c_str());
+  const auto joints = robot.movable_joints();
+  for (int j = 0; j < n; ++j) {
+    std::printf("  %-12s RMS error %.4e rad, max %.4e rad\n", joints[j]->name.c_str(), r.rms_rad[j],
+                r.max_abs_error_rad[j]);
+  }
+  std::printf("  %lld derivative evaluations; wrote %s, %s, %s\n",
+              static_cast<long long>(r.integrator.derivative_evaluations), log.c_str(),
+              (out / "errors.png").string().c_str(), dot.string().c_str());
+  if (r.diverged) std::printf("stopped: %s\n", r.stop_reason.c_str());
+  return r.diverged ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app("blocksim example: AF_DSMC tracking on a robot from a URDF file");
-  std::string urdf, nominal_urdf, variant_name = "AF_DSMC_DF", trajectory = "sine",
-                                  out_dir = "out/urdf_tracking";
-  double duration = 10, amplitude = 0.005, omega = 1.2566;
-  app.add_option("--urdf", urdf, "the robot (URDF file); gravity along -z")->required();
-  app.add_option("--nominal-urdf", nominal_urdf,
-                 "the controller's model (default: the plant's file)");
-  app.add_option("--variant", variant_name, JoinNames(VariantNames()))
-      ->capture_default_str();
-  app.add_option("--trajectory", trajectory,
-                 "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")
-      ->capture_default_str();
-  app.add_option("--duration", duration, "simulated time after the 2 s pre-roll [s]")
-      ->check(cli::kPositive)
-      ->capture_default_str();
-  app.add_option("--amplitude", amplitude, "sine amplitude, or waypoint step, per joint [rad]")
-      ->check(cli::kFinite)
-      ->capture_default_str();
-  app.add_option("--frequency", omega, "sine frequency [rad/s]")
-      ->check(cli::kPositive)
-      ->capture_default_str();
-  app.add_option("--out", out_dir, "output folder")->capture_default_str();
-  std::string params_path;
-  bool print_params = false;
-  app.add_option("--params", params_path,
-                 "the robot's actuators, gains and run options (YAML; default: the .yaml beside "
-                 "the URDF file, if there is one)");
-  app.add_flag("--print-params", print_params,
-               "write the parameters in force as YAML to stdout and exit");
+  Settings s;
+  AddOptions(app, s);
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
-
   try {
-    const Variant variant = ParseVariant(variant_name);
-    const RobotDescription robot = LoadUrdf(urdf);
-    const RobotDescription nominal = nominal_urdf.empty() ? robot : LoadUrdf(nominal_urdf);
-    // The paper's actuators and gains on every joint, with the robot's own file over them.
-    if (params_path.empty() && fs::exists(RobotParamsPathFor(urdf)))
-      params_path = RobotParamsPathFor(urdf);
-    RobotParams params;
-    if (params_path.empty()) {
-      params.setup = PaperActuatorsAndGains(robot, nominal);
-    } else {
-      params = ReadRobotParams(params_path, robot, nominal);
-    }
-    if (print_params) {
+    ParseVariant(s.variant);  // a bad name before anything is loaded or written
+    const RobotDescription robot = LoadUrdf(s.urdf);
+    const RobotDescription nominal = s.nominal_urdf.empty() ? robot : LoadUrdf(s.nominal_urdf);
+    const RobotParams params = ParamsInForce(s, robot, nominal);
+    if (s.print_params) {
       std::fputs(RobotParamsYaml(params).c_str(), stdout);
       return 0;
     }
-    const RobotSetup& setup = params.setup;
-    const int n = robot.num_joints();
-    auto reference = MakeReference(trajectory, n, amplitude, omega, duration);
-    const fs::path out(out_dir);
-    fs::create_directories(out);
-
-    // The controller's picture (the same wiring the run uses).
-    const fs::path dot = out / "controller.dot";
-    WriteFileAtomically(dot, MakeController(variant, setup.controller)->GetGraphvizString());
-    for (const fs::path& svg : DrawDiagrams({dot}))
-      std::fprintf(stderr, "warning: could not draw %s (dot)\n", svg.string().c_str());
-
-    const ClosedLoopRun r =
-        RunRobotTracking(setup, variant, std::move(reference), duration, params.run);
-    const std::string log = (out / "log.csv").string();
-    WriteCsv(log, {&r.tracking, &r.estimates});
-    DrawErrors(out, log, n, robot.name + ", " + variant_name + ", " + trajectory);
-
-    std::printf("%s (%d joints), %s, %s for %g s:\n", robot.name.c_str(), n, variant_name.c_str(),
-                trajectory.c_str(), duration);
-    std::printf("  actuators and gains: %s\n",
-                params_path.empty() ? "the paper's on every joint (no params file)"
-                                    : params_path.c_str());
-    const auto joints = robot.movable_joints();
-    for (int j = 0; j < n; ++j) {
-      std::printf("  %-12s RMS error %.4e rad, max %.4e rad\n", joints[j]->name.c_str(),
-                  r.rms_rad[j], r.max_abs_error_rad[j]);
-    }
-    std::printf("  %lld derivative evaluations; wrote %s, %s, %s\n",
-                static_cast<long long>(r.integrator.derivative_evaluations), log.c_str(),
-                (out / "errors.png").string().c_str(), dot.string().c_str());
-    if (r.diverged) std::printf("stopped: %s\n", r.stop_reason.c_str());
-    return r.diverged ? 1 : 0;
+    return Track(s, robot, params);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -87,6 +87,21 @@ for f in log.csv controller.dot; do [ -s "$scratch/run/$f" ] || fail "missing $f
 head -1 "$scratch/run/log.csv" | grep -q "^t,q1,q2,q3,qd1,qd2,qd3," || fail "log header: $(head -1 "$scratch/run/log.csv")"
 if command -v gnuplot >/dev/null; then [ -s "$scratch/run/errors.png" ] || fail "missing errors.png"; fi
 
+# The robot's file beside its URDF: --print-params writes what is in force; that file read back
+# gives the same run, an edited one changes it, a bad one is named by file, line and key.
+"$tracking" --urdf "$models/three_link_arm.urdf" --print-params >"$scratch/arm.yaml" || fail "--print-params failed"
+grep -q "^    resistance_ohm: \[0.8294, 0.8294, 142.83893485534904\]" "$scratch/arm.yaml" || fail "the wrist's drive is not in force"
+same=$("$tracking" --urdf "$models/three_link_arm.urdf" --params "$scratch/arm.yaml" --trajectory waypoints --amplitude 0.02 \
+       --duration 2 --out "$scratch/same") || fail "run from the printed file failed"
+[ "$(printf '%s\n' "$same" | grep "RMS error")" = "$(printf '%s\n' "$run" | grep "RMS error")" ] || fail "the printed file changed the run: $same"
+sed 's/^  k1: \[300, 300, 300\]/  k1: [100, 100, 100]/' "$scratch/arm.yaml" >"$scratch/edited.yaml"
+"$tracking" --urdf "$models/three_link_arm.urdf" --params "$scratch/edited.yaml" --print-params | grep -q "^  k1: \[100, 100, 100\]" \
+  || fail "the edited k1 is not in force"
+printf 'controller:\n  c1: [1, 2]\n' >"$scratch/short.yaml"
+expect_error "$tracking" "$scratch/short.yaml:2: key 'controller.c1': has 2 entries, expected one per joint (3)" \
+  --urdf "$models/three_link_arm.urdf" --params "$scratch/short.yaml" --out "$scratch/short"
+[ ! -e "$scratch/short" ] || fail "a bad params file created the output folder"
+
 expect_error "$tracking" "unknown variant 'AF_PID'" --urdf "$models/three_link_arm.urdf" --variant AF_PID --out "$scratch/a"
 expect_error "$tracking" "the circle is for the paper's planar 2-link arm" --urdf "$models/three_link_arm.urdf" \
   --trajectory circle --out "$scratch/b"
