@@ -107,111 +107,118 @@ void StudyDatabase::Close() {
   lock_fd_ = -1;
 }
 
+namespace {
+std::string List(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+}  // namespace
+
 void StudyDatabase::Open(const Study& study) {
-  const std::string& path = path_;
   columns_ = study.uncertainty.ColumnNames(2);
   for (const auto& name : Study::OutcomeNames()) columns_.push_back(name);
-  // The lock first, before SQLite writes anything: a flock, which SQLite's own (fcntl) locks
-  // leave alone, on a descriptor of our own kept open until the database is closed.
-  lock_fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (lock_fd_ < 0)
-    throw std::runtime_error("cannot open database '" + path + "': " + std::strerror(errno));
-  if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-    const std::string holder = errno == EWOULDBLOCK ? LockHolder(lock_fd_) : std::strerror(errno);
-    throw std::runtime_error(
-        "database '" + path + "' is in use by " + holder +
-        ": one study at a time per database (wait for it, or use another --db)");
-  }
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+  Lock();
+  if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    throw std::runtime_error("cannot open database '" + path + "': " + why);
+    throw std::runtime_error("cannot open database '" + path_ + "': " + why);
   }
   sqlite3_busy_timeout(db_, 10000);
-  auto exec = [&](const std::string& sql) {
-    char* error = nullptr;
-    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-      const std::string why = error ? error : sqlite3_errmsg(db_);
-      sqlite3_free(error);
-      throw std::runtime_error("database '" + path + "': " + why);
-    }
-  };
-  auto list = [](const std::vector<std::string>& names) {
-    std::string text;
-    for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
-    return text;
-  };
-  auto columns_of = [&](const std::string& table) {
-    std::vector<std::string> names;
-    Statement info(db_, "SELECT name FROM pragma_table_info(" + Quoted(table) + ")", path_);
-    while (info.Step()) names.push_back(info.Text(0));
-    return names;
-  };
-  std::vector<std::string> expected = {"cell", "sample_index", "seed"};
-  expected.insert(expected.end(), columns_.begin(), columns_.end());
-  expected.insert(expected.end(), {"reason", "wall_s"});
-
   // Read only, before anything is written: a file that is not ours (not SQLite, or another
   // program's tables) is refused as it is, and so is another study's database.
-  exec("BEGIN");
+  Exec("BEGIN");
   std::vector<std::string> tables;
   {
     Statement read(db_, "SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name", path_);
     while (read.Step()) tables.push_back(read.Text(0));
   }
-  if (!tables.empty()) {
-    const std::vector<std::string> study_columns = columns_of("study");
-    const std::vector<std::string> sample_columns = columns_of("samples");
-    if (tables != std::vector<std::string>{"samples", "study"} ||
-        study_columns != std::vector<std::string>{"key", "value"} || sample_columns.size() < 5 ||
-        sample_columns[0] != "cell" || sample_columns[1] != "sample_index") {
-      throw std::runtime_error("'" + path + "' is not a blocksim study database (its tables: " +
-                               list(tables) + "); it was left as it is: use another --db");
-    }
-    std::map<std::string, std::string> stored;
-    {
-      Statement read(db_, "SELECT key, value FROM study", path_);
-      while (read.Step()) stored[read.Text(0)] = read.Text(1);
-    }
-    std::string differences;
-    for (const auto& [key, value] : study.Identity()) {
-      const auto found = stored.find(key);
-      const std::string theirs = found == stored.end() ? "(none)" : found->second;
-      if (theirs != value) {
-        differences += "\n  " + key + ": database '" + theirs + "', study '" + value + "'";
-      }
-    }
-    if (!differences.empty()) {
-      throw std::runtime_error("database '" + path +
-                               "' holds another study's samples; it differs in:" + differences +
-                               "\n(use another --db, or remove the file)");
-    }
-    if (sample_columns != expected) {
-      throw std::runtime_error("database '" + path + "': its samples table has the columns " +
-                               list(sample_columns) + ", this study's are " + list(expected));
-    }
-  }
-  exec("COMMIT");
-
+  if (!tables.empty()) CheckExisting(study, tables);
+  Exec("COMMIT");
   // WAL: a commit is one append, and a killed writer leaves the last committed state.
-  exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
-  if (!tables.empty()) return;
-  // A new database: its tables and the study's settings, in one transaction.
+  Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  if (tables.empty()) CreateTables(study);
+}
+
+// A flock, which SQLite's own (fcntl) locks leave alone, on a descriptor of our own kept open
+// until the database is closed.
+void StudyDatabase::Lock() {
+  lock_fd_ = open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0)
+    throw std::runtime_error("cannot open database '" + path_ + "': " + std::strerror(errno));
+  if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    const std::string holder = errno == EWOULDBLOCK ? LockHolder(lock_fd_) : std::strerror(errno);
+    throw std::runtime_error(
+        "database '" + path_ + "' is in use by " + holder +
+        ": one study at a time per database (wait for it, or use another --db)");
+  }
+}
+
+void StudyDatabase::Exec(const std::string& sql) const {
+  char* error = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
+    const std::string why = error ? error : sqlite3_errmsg(db_);
+    sqlite3_free(error);
+    throw std::runtime_error("database '" + path_ + "': " + why);
+  }
+}
+
+std::vector<std::string> StudyDatabase::ColumnsOf(const std::string& table) const {
+  std::vector<std::string> names;
+  Statement info(db_, "SELECT name FROM pragma_table_info(" + Quoted(table) + ")", path_);
+  while (info.Step()) names.push_back(info.Text(0));
+  return names;
+}
+
+void StudyDatabase::CheckExisting(const Study& study, const std::vector<std::string>& tables) const {
+  const std::vector<std::string> study_columns = ColumnsOf("study");
+  const std::vector<std::string> sample_columns = ColumnsOf("samples");
+  if (tables != std::vector<std::string>{"samples", "study"} ||
+      study_columns != std::vector<std::string>{"key", "value"} || sample_columns.size() < 5 ||
+      sample_columns[0] != "cell" || sample_columns[1] != "sample_index") {
+    throw std::runtime_error("'" + path_ + "' is not a blocksim study database (its tables: " +
+                             List(tables) + "); it was left as it is: use another --db");
+  }
+  std::map<std::string, std::string> stored;
+  {
+    Statement read(db_, "SELECT key, value FROM study", path_);
+    while (read.Step()) stored[read.Text(0)] = read.Text(1);
+  }
+  std::string differences;
+  for (const auto& [key, value] : study.Identity()) {
+    const auto found = stored.find(key);
+    const std::string theirs = found == stored.end() ? "(none)" : found->second;
+    if (theirs != value) differences += "\n  " + key + ": database '" + theirs + "', study '" + value + "'";
+  }
+  if (!differences.empty()) {
+    throw std::runtime_error("database '" + path_ + "' holds another study's samples; it differs in:" +
+                             differences + "\n(use another --db, or remove the file)");
+  }
+  std::vector<std::string> expected = {"cell", "sample_index", "seed"};
+  expected.insert(expected.end(), columns_.begin(), columns_.end());
+  expected.insert(expected.end(), {"reason", "wall_s"});
+  if (sample_columns != expected) {
+    throw std::runtime_error("database '" + path_ + "': its samples table has the columns " +
+                             List(sample_columns) + ", this study's are " + List(expected));
+  }
+}
+
+// A new database: its tables and the study's settings, in one transaction.
+void StudyDatabase::CreateTables(const Study& study) {
   std::string samples =
       "CREATE TABLE samples (cell TEXT NOT NULL, sample_index INTEGER NOT NULL, "
       "seed INTEGER NOT NULL";
   for (const auto& c : columns_)
     samples += ", " + Quoted(c) + (c == "diverged" ? " INTEGER" : " REAL");
   samples += ", reason TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (cell, sample_index))";
-  exec("BEGIN IMMEDIATE; CREATE TABLE study (key TEXT PRIMARY KEY, value TEXT NOT NULL); " +
-       samples + ";");
+  Exec("BEGIN IMMEDIATE; CREATE TABLE study (key TEXT PRIMARY KEY, value TEXT NOT NULL); " + samples + ";");
   for (const auto& [key, value] : study.Identity()) {
     Statement insert(db_, "INSERT INTO study (key, value) VALUES (?, ?)", path_);
     insert.Bind(1, key);
     insert.Bind(2, value);
     insert.Step();
   }
-  exec("COMMIT");
+  Exec("COMMIT");
 }
 
 StudyDatabase::~StudyDatabase() { Close(); }

@@ -99,6 +99,66 @@ void RobotDescription::AddPointMass(const std::string& link, const Vec3& point_m
 namespace {
 // Bounds far beyond any arm, below which the dynamics stay well inside doubles.
 constexpr double kMaxMassKg = 1e6, kMaxInertiaKgM2 = 1e6, kMaxLengthM = 1e3;
+
+// The checks of one link: its mass, centre of mass and inertia (`fail` throws naming the file).
+template <class Fail>
+void CheckLink(const LinkDescription& l, Fail fail) {
+  const std::string who = "link '" + l.name + "': ";
+  if (!std::isfinite(l.mass_kg) || l.mass_kg < 0)
+    fail(who + "mass " + Num(l.mass_kg) + " kg, must be >= 0");
+  // Magnitudes no arm has, whose products (m·d² in the parallel-axis shifts) leave doubles.
+  if (l.mass_kg > kMaxMassKg)
+    fail(who + "mass " + Num(l.mass_kg) + " kg is above " + Num(kMaxMassKg) + " kg");
+  if (Vector3d(l.com_m.data()).cwiseAbs().maxCoeff() > kMaxLengthM)
+    fail(who + "centre of mass more than " + Num(kMaxLengthM) + " m from the link frame");
+  if (ToMatrix(l.inertia_kg_m2).cwiseAbs().maxCoeff() > kMaxInertiaKgM2)
+    fail(who + "inertia above " + Num(kMaxInertiaKgM2) + " kg m^2");
+  if (!AllFinite(l.com_m.data(), 3)) fail(who + "centre of mass is not finite");
+  if (!AllFinite(l.inertia_kg_m2.data(), 9)) fail(who + "inertia is not finite");
+  const Matrix3d inertia = ToMatrix(l.inertia_kg_m2);
+  const double scale = std::max(1e-300, inertia.cwiseAbs().maxCoeff());
+  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
+    fail(who + "inertia is not symmetric");
+  const Vector3d principal = Eigen::SelfAdjointEigenSolver<Matrix3d>(inertia).eigenvalues();  // ascending
+  const double tol = 1e-12 * scale;
+  if (principal[0] < -tol) {
+    fail(who + "inertia is not positive semi-definite (smallest principal moment " +
+         Num(principal[0]) + " kg m^2)");
+  }
+  if (principal[0] + principal[1] < principal[2] - tol) {
+    fail(who + "inertia breaks the triangle inequality (principal moments " + Num(principal[0]) +
+         ", " + Num(principal[1]) + ", " + Num(principal[2]) +
+         " kg m^2: the two smaller must sum to at least the largest)");
+  }
+  if (l.mass_kg == 0 && principal[2] > tol) fail(who + "has rotational inertia but no mass");
+}
+
+// The checks of one joint's own numbers: its origin, axis and limits.
+template <class Fail>
+void CheckJointNumbers(const JointDescription& j, Fail fail) {
+  const std::string who = "joint '" + j.name + "': ";
+  if (!AllFinite(j.origin_xyz_m.data(), 3) || !AllFinite(j.origin_rotation.data(), 9))
+    fail(who + "origin is not finite");
+  if (Vector3d(j.origin_xyz_m.data()).cwiseAbs().maxCoeff() > kMaxLengthM)
+    fail(who + "origin more than " + Num(kMaxLengthM) + " m from its parent's frame");
+  const Matrix3d r = ToMatrix(j.origin_rotation);
+  if ((r.transpose() * r - Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 || r.determinant() < 0)
+    fail(who + "origin rotation is not a rotation");
+  if (j.is_movable()) {
+    const double norm = Vector3d(j.axis.data()).norm();
+    if (!std::isfinite(norm) || std::abs(norm - 1) > 1e-9)
+      fail(who + "axis must be a unit vector (norm " + Num(norm) + ")");
+  }
+  const JointLimits& lim = j.limits;
+  if (!AllFinite(&lim.lower, 1) || !AllFinite(&lim.upper, 1) || !std::isfinite(lim.effort) ||
+      !std::isfinite(lim.velocity)) {
+    fail(who + "limits are not finite");
+  }
+  if (lim.has_position_limits && lim.lower > lim.upper)
+    fail(who + "lower limit " + Num(lim.lower) + " > upper limit " + Num(lim.upper));
+  if (lim.effort < 0 || lim.velocity < 0) fail(who + "effort and velocity limits must be >= 0");
+}
+
 }  // namespace
 
 void RobotDescription::Validate() const {
@@ -109,35 +169,7 @@ void RobotDescription::Validate() const {
   for (const LinkDescription& l : links) {
     if (l.name.empty()) fail("a link without a name");
     if (!by_name.emplace(l.name, &l).second) fail("link '" + l.name + "' is defined twice");
-    const std::string who = "link '" + l.name + "': ";
-    if (!std::isfinite(l.mass_kg) || l.mass_kg < 0)
-      fail(who + "mass " + Num(l.mass_kg) + " kg, must be >= 0");
-    // Magnitudes no arm has, whose products (m·d² in the parallel-axis shifts) leave doubles.
-    if (l.mass_kg > kMaxMassKg)
-      fail(who + "mass " + Num(l.mass_kg) + " kg is above " + Num(kMaxMassKg) + " kg");
-    if (Vector3d(l.com_m.data()).cwiseAbs().maxCoeff() > kMaxLengthM)
-      fail(who + "centre of mass more than " + Num(kMaxLengthM) + " m from the link frame");
-    if (ToMatrix(l.inertia_kg_m2).cwiseAbs().maxCoeff() > kMaxInertiaKgM2)
-      fail(who + "inertia above " + Num(kMaxInertiaKgM2) + " kg m^2");
-    if (!AllFinite(l.com_m.data(), 3)) fail(who + "centre of mass is not finite");
-    if (!AllFinite(l.inertia_kg_m2.data(), 9)) fail(who + "inertia is not finite");
-    const Matrix3d inertia = ToMatrix(l.inertia_kg_m2);
-    const double scale = std::max(1e-300, inertia.cwiseAbs().maxCoeff());
-    if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
-      fail(who + "inertia is not symmetric");
-    const Vector3d principal =
-        Eigen::SelfAdjointEigenSolver<Matrix3d>(inertia).eigenvalues();  // ascending
-    const double tol = 1e-12 * scale;
-    if (principal[0] < -tol) {
-      fail(who + "inertia is not positive semi-definite (smallest principal moment " +
-           Num(principal[0]) + " kg m^2)");
-    }
-    if (principal[0] + principal[1] < principal[2] - tol) {
-      fail(who + "inertia breaks the triangle inequality (principal moments " + Num(principal[0]) +
-           ", " + Num(principal[1]) + ", " + Num(principal[2]) +
-           " kg m^2: the two smaller must sum to at least the largest)");
-    }
-    if (l.mass_kg == 0 && principal[2] > tol) fail(who + "has rotational inertia but no mass");
+    CheckLink(l, fail);
   }
   if (!AllFinite(gravity_m_s2.data(), 3)) fail("gravity is not finite");
   if (!by_name.count(root_link)) fail("root link '" + root_link + "' is not defined");
@@ -157,29 +189,7 @@ void RobotDescription::Validate() const {
     if (!placed.count(j.parent))
       fail(who + "parent link '" + j.parent + "' is not connected to the root yet");
     placed.insert(j.child);
-    if (!AllFinite(j.origin_xyz_m.data(), 3) || !AllFinite(j.origin_rotation.data(), 9))
-      fail(who + "origin is not finite");
-    if (Vector3d(j.origin_xyz_m.data()).cwiseAbs().maxCoeff() > kMaxLengthM)
-      fail(who + "origin more than " + Num(kMaxLengthM) + " m from its parent's frame");
-    const Matrix3d r = ToMatrix(j.origin_rotation);
-    if ((r.transpose() * r - Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
-        r.determinant() < 0) {
-      fail(who + "origin rotation is not a rotation");
-    }
-    if (j.is_movable()) {
-      const double norm = Vector3d(j.axis.data()).norm();
-      if (!std::isfinite(norm) || std::abs(norm - 1) > 1e-9)
-        fail(who + "axis must be a unit vector (norm " + Num(norm) + ")");
-    }
-    const JointLimits& lim = j.limits;
-    if (!AllFinite(&lim.lower, 1) || !AllFinite(&lim.upper, 1) || !std::isfinite(lim.effort) ||
-        !std::isfinite(lim.velocity)) {
-      fail(who + "limits are not finite");
-    }
-    if (lim.has_position_limits && lim.lower > lim.upper) {
-      fail(who + "lower limit " + Num(lim.lower) + " > upper limit " + Num(lim.upper));
-    }
-    if (lim.effort < 0 || lim.velocity < 0) fail(who + "effort and velocity limits must be >= 0");
+    CheckJointNumbers(j, fail);
   }
   for (const LinkDescription& l : links) {
     if (!placed.count(l.name))

@@ -258,6 +258,28 @@ void CheckNumbers(const TiXmlElement& robot, const std::string& source) {
   }
 }
 
+// urdfdom's model of a file the checks above passed; its messages (console_bridge, one handler
+// for the process) collected into the error.
+urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const std::string& xml, const std::string& source) {
+  static std::mutex console_mutex;  // console_bridge's handler is process-wide
+  std::lock_guard<std::mutex> lock(console_mutex);
+  urdf::ModelInterfaceSharedPtr model;
+  CollectMessages collect;
+  console_bridge::useOutputHandler(&collect);
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    collect.errors += (collect.errors.empty() ? "" : "; ") + std::string(e.what());
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) {
+    throw std::invalid_argument(
+        source + ": invalid URDF: " +
+        (collect.errors.empty() ? std::string("urdfdom rejected it") : collect.errors));
+  }
+  return model;
+}
+
 }  // namespace
 
 RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
@@ -283,25 +305,7 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
       file_order.emplace(name, static_cast<int>(file_order.size()));
   }
 
-  urdf::ModelInterfaceSharedPtr model;
-  {
-    static std::mutex console_mutex;  // console_bridge's handler is process-wide
-    std::lock_guard<std::mutex> lock(console_mutex);
-    CollectMessages collect;
-    console_bridge::useOutputHandler(&collect);
-    try {
-      model = urdf::parseURDF(xml);
-    } catch (const std::exception& e) {
-      collect.errors += (collect.errors.empty() ? "" : "; ") + std::string(e.what());
-    }
-    console_bridge::restorePreviousOutputHandler();
-    if (!model) {
-      throw std::invalid_argument(
-          source + ": invalid URDF: " +
-          (collect.errors.empty() ? std::string("urdfdom rejected it") : collect.errors));
-    }
-  }
-
+  const urdf::ModelInterfaceSharedPtr model = ParseWithUrdfdom(xml, source);
   RobotDescription d;
   d.name = model->getName();
   d.source = source;

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -177,31 +178,79 @@ void CheckSampleCount(const Study& study, std::size_t cells) {
   }
 }
 
-int Main(int argc, char** argv, bool mpi, int rank, int size) {
+// Opens the study's database and the output folder; on failure says why and returns null.
+// Bad input writes nothing: a database this call created is removed again when --out cannot
+// be made (a file in its path, no permission).
+std::unique_ptr<StudyDatabase> OpenOutputs(const Study& study, const std::string& out) {
+  std::error_code ignored;
+  const bool database_existed = fs::exists(study.database, ignored);
+  try {
+    auto database = std::make_unique<StudyDatabase>(study.database, study);
+    try {
+      fs::create_directories(out);
+    } catch (const fs::filesystem_error& e) {
+      throw std::runtime_error("cannot create the output folder '" + out + "': " + e.code().message());
+    }
+    return database;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    if (!database_existed) fs::remove(study.database, ignored);
+    return nullptr;
+  }
+}
+
+// The samples the database does not hold yet, cell by cell; `already` counts the others.
+std::vector<StudyItem> SamplesToRun(const Study& study, const std::vector<StudyCell>& cells,
+                                    const StudyDatabase& database, std::int64_t* already) {
+  std::vector<StudyItem> items;
+  const auto finished = database.Finished();
+  for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
+    for (std::int64_t i = 0; i < study.samples_per_cell; ++i) {
+      if (finished.count({cells[c].Name(), i})) ++*already;
+      else items.push_back({c, i});
+    }
+  }
+  return items;
+}
+
+struct Arguments {
   std::string study_path, db, out = "out/robustness";
   std::int64_t samples = 0;
   int jobs = 0;
+};
+
+// The command line and the study file it names; an exit code if the program is to stop.
+std::optional<int> ReadArguments(int argc, char** argv, bool owner, Arguments& a, Study& study) {
   CLI::App app("Runs a robustness study: the paper's controllers on perturbed plants");
-  app.add_option("study", study_path, "the study file (YAML)")->required();
-  app.add_option("--samples", samples, "samples per cell (overrides the file's)");
-  app.add_option("--db", db, "the results database (overrides the file's)");
-  app.add_option("--jobs", jobs, "threads per process (default: every core; under mpirun: 1)");
-  app.add_option("--out", out, "folder for summary.csv and the box plots")->capture_default_str();
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
-  const bool owner = rank == 0;
-  Study study;
+  app.add_option("study", a.study_path, "the study file (YAML)")->required();
+  app.add_option("--samples", a.samples, "samples per cell (overrides the file's)");
+  app.add_option("--db", a.db, "the results database (overrides the file's)");
+  app.add_option("--jobs", a.jobs, "threads per process (default: every core; under mpirun: 1)");
+  app.add_option("--out", a.out, "folder for summary.csv and the box plots")->capture_default_str();
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return exit_code;
   try {
-    if (app.count("--samples") && samples < 1)
-      throw std::invalid_argument("--samples " + std::to_string(samples) + ": must be >= 1");
-    if (jobs < 0) throw std::invalid_argument("--jobs " + std::to_string(jobs) + ": must be >= 0");
-    study = LoadStudy(study_path);
-    if (samples > 0) study.samples_per_cell = samples;
-    if (!db.empty()) study.database = db;
+    if (app.count("--samples") && a.samples < 1)
+      throw std::invalid_argument("--samples " + std::to_string(a.samples) + ": must be >= 1");
+    if (a.jobs < 0) throw std::invalid_argument("--jobs " + std::to_string(a.jobs) + ": must be >= 0");
+    study = LoadStudy(a.study_path);
+    if (a.samples > 0) study.samples_per_cell = a.samples;
+    if (!a.db.empty()) study.database = a.db;
     CheckSampleCount(study, study.Cells().size());
   } catch (const std::exception& e) {
     if (owner) std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
+  return std::nullopt;
+}
+
+int Main(int argc, char** argv, bool mpi, int rank, int size) {
+  const bool owner = rank == 0;
+  Arguments args;
+  Study study;
+  if (const auto exit_code = ReadArguments(argc, argv, owner, args, study)) return *exit_code;
+  const std::string& out = args.out;
+  const std::string& study_path = args.study_path;
+  const int jobs = args.jobs;
   const int threads = jobs > 0 ? jobs
                       : mpi    ? 1
                                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -211,24 +260,8 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
   std::vector<StudyItem> items;
   int status = 0;
   if (owner) {
-    // Bad input writes nothing: a database this call created is removed again when --out
-    // cannot be made (a file in its path, no permission).
-    std::error_code ignored;
-    const bool database_existed = fs::exists(study.database, ignored);
-    try {
-      database = std::make_unique<StudyDatabase>(study.database, study);
-      try {
-        fs::create_directories(out);
-      } catch (const fs::filesystem_error& e) {
-        throw std::runtime_error("cannot create the output folder '" + out +
-                                 "': " + e.code().message());
-      }
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      status = 2;
-      database.reset();
-      if (!database_existed) fs::remove(study.database, ignored);
-    }
+    database = OpenOutputs(study, out);
+    status = database ? 0 : 2;
   }
 #ifdef BLOCKSIM_HAVE_MPI
   if (mpi) MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -237,13 +270,7 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
 
   std::int64_t already = 0;
   if (owner) {
-    const auto finished = database->Finished();
-    for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
-      for (std::int64_t i = 0; i < study.samples_per_cell; ++i) {
-        if (finished.count({cells[c].Name(), i})) ++already;
-        else items.push_back({c, i});
-      }
-    }
+    items = SamplesToRun(study, cells, *database, &already);
     std::fprintf(stderr, "%s: %zu cells × %lld samples, %lld already in %s, %zu to run on %d %s\n",
                  study_path.c_str(), cells.size(), static_cast<long long>(study.samples_per_cell),
                  static_cast<long long>(already), study.database.c_str(), items.size(),
@@ -277,8 +304,7 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
 
   try {
     const std::vector<CellSummary> summary = Summarize(study, database->Rows(), database->value_columns());
-    const std::string table = SummaryTable(summary);
-    std::cout << table;
+    std::cout << SummaryTable(summary);
     WriteSummaryCsv(fs::path(out) / "summary.csv", summary);
     const bool drawn = DrawBoxPlots(out, study, summary);
     // What the workers did not spend inside samples: scheduling, the database, idle ends.

@@ -78,6 +78,23 @@ MonteCarloResult Run(const Study& study, const std::vector<StudyCell>& cells, co
                    SampleSeed(study.seed, item.sample_index));
 }
 
+// A rank other than 0: ask for an item, compute it, send the result with the next request,
+// until rank 0 answers with none.
+void WorkForRankZero(const Study& study, const std::vector<StudyCell>& cells) {
+  std::vector<char> message;
+  while (true) {
+    MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRequest,
+             MPI_COMM_WORLD);
+    StudyItem item;
+    std::int64_t wire[2];
+    MPI_Recv(wire, 2, MPI_INT64_T, 0, kTagItem, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (wire[0] < 0) return;
+    item.cell = static_cast<int>(wire[0]);
+    item.sample_index = wire[1];
+    message = Pack(item.cell, Run(study, cells, item));
+  }
+}
+
 }  // namespace
 
 void RunStudyOnMpi(const Study& study, const std::vector<StudyItem>& items, int threads,
@@ -87,20 +104,7 @@ void RunStudyOnMpi(const Study& study, const std::vector<StudyItem>& items, int 
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   const std::vector<StudyCell> cells = study.Cells();
 
-  if (rank != 0) {  // ask, compute, send the result with the next request
-    std::vector<char> message;
-    while (true) {
-      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRequest,
-               MPI_COMM_WORLD);
-      StudyItem item;
-      std::int64_t wire[2];
-      MPI_Recv(wire, 2, MPI_INT64_T, 0, kTagItem, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (wire[0] < 0) return;
-      item.cell = static_cast<int>(wire[0]);
-      item.sample_index = wire[1];
-      message = Pack(item.cell, Run(study, cells, item));
-    }
-  }
+  if (rank != 0) return WorkForRankZero(study, cells);
 
   // Rank 0: one queue for its threads and the other ranks; results go to `sink` here only.
   std::mutex mutex;

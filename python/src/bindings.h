@@ -43,6 +43,7 @@ void BindPrimitives(py::module_& m);
 void BindActuatorsSensors(py::module_& m);
 void BindMultibody(py::module_& m);
 void BindControl(py::module_& m);
+void BindTrajectories(py::module_& m);
 void BindDiagrams(py::module_& m);
 
 }  // namespace blocksim::python

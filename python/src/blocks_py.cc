@@ -53,7 +53,9 @@ namespace blocksim::python {
 template <class Block>
 using BlockClass = py::class_<Block, LeafSystem>;
 
-void BindPrimitives(py::module_& m) {
+namespace {
+
+void BindArithmetic(py::module_& m) {
   BlockClass<ConstantSource>(m, "ConstantSource")
       .def(py::init<const Vector&, std::string>(), "value"_a, "name"_a = "constant");
   BlockClass<Clock>(m, "Clock").def(py::init<std::string>(), "name"_a = "clock");
@@ -74,7 +76,9 @@ void BindPrimitives(py::module_& m) {
   BlockClass<Integrator>(m, "Integrator")
       .def(py::init<const Vector&, std::string>(), "initial"_a, "name"_a = "integrator")
       .def(py::init<int, std::string>(), "size"_a, "name"_a = "integrator");
+}
 
+void BindLinearSystems(py::module_& m) {
   py::class_<StateSpace>(m, "StateSpace")
       .def(py::init([](Matrix A, Matrix B, Matrix C, Matrix D) {
              if (D.size() == 0) D = Matrix::Zero(C.rows(), B.cols());
@@ -122,7 +126,9 @@ void BindPrimitives(py::module_& m) {
   BlockClass<DiscretePidController>(m, "DiscretePidController")
       .def(py::init<const PidGains&, double, std::string>(), "gains"_a, "period_s"_a,
            "name"_a = "pid");
+}
 
+void BindSampledBlocks(py::module_& m) {
   BlockClass<ZeroOrderHold>(m, "ZeroOrderHold")
       .def(py::init<double, int, std::string, double>(), "period_s"_a, "size"_a, "name"_a = "zoh",
            "offset_s"_a = 0.0)
@@ -144,7 +150,9 @@ void BindPrimitives(py::module_& m) {
   BlockClass<Quantizer>(m, "Quantizer")
       .def(py::init<int, double, double, std::string>(), "size"_a, "step"_a, "offset"_a = 0.0,
            "name"_a = "quantizer");
+}
 
+void BindSources(py::module_& m) {
   auto lookup = BlockClass<LookupTable1d>(m, "LookupTable1d");
   py::enum_<LookupTable1d::Outside>(lookup, "Outside")
       .value("kClamp", LookupTable1d::Outside::kClamp)
@@ -185,7 +193,9 @@ void BindPrimitives(py::module_& m) {
   BlockClass<RandomSource>(m, "RandomSource")
       .def(py::init<const RandomParams&, double, int, double, std::string>(), "params"_a,
            "period_s"_a, "size"_a, "offset_s"_a = 0.0, "name"_a = "random");
+}
 
+void BindFilesAndLogs(py::module_& m) {
   BlockClass<CsvTrajectory>(m, "CsvTrajectory")
       .def(py::init<const std::string&, const std::vector<std::string>&, const std::string&,
                     std::string>(),
@@ -199,6 +209,16 @@ void BindPrimitives(py::module_& m) {
       .def("GetLog", &LogSink::GetLog, "context"_a, py::return_value_policy::copy,
            "a copy of the log so far")
       .def("TakeLog", &LogSink::TakeLog, "context"_a, "moves the log out of the context");
+}
+
+}  // namespace
+
+void BindPrimitives(py::module_& m) {
+  BindArithmetic(m);
+  BindLinearSystems(m);
+  BindSampledBlocks(m);
+  BindSources(m);
+  BindFilesAndLogs(m);
 }
 
 void BindActuatorsSensors(py::module_& m) {
@@ -292,8 +312,9 @@ void BindControl(py::module_& m) {
   BlockClass<DscControlLaw>(m, "DscControlLaw")
       .def(py::init<const DscControlLawParams&, const DcMotorParams&, std::string>(), "params"_a,
            "motor"_a, "name"_a = "control_law");
+}
 
-  // Trajectories.
+void BindTrajectories(py::module_& m) {
   py::class_<JointReference>(m, "JointReference")
       .def_readonly("qd", &JointReference::qd)
       .def_readonly("qd_dot", &JointReference::qd_dot);

@@ -57,11 +57,8 @@ void SetWhole(Vector& state, const Vector& x, const char* what) {
   state = x;
 }
 
-}  // namespace
 
-void BindFramework(py::module_& m) {
-  BindSimulationError(m);
-
+void BindPorts(py::module_& m) {
   py::class_<InputPort>(m, "InputPort")
       .def("name", &InputPort::name)
       .def("size", &InputPort::size)
@@ -80,7 +77,9 @@ void BindFramework(py::module_& m) {
       .def("__repr__", [](const OutputPort& p) {
         return "<OutputPort " + p.FullName() + " [" + std::to_string(p.size()) + "]>";
       });
+}
 
+void BindSystems(py::module_& m) {
   py::class_<System>(m, "System")
       .def("name", &System::name)
       .def("set_name", &System::set_name, "name"_a)
@@ -150,7 +149,9 @@ void BindFramework(py::module_& m) {
       .def("ExportInput", &DiagramBuilder::ExportInput, "input"_a, "name"_a = "")
       .def("ExportOutput", &DiagramBuilder::ExportOutput, "output"_a, "name"_a = "")
       .def("Build", &DiagramBuilder::Build);
+}
 
+void BindContext(py::module_& m) {
   py::class_<Context>(m, "Context")
       .def("get_system", &Context::system, py::return_value_policy::reference)
       .def("time", &Context::time)
@@ -186,7 +187,9 @@ void BindFramework(py::module_& m) {
       .def("__repr__", [](const Context& c) {
         return "<Context of '" + c.system().path() + "' at t = " + FormatNumber(c.time()) + ">";
       });
+}
 
+void BindSimulator(py::module_& m) {
   BindEnum(m, "IntegrationScheme", IntegrationSchemeNames());
   m.def("ParseIntegrationScheme", &ParseIntegrationScheme, "name"_a);
 
@@ -232,7 +235,9 @@ void BindFramework(py::module_& m) {
       .def("integrator_stats", &Simulator::integrator_stats, py::return_value_policy::copy)
       .def("num_discrete_updates", &Simulator::num_discrete_updates)
       .def("num_event_times", &Simulator::num_event_times);
+}
 
+void BindLogs(py::module_& m) {
   py::class_<Log>(m, "Log")
       .def_readonly("column_names", &Log::column_names)
       .def_property_readonly("times",
@@ -267,7 +272,9 @@ void BindFramework(py::module_& m) {
                std::to_string(l.width()) + " columns>";
       });
   m.def("WriteCsv", &WriteCsv, "path"_a, "logs"_a, py::call_guard<py::gil_scoped_release>());
+}
 
+void BindMonteCarlo(py::module_& m) {
   // Monte Carlo (framework/analysis).
   m.def("SampleSeed", &SampleSeed, "base_seed"_a, "index"_a);
   py::class_<SampleOutput>(m, "SampleOutput")
@@ -317,6 +324,18 @@ void BindFramework(py::module_& m) {
         return RunSample(f, index, seed);
       },
       "run"_a, "index"_a, "seed"_a);
+}
+
+}  // namespace
+
+void BindFramework(py::module_& m) {
+  BindSimulationError(m);
+  BindPorts(m);
+  BindSystems(m);
+  BindContext(m);
+  BindSimulator(m);
+  BindLogs(m);
+  BindMonteCarlo(m);
 }
 
 }  // namespace blocksim::python

@@ -195,9 +195,8 @@ PyLeafSystem& Authored(py::handle self, const char* what) {
   return *p;
 }
 
-}  // namespace
-
-void BindLeafSystem(py::module_& m) {
+// DirectFeedthrough, ReadsTimeOrState and the context a hook receives.
+void BindHookTypes(py::module_& m) {
   py::class_<DirectFeedthrough>(m, "DirectFeedthrough")
       .def_static("None_", &DirectFeedthrough::None,
                   "no input is read directly (None is a Python keyword)")
@@ -229,7 +228,12 @@ void BindLeafSystem(py::module_& m) {
            [](const HookContext& h) { return Copy(h.get().continuous_state()); })
       .def("discrete_state", [](const HookContext& h) { return Copy(h.get().discrete_state()); })
       .def("random_stream", [](const HookContext& h) { return h.get().random_stream(); });
+}
 
+}  // namespace
+
+void BindLeafSystem(py::module_& m) {
+  BindHookTypes(m);
   py::class_<LeafSystem, PyLeafSystem, System>(m, "LeafSystem")
       .def(py::init_alias<std::string>(), "name"_a)
       .def("num_continuous_states", &LeafSystem::num_continuous_states)

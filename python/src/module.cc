@@ -10,5 +10,6 @@ PYBIND11_MODULE(_blocksim, m) {
   BindActuatorsSensors(m);
   BindMultibody(m);
   BindControl(m);
+  BindTrajectories(m);
   BindDiagrams(m);
 }

@@ -54,9 +54,7 @@ class PyNominalDynamics : public NominalDynamics {
   }
 };
 
-}  // namespace
-
-void BindMultibody(py::module_& m) {
+void BindRobotDescriptions(py::module_& m) {
   py::class_<LinkDescription>(m, "LinkDescription")
       .def(py::init<>())
       .def_readwrite("name", &LinkDescription::name)
@@ -113,7 +111,9 @@ void BindMultibody(py::module_& m) {
       .def_readwrite("gravity_m_s2", &UrdfOptions::gravity_m_s2);
   m.def("LoadUrdf", &LoadUrdf, "path"_a, "options"_a = UrdfOptions{});
   m.def("ParseUrdf", &ParseUrdf, "xml"_a, "source"_a, "options"_a = UrdfOptions{});
+}
 
+void BindArmModels(py::module_& m) {
   BindFields(py::class_<ArmLink>(m, "ArmLink"));
   BindFields(py::class_<ArmModel>(m, "ArmModel"))
       .def_static("ScorbotPaper", &ArmModel::ScorbotPaper)
@@ -129,7 +129,9 @@ void BindMultibody(py::module_& m) {
       .def("Forward", &TwoLinkKinematics::Forward, "q"_a)
       .def("Inverse", &TwoLinkKinematics::Inverse, "x"_a)
       .def("Jacobian", &TwoLinkKinematics::Jacobian, "q"_a);
+}
 
+void BindDynamics(py::module_& m) {
   using View = NominalDynamics::ConstVectorView;
   py::class_<NominalDynamics, PyNominalDynamics>(
       m, "NominalDynamics",
@@ -168,6 +170,14 @@ void BindMultibody(py::module_& m) {
       .def(py::init<const ArmModel&, std::string>(), "arm"_a, "name"_a = "arm")
       .def("num_joints", &SimbodyArm::num_joints)
       .def("robot", &SimbodyArm::robot, py::return_value_policy::copy);
+}
+
+}  // namespace
+
+void BindMultibody(py::module_& m) {
+  BindRobotDescriptions(m);
+  BindArmModels(m);
+  BindDynamics(m);
 }
 
 }  // namespace blocksim::python
