@@ -1,8 +1,8 @@
 #include "bench/serial_chain.h"
 
-#include "multibody/arm_model.h"
-
 #include <string>
+
+#include "multibody/arm_model.h"
 
 namespace blocksim::bench {
 
@@ -41,6 +41,8 @@ void PerturbState(double* x, int num_joints, double& phase) {
   }
 }
 
-RobotDescription ScorbotPaperDescription() { return PlanarArmDescription(ArmModel::ScorbotPaper()); }
+RobotDescription ScorbotPaperDescription() {
+  return PlanarArmDescription(ArmModel::ScorbotPaper());
+}
 
 }  // namespace blocksim::bench

@@ -125,12 +125,16 @@ void AddLoggers(DiagramBuilder& b, ClosedLoop& loop, const System& plant, const 
                 const ClosedLoopLogging& logging, double period_s) {
   const int n = loop.num_joints;
   const std::vector<LoggedSignal>& signals = TrackingSignals();
-  auto& tracking = b.AddSystem<Multiplexer>(std::vector<int>(signals.size(), n), "tracking_signals");
+  auto& tracking =
+      b.AddSystem<Multiplexer>(std::vector<int>(signals.size(), n), "tracking_signals");
   auto source_of = [&](SignalSource source) -> const System& {
     switch (source) {
-      case SignalSource::kPlant: return plant;
-      case SignalSource::kReference: return *loop.reference;
-      case SignalSource::kController: break;
+      case SignalSource::kPlant:
+        return plant;
+      case SignalSource::kReference:
+        return *loop.reference;
+      case SignalSource::kController:
+        break;
     }
     return ctrl;
   };

@@ -96,7 +96,8 @@ const EstimateOutput& EstimateByPort(const std::string& port) {
 // blocks and keeping the output ports the later features read.
 class ControllerWiring {
  public:
-  ControllerWiring(const std::string& name, const ControllerParams& params, VariantFeatures features)
+  ControllerWiring(const std::string& name, const ControllerParams& params,
+                   VariantFeatures features)
       : b_(name), p_(params), f_(features), n_(params.num_joints()) {}
 
   std::unique_ptr<Diagram> Wire() {
@@ -214,8 +215,8 @@ class ControllerWiring {
   // Friction observer (4.2) with its σ̂, θ̂ laws, or no friction estimate (and constant σ̂, θ̂).
   void AddFrictionEstimate() {
     if (!f_.friction_observer) {
-      friction_hat_ =
-          &b_.AddSystem<ConstantSource>(Vector::Zero(n_), "no_friction_estimate").get_output_port("y");
+      friction_hat_ = &b_.AddSystem<ConstantSource>(Vector::Zero(n_), "no_friction_estimate")
+                           .get_output_port("y");
       ConstantEstimates(AdaptedBy::kFrictionObserver);
     } else {
       auto& observer =
@@ -314,7 +315,8 @@ class ControllerWiring {
     b_.ExportOutput(law_->get_output_port("V"), "V");
     b_.ExportOutput(surface_->get_output_port("chi"), "chi");
     b_.ExportOutput(*friction_hat_, "friction_hat");
-    for (const EstimateOutput& e : EstimateOutputs()) b_.ExportOutput(*estimates_.at(e.port), e.port);
+    for (const EstimateOutput& e : EstimateOutputs())
+      b_.ExportOutput(*estimates_.at(e.port), e.port);
     b_.ExportOutput(*w2_out_, "W2");
   }
 
@@ -330,7 +332,7 @@ class ControllerWiring {
   DscControlLaw* law_ = nullptr;
   const OutputPort *m_n_ = nullptr, *g_n_ = nullptr;
   const OutputPort *w2_out_ = nullptr, *friction_hat_ = nullptr, *alpha2_c_ = nullptr;
-  std::map<std::string, const OutputPort*> estimates_;            // by port name
+  std::map<std::string, const OutputPort*> estimates_;           // by port name
   std::map<std::string, std::vector<const InputPort*>> inputs_;  // by diagram input name
 };
 

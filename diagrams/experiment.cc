@@ -38,8 +38,9 @@ const Scenario& ScenarioByName(const std::string& name) {
 ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
                                   const ExperimentOptions& options) {
   // Checked here to name the options' own fields (the loop checks ClosedLoopLogging's).
-  for (const auto& [field, period] : {std::pair{"estimates_log_period_s", options.estimates_log_period_s},
-                                      std::pair{"w2_log_period_s", options.w2_log_period_s}}) {
+  for (const auto& [field, period] :
+       {std::pair{"estimates_log_period_s", options.estimates_log_period_s},
+        std::pair{"w2_log_period_s", options.w2_log_period_s}}) {
     if (!Limits::NonNegative().Admits(period)) {
       throw std::invalid_argument(std::string("ExperimentOptions: ") + field + " = " +
                                   FormatNumber(period) + ", must be >= 0 (0: not logged)");

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-
 namespace blocksim {
 
 SensorOptions SensorOptions::Ideal(int num_joints) {
@@ -81,6 +80,8 @@ std::string SensorOptions::EffectsName() const {
   return on.empty() ? "ideal" : all ? "realistic" : on;
 }
 
-void SensorOptions::Validate(int num_joints) const { CheckFields(*this, "SensorOptions", num_joints); }
+void SensorOptions::Validate(int num_joints) const {
+  CheckFields(*this, "SensorOptions", num_joints);
+}
 
 }  // namespace blocksim

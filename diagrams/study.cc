@@ -47,7 +47,8 @@ class StudyReader {
   }
 
   Distribution ReadDistribution(const YAML::Node& node, const std::string& key) const {
-    file_.CheckKeys(node, key, {"fixed", "uniform_percent", "uniform", "normal_percent", "truncate_percent"});
+    file_.CheckKeys(node, key,
+                    {"fixed", "uniform_percent", "uniform", "normal_percent", "truncate_percent"});
     const bool normal = bool(node["normal_percent"]);
     const int kinds = bool(node["fixed"]) + bool(node["uniform_percent"]) + bool(node["uniform"]) +
                       normal;
@@ -58,16 +59,21 @@ class StudyReader {
     Distribution d;
     if (node["fixed"]) d = Distribution::Fixed(file_.Number(node["fixed"], key + ".fixed"));
     if (node["uniform_percent"])
-      d = Distribution::UniformPercent(file_.Number(node["uniform_percent"], key + ".uniform_percent"));
+      d = Distribution::UniformPercent(
+          file_.Number(node["uniform_percent"], key + ".uniform_percent"));
     if (node["uniform"]) {
       const YAML::Node range = node["uniform"];
-      if (!range.IsSequence() || range.size() != 2) file_.Fail(range, key + ".uniform", "must be [low, high]");
-      d = Distribution::Uniform(file_.Number(range[0], key + ".uniform"), file_.Number(range[1], key + ".uniform"));
+      if (!range.IsSequence() || range.size() != 2)
+        file_.Fail(range, key + ".uniform", "must be [low, high]");
+      d = Distribution::Uniform(file_.Number(range[0], key + ".uniform"),
+                                file_.Number(range[1], key + ".uniform"));
     }
     if (normal) {
       d = Distribution::NormalPercent(
           file_.Number(node["normal_percent"], key + ".normal_percent"),
-          node["truncate_percent"] ? file_.Number(node["truncate_percent"], key + ".truncate_percent") : 0);
+          node["truncate_percent"]
+              ? file_.Number(node["truncate_percent"], key + ".truncate_percent")
+              : 0);
     }
     try {
       d.Validate(key);
@@ -110,7 +116,8 @@ class StudyReader {
       s.plant = section.params;
       ValidateSection(root["plant"], "plant", [&] { s.plant.Validate(); });
     } else if (root["plant"]) {
-      const std::string plant = file_.Scalar<std::string>(root["plant"], "plant", "a name or a map");
+      const std::string plant =
+          file_.Scalar<std::string>(root["plant"], "plant", "a name or a map");
       try {
         s.backend = ParseArmBackend(plant);
       } catch (const std::invalid_argument& e) {
@@ -138,7 +145,8 @@ class StudyReader {
     auto positive = [&](const char* key, double& value) {
       if (!integrator[key]) return;
       value = file_.Number(integrator[key], std::string("integrator.") + key);
-      if (!(value > 0)) file_.Fail(integrator[key], std::string("integrator.") + key, "must be > 0");
+      if (!(value > 0))
+        file_.Fail(integrator[key], std::string("integrator.") + key, "must be > 0");
     };
     positive("step_s", config.rk4_step_s);
     positive("rtol", config.rk45.rtol);
@@ -170,7 +178,6 @@ class StudyReader {
   const YamlFile& file_;
 };
 
-
 }  // namespace
 
 std::vector<StudyCell> Study::Cells() const {
@@ -200,12 +207,9 @@ std::vector<std::pair<std::string, std::string>> Study::Identity() const {
                << FormatNumber(simulator.rk45.atol);
   }
   std::vector<std::pair<std::string, std::string>> identity = {
-      {"scenarios", join(scenarios)},
-      {"variants", join(variant_names)},
-      {"seed", std::to_string(seed)},
-      {"plant", NameOf(ArmBackendNames(), backend)},
-      {"integrator", integrator.str()},
-      {"uncertainty", uncertainty.Describe()}};
+      {"scenarios", join(scenarios)},   {"variants", join(variant_names)},
+      {"seed", std::to_string(seed)},   {"plant", NameOf(ArmBackendNames(), backend)},
+      {"integrator", integrator.str()}, {"uncertainty", uncertainty.Describe()}};
   // Parameters other than the paper's are part of what the samples mean (the paper's are left
   // out, so that a database of a study without them still matches).
   if (const std::string p = FieldsToYaml(plant); p != FieldsToYaml(ScorbotParams::Paper()))
@@ -220,8 +224,9 @@ Study ParseStudy(const std::string& text, const std::string& source) {
   const StudyReader r(file);
   const YAML::Node& root = file.root();
   if (!root.IsMap()) throw std::invalid_argument(source + ": a study is a YAML map of settings");
-  file.CheckKeys(root, "", {"scenarios", "variants", "samples_per_cell", "seed", "plant",
-                            "controller", "integrator", "uncertainty", "database"});
+  file.CheckKeys(root, "",
+                 {"scenarios", "variants", "samples_per_cell", "seed", "plant", "controller",
+                  "integrator", "uncertainty", "database"});
   for (const char* required : {"scenarios", "variants", "samples_per_cell", "database"}) {
     if (!root[required])
       throw std::invalid_argument(source + ": key '" + required + "': missing");

@@ -30,7 +30,7 @@ struct Study {
   std::int64_t samples_per_cell = 0;
   std::uint64_t seed = 0;
   ArmBackend backend = ArmBackend::kAnalytic;
-  ScorbotParams plant = ScorbotParams::Paper();              // the nominal plant (plant: map)
+  ScorbotParams plant = ScorbotParams::Paper();             // the nominal plant (plant: map)
   ControllerParams controller = ControllerParams::Paper();  // controller: (its model stays)
   SimulatorConfig simulator;
   PlantUncertainty uncertainty;

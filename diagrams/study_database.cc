@@ -170,7 +170,8 @@ std::vector<std::string> StudyDatabase::ColumnsOf(const std::string& table) cons
   return names;
 }
 
-void StudyDatabase::CheckExisting(const Study& study, const std::vector<std::string>& tables) const {
+void StudyDatabase::CheckExisting(const Study& study,
+                                  const std::vector<std::string>& tables) const {
   const std::vector<std::string> study_columns = ColumnsOf("study");
   const std::vector<std::string> sample_columns = ColumnsOf("samples");
   if (tables != std::vector<std::string>{"samples", "study"} ||
@@ -188,11 +189,13 @@ void StudyDatabase::CheckExisting(const Study& study, const std::vector<std::str
   for (const auto& [key, value] : study.Identity()) {
     const auto found = stored.find(key);
     const std::string theirs = found == stored.end() ? "(none)" : found->second;
-    if (theirs != value) differences += "\n  " + key + ": database '" + theirs + "', study '" + value + "'";
+    if (theirs != value)
+      differences += "\n  " + key + ": database '" + theirs + "', study '" + value + "'";
   }
   if (!differences.empty()) {
-    throw std::runtime_error("database '" + path_ + "' holds another study's samples; it differs in:" +
-                             differences + "\n(use another --db, or remove the file)");
+    throw std::runtime_error("database '" + path_ +
+                             "' holds another study's samples; it differs in:" + differences +
+                             "\n(use another --db, or remove the file)");
   }
   std::vector<std::string> expected = {"cell", "sample_index", "seed"};
   expected.insert(expected.end(), columns_.begin(), columns_.end());
@@ -211,7 +214,8 @@ void StudyDatabase::CreateTables(const Study& study) {
   for (const auto& c : columns_)
     samples += ", " + Quoted(c) + (c == "diverged" ? " INTEGER" : " REAL");
   samples += ", reason TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (cell, sample_index))";
-  Exec("BEGIN IMMEDIATE; CREATE TABLE study (key TEXT PRIMARY KEY, value TEXT NOT NULL); " + samples + ";");
+  Exec("BEGIN IMMEDIATE; CREATE TABLE study (key TEXT PRIMARY KEY, value TEXT NOT NULL); " +
+       samples + ";");
   for (const auto& [key, value] : study.Identity()) {
     Statement insert(db_, "INSERT INTO study (key, value) VALUES (?, ?)", path_);
     insert.Bind(1, key);

@@ -53,8 +53,8 @@ class StudyDatabase {
  private:
   void Open(const Study& study);
   void Close();
-  void Lock();                                   // the flock, before SQLite writes anything
-  void Exec(const std::string& sql) const;       // throws naming the file
+  void Lock();                              // the flock, before SQLite writes anything
+  void Exec(const std::string& sql) const;  // throws naming the file
   std::vector<std::string> ColumnsOf(const std::string& table) const;
   /// Refuses, unchanged, a file that is not a study database or holds another study.
   void CheckExisting(const Study& study, const std::vector<std::string>& tables) const;

@@ -39,9 +39,7 @@ struct Limits {
   bool low_open = false;
 
   static constexpr Limits Finite() { return {}; }
-  static constexpr Limits Positive() {
-    return {0, std::numeric_limits<double>::infinity(), true};
-  }
+  static constexpr Limits Positive() { return {0, std::numeric_limits<double>::infinity(), true}; }
   static constexpr Limits NonNegative() { return {0, std::numeric_limits<double>::infinity()}; }
   static constexpr Limits Between(double low, double high) { return {low, high}; }
 
@@ -87,7 +85,8 @@ template <class E>
 E ParseName(const NameTable<E>& table, const std::string& name, const std::string& what) {
   for (const auto& [v, n] : table)
     if (name == n) return v;
-  throw std::invalid_argument("unknown " + what + " '" + name + "' (valid: " + JoinNames(table) + ")");
+  throw std::invalid_argument("unknown " + what + " '" + name + "' (valid: " + JoinNames(table) +
+                              ")");
 }
 
 /// Throws std::invalid_argument "<who>: <field> = v, must be <limits>" (per joint:
@@ -107,8 +106,8 @@ class FieldChecker {
     } else if constexpr (std::is_same_v<T, Vector>) {
       if (joints_ >= 0 && value.size() != joints_) {
         throw std::invalid_argument(who_ + ": " + field + " has " + std::to_string(value.size()) +
-                                    " entries, expected one per joint (" +
-                                    std::to_string(joints_) + ")");
+                                    " entries, expected one per joint (" + std::to_string(joints_) +
+                                    ")");
       }
       if (value.size() == 0) throw std::invalid_argument(who_ + ": " + field + " is empty");
       for (Eigen::Index j = 0; j < value.size(); ++j) {
@@ -117,7 +116,10 @@ class FieldChecker {
       }
     } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
       // Any value will do.
-    } else if constexpr (requires { value.size(); value[0].Serialize(this); }) {
+    } else if constexpr (requires {
+                           value.size();
+                           value[0].Serialize(this);
+                         }) {
       for (std::size_t i = 0; i < value.size(); ++i)
         Nested(field + "[" + std::to_string(i) + "].", value[i]);
     } else {

@@ -45,7 +45,8 @@ void YamlFile::CheckKeys(const YAML::Node& map, const std::string& where,
     const std::string path = where.empty() ? key : where + "." + key;
     const int line = entry.first.Mark().line + 1;
     if (const auto [first, fresh] = lines.emplace(key, line); !fresh)
-      Fail(entry.first, path, "written twice (first on line " + std::to_string(first->second) + ")");
+      Fail(entry.first, path,
+           "written twice (first on line " + std::to_string(first->second) + ")");
     bool ok = false;
     for (const auto& k : known) ok = ok || k == key;
     if (ok) continue;

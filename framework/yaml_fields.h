@@ -61,7 +61,8 @@ class YamlFile {
   void Read(const YAML::Node& node, const std::string& key, P* params, int joints) const;
 
  private:
-  YamlFile(YAML::Node root, std::string source) : root_(std::move(root)), source_(std::move(source)) {}
+  YamlFile(YAML::Node root, std::string source)
+      : root_(std::move(root)), source_(std::move(source)) {}
   YAML::Node root_;
   std::string source_;
 };
@@ -114,7 +115,8 @@ class YamlFieldReader {
  private:
   void CheckNumber(const YAML::Node& node, const std::string& key, double v,
                    const Limits& limits) const {
-    if (!limits.Admits(v)) file_.Fail(node, key, FormatNumber(v) + ", must be " + limits.Describe());
+    if (!limits.Admits(v))
+      file_.Fail(node, key, FormatNumber(v) + ", must be " + limits.Describe());
   }
 
   template <class T>
@@ -133,8 +135,9 @@ class YamlFieldReader {
       if (!node.IsSequence()) file_.Fail(node, key, "must be a list, one number per joint");
       const auto size = static_cast<Eigen::Index>(node.size());
       if (joints_ >= 0 && size != joints_) {
-        file_.Fail(node, key, "has " + std::to_string(size) + " entries, expected one per joint (" +
-                                  std::to_string(joints_) + ")");
+        file_.Fail(node, key,
+                   "has " + std::to_string(size) + " entries, expected one per joint (" +
+                       std::to_string(joints_) + ")");
       }
       if (size == 0) file_.Fail(node, key, "is empty");
       Vector v(size);
@@ -144,7 +147,10 @@ class YamlFieldReader {
         CheckNumber(node[j], entry, v[j], limits);
       }
       value = std::move(v);
-    } else if constexpr (requires { value.size(); value[0].Serialize(this); }) {
+    } else if constexpr (requires {
+                           value.size();
+                           value[0].Serialize(this);
+                         }) {
       if (!node.IsSequence() || node.size() == 0) file_.Fail(node, key, "must be a non-empty list");
       T items(node.size());
       for (std::size_t i = 0; i < node.size(); ++i) {
@@ -211,7 +217,10 @@ class YamlFieldWriter {
       out_ << YAML::Flow << YAML::BeginSeq;
       for (Eigen::Index j = 0; j < value.size(); ++j) out_ << FormatNumber(value[j]);
       out_ << YAML::EndSeq;
-    } else if constexpr (requires { value.size(); value[0].Serialize(this); }) {
+    } else if constexpr (requires {
+                           value.size();
+                           value[0].Serialize(this);
+                         }) {
       out_ << YAML::BeginSeq;
       for (auto& item : value) WriteValue(item);
       out_ << YAML::EndSeq;

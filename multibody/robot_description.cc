@@ -119,7 +119,8 @@ void CheckLink(const LinkDescription& l, Fail fail) {
   const double scale = std::max(1e-300, inertia.cwiseAbs().maxCoeff());
   if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
     fail(who + "inertia is not symmetric");
-  const Vector3d principal = Eigen::SelfAdjointEigenSolver<Matrix3d>(inertia).eigenvalues();  // ascending
+  const Vector3d principal =
+      Eigen::SelfAdjointEigenSolver<Matrix3d>(inertia).eigenvalues();  // ascending
   const double tol = 1e-12 * scale;
   if (principal[0] < -tol) {
     fail(who + "inertia is not positive semi-definite (smallest principal moment " +
@@ -142,7 +143,8 @@ void CheckJointNumbers(const JointDescription& j, Fail fail) {
   if (Vector3d(j.origin_xyz_m.data()).cwiseAbs().maxCoeff() > kMaxLengthM)
     fail(who + "origin more than " + Num(kMaxLengthM) + " m from its parent's frame");
   const Matrix3d r = ToMatrix(j.origin_rotation);
-  if ((r.transpose() * r - Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 || r.determinant() < 0)
+  if ((r.transpose() * r - Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
+      r.determinant() < 0)
     fail(who + "origin rotation is not a rotation");
   if (j.is_movable()) {
     const double norm = Vector3d(j.axis.data()).norm();

@@ -19,8 +19,8 @@ void DeadzoneParams::Validate(const std::string& who) const {
   CheckFields(*this, who, n);
   for (int j = 0; j < n; ++j) {
     if (break_left[j] > break_right[j]) {
-      throw std::invalid_argument(who + ": break_left[" + std::to_string(j) + "] = " +
-                                  FormatNumber(break_left[j]) + " > break_right[" +
+      throw std::invalid_argument(who + ": break_left[" + std::to_string(j) +
+                                  "] = " + FormatNumber(break_left[j]) + " > break_right[" +
                                   std::to_string(j) + "] = " + FormatNumber(break_right[j]));
     }
   }

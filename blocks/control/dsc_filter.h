@@ -25,7 +25,7 @@ class DscFilter final : public LeafSystem {
   int n_;
   Vector tau_;    // ς [s]
   Vector decay_;  // e^(−Ts/ς)
-  int u_ = 0;  // input port
+  int u_ = 0;     // input port
 };
 
 }  // namespace blocksim

@@ -26,7 +26,9 @@ class FuzzySystem final : public LeafSystem {
 
  private:
   // The f and basis outputs need the same basis (14 exps for two inputs): a cache entry.
-  void CalcBasisEntry(const LeafContext& c, VectorRef basis) const { Basis(c.input(x_).data(), basis.data()); }
+  void CalcBasisEntry(const LeafContext& c, VectorRef basis) const {
+    Basis(c.input(x_).data(), basis.data());
+  }
   void CalcF(const LeafContext& c, VectorRef f) const;
   void CalcBasis(const LeafContext& c, VectorRef basis) const { basis = c.cache(basis_); }
 

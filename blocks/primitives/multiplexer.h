@@ -52,11 +52,12 @@ class Demultiplexer final : public LeafSystem {
     }
     u_ = DeclareInputPort("u", total).index();
     for (std::size_t i = 0; i < sizes.size(); ++i) {
-      DeclareOutputPort("y" + std::to_string(i), sizes[i],
-                        [this, i](const LeafContext& c, VectorRef y) {
-                          y = c.input(u_).segment(starts_[i], y.size());
-                        },
-                        DirectFeedthrough::All(), ReadsTimeOrState::kNo);
+      DeclareOutputPort(
+          "y" + std::to_string(i), sizes[i],
+          [this, i](const LeafContext& c, VectorRef y) {
+            y = c.input(u_).segment(starts_[i], y.size());
+          },
+          DirectFeedthrough::All(), ReadsTimeOrState::kNo);
     }
   }
 

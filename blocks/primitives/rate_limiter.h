@@ -45,7 +45,7 @@ class RateLimiter final : public LeafSystem {
   }
   int n_;
   double up_, down_;  // the largest rise and fall per sample
-  int u_ = 0;  // input port
+  int u_ = 0;         // input port
 };
 
 }  // namespace blocksim

@@ -14,11 +14,11 @@ int ScenarioMain(int argc, char** argv, const std::string& scenario_name, const 
   std::string variant_name = "AF_DSMC_DF", out_dir = "out/" + scenario_name, plant = "simbody",
               integrator = "rk4";
   bool literal = false;
-  app.add_option("--variant", variant_name, JoinNames(VariantNames()))
-      ->capture_default_str();
+  app.add_option("--variant", variant_name, JoinNames(VariantNames()))->capture_default_str();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
   app.add_option("--plant", plant, JoinNames(ArmBackendNames()))->capture_default_str();
-  app.add_option("--integrator", integrator, JoinNames(IntegrationSchemeNames()))->capture_default_str();
+  app.add_option("--integrator", integrator, JoinNames(IntegrationSchemeNames()))
+      ->capture_default_str();
   app.add_flag("--table2-literal", literal, "use Table 2 read literally (CONTROL.md I1-I2: diverges)");
   std::string reference;
   app.add_option("--reference", reference,

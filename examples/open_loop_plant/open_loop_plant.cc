@@ -36,8 +36,10 @@ int main(int argc, char** argv) {
       ->expected(2)
       ->check(cli::kFinite);
   app.add_option("--duration", duration, "simulated time [s]")->check(cli::kPositive);
-  app.add_option("--plant", plant_name, "arm model: " + JoinNames(ArmBackendNames()))->capture_default_str();
-  app.add_option("--integrator", integrator, JoinNames(IntegrationSchemeNames()))->capture_default_str();
+  app.add_option("--plant", plant_name, "arm model: " + JoinNames(ArmBackendNames()))
+      ->capture_default_str();
+  app.add_option("--integrator", integrator, JoinNames(IntegrationSchemeNames()))
+      ->capture_default_str();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 

@@ -25,13 +25,15 @@ namespace {
 
 Panel Errors(const std::string& scenario, const std::vector<std::string>& variants, int joint) {
   Panel p{"tracking error, link " + std::to_string(joint), "t [s]", "q - qd [rad]", {}};
-  for (const auto& v : variants) p.curves.push_back({scenario + "_" + v, "t", "e" + std::to_string(joint), v});
+  for (const auto& v : variants)
+    p.curves.push_back({scenario + "_" + v, "t", "e" + std::to_string(joint), v});
   return p;
 }
 
 Panel Inputs(const std::string& scenario, const std::vector<std::string>& variants, int joint) {
   Panel p{"control input u_d, link " + std::to_string(joint), "t [s]", "V [V]", {}};
-  for (const auto& v : variants) p.curves.push_back({scenario + "_" + v, "t", "V" + std::to_string(joint), v});
+  for (const auto& v : variants)
+    p.curves.push_back({scenario + "_" + v, "t", "V" + std::to_string(joint), v});
   return p;
 }
 
@@ -45,22 +47,41 @@ Panel Plane(const std::string& scenario, const std::vector<std::string>& variant
 // Fig. 5: the estimates of AF_DSMC_DF on the sine.
 Figure EstimatesFigure(const FrictionParams& f) {
   const std::string run = "sine_AF_DSMC_DF";
-  return {"fig5_sine_estimates", "Fig. 5: estimates of AF_DSMC_DF, sine command",
-          {Panel{"fuzzy weights W2 (mean over the 49 rules)", "t [s]", "W2 [rad/s^2]",
+  return {"fig5_sine_estimates",
+          "Fig. 5: estimates of AF_DSMC_DF, sine command",
+          {Panel{"fuzzy weights W2 (mean over the 49 rules)",
+                 "t [s]",
+                 "W2 [rad/s^2]",
                  {{run, "t", "W2_1_mean", "joint 1"}, {run, "t", "W2_2_mean", "joint 2"}}},
-           Panel{"uncertainty bound rho3 (bias estimate)", "t [s]", "[rad/s^2]",
+           Panel{"uncertainty bound rho3 (bias estimate)",
+                 "t [s]",
+                 "[rad/s^2]",
                  {{run, "t", "rho31", "joint 1"}, {run, "t", "rho32", "joint 2"}}},
-           Panel{"friction parameters, joint 1 (estimate / Table 1 value)", "t [s]", "",
-                 {{run, "t", "sigma01", "sigma0", f.sigma0[0]}, {run, "t", "sigma11", "sigma1", f.sigma1[0]},
-                  {run, "t", "sigma21", "sigma2", f.sigma2[0]}, {run, "t", "theta1", "theta", f.theta[0]}}},
-           Panel{"estimated friction torque", "t [s]", "[Nm]",
+           Panel{"friction parameters, joint 1 (estimate / Table 1 value)",
+                 "t [s]",
+                 "",
+                 {{run, "t", "sigma01", "sigma0", f.sigma0[0]},
+                  {run, "t", "sigma11", "sigma1", f.sigma1[0]},
+                  {run, "t", "sigma21", "sigma2", f.sigma2[0]},
+                  {run, "t", "theta1", "theta", f.theta[0]}}},
+           Panel{"estimated friction torque",
+                 "t [s]",
+                 "[Nm]",
                  {{run, "t", "Tf_hat1", "joint 1"}, {run, "t", "Tf_hat2", "joint 2"}}},
-           Panel{"deadzone breakpoints", "t [s]", "[Nm]",
-                 {{run, "t", "B_right1", "B_r 1"}, {run, "t", "B_right2", "B_r 2"},
-                  {run, "t", "B_left1", "B_l 1"}, {run, "t", "B_left2", "B_l 2"}}},
-           Panel{"deadzone slopes", "t [s]", "",
-                 {{run, "t", "m_right1", "m_r 1"}, {run, "t", "m_right2", "m_r 2"},
-                  {run, "t", "m_left1", "m_l 1"}, {run, "t", "m_left2", "m_l 2"}}}},
+           Panel{"deadzone breakpoints",
+                 "t [s]",
+                 "[Nm]",
+                 {{run, "t", "B_right1", "B_r 1"},
+                  {run, "t", "B_right2", "B_r 2"},
+                  {run, "t", "B_left1", "B_l 1"},
+                  {run, "t", "B_left2", "B_l 2"}}},
+           Panel{"deadzone slopes",
+                 "t [s]",
+                 "",
+                 {{run, "t", "m_right1", "m_r 1"},
+                  {run, "t", "m_right2", "m_r 2"},
+                  {run, "t", "m_left1", "m_l 1"},
+                  {run, "t", "m_left2", "m_l 2"}}}},
           2};
 }
 
@@ -85,23 +106,35 @@ Figure SensorsFigure(const std::string& sensors) {
 
 }  // namespace
 
-std::vector<Figure> PlanFigures(const std::vector<Job>& jobs, const FrictionParams& nominal_friction) {
-  const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"}, fig4{"AF_DSMC", "AF_DSMC_D", "AF_DSMC_DF"},
-      fig7{"AF_DSC_DF", "AF_DSMC_DF"};
+std::vector<Figure> PlanFigures(const std::vector<Job>& jobs,
+                                const FrictionParams& nominal_friction) {
+  const std::vector<std::string> fig3{"AF_DSC", "AF_DSMC"},
+      fig4{"AF_DSMC", "AF_DSMC_D", "AF_DSMC_DF"}, fig7{"AF_DSC_DF", "AF_DSMC_DF"};
   std::vector<std::string> all;
   for (Variant v : AllVariants()) all.push_back(VariantName(v));
   const std::vector<Figure> candidates = {
-      {"fig3_sine_dsc_vs_dsmc", "Fig. 3: sine command, AF_DSC and AF_DSMC",
-       {Errors("sine", fig3, 1), Errors("sine", fig3, 2), Inputs("sine", fig3, 1), Inputs("sine", fig3, 2)}, 2},
-      {"fig4_sine_compensation", "Fig. 4: sine command, deadzone and friction compensation",
-       {Errors("sine", fig4, 1), Errors("sine", fig4, 2)}, 2},
+      {"fig3_sine_dsc_vs_dsmc",
+       "Fig. 3: sine command, AF_DSC and AF_DSMC",
+       {Errors("sine", fig3, 1), Errors("sine", fig3, 2), Inputs("sine", fig3, 1),
+        Inputs("sine", fig3, 2)},
+       2},
+      {"fig4_sine_compensation",
+       "Fig. 4: sine command, deadzone and friction compensation",
+       {Errors("sine", fig4, 1), Errors("sine", fig4, 2)},
+       2},
       EstimatesFigure(nominal_friction),
-      {"fig6_circle", "Fig. 6: circle command",
-       {Plane("circle", fig4), Errors("circle", fig4, 1), Errors("circle", fig4, 2)}, 3},
-      {"fig7_circle_disturbance", "Fig. 7: circle command with 1.8 kg payload and voltage pulses",
-       {Plane("circle_dist", fig7), Errors("circle_dist", fig7, 1), Errors("circle_dist", fig7, 2)}, 3},
-      {"extra_sine_nograv", "sine without gravity: where deadzone compensation shows",
-       {Errors("sine_nograv", all, 1), Errors("sine_nograv", all, 2)}, 2},
+      {"fig6_circle",
+       "Fig. 6: circle command",
+       {Plane("circle", fig4), Errors("circle", fig4, 1), Errors("circle", fig4, 2)},
+       3},
+      {"fig7_circle_disturbance",
+       "Fig. 7: circle command with 1.8 kg payload and voltage pulses",
+       {Plane("circle_dist", fig7), Errors("circle_dist", fig7, 1), Errors("circle_dist", fig7, 2)},
+       3},
+      {"extra_sine_nograv",
+       "sine without gravity: where deadzone compensation shows",
+       {Errors("sine_nograv", all, 1), Errors("sine_nograv", all, 2)},
+       2},
   };
   std::set<std::string> made;  // the runs of the tables among the jobs
   for (const Job& j : jobs)
@@ -153,12 +186,14 @@ class FigureData {
     for (const auto& [log, col] : sources_)
       if (log->num_samples() > longest->num_samples()) longest = log;
     const auto first = static_cast<std::size_t>(
-        std::lower_bound(longest->times.begin(), longest->times.end(), 0.0) - longest->times.begin());
+        std::lower_bound(longest->times.begin(), longest->times.end(), 0.0) -
+        longest->times.begin());
     for (std::size_t k = clip > 0 ? 0 : first; k < longest->num_samples(); ++k) {
       data_.times.push_back(longest->times[k]);
       for (std::size_t s = 0; s < sources_.size(); ++s) {
         const Log& log = *sources_[s].first;
-        const double y = k < log.num_samples() ? log.value(k, sources_[s].second) / scales_[s] : NAN;
+        const double y =
+            k < log.num_samples() ? log.value(k, sources_[s].second) / scales_[s] : NAN;
         data_.values.push_back(clip > 0 && !(std::abs(y) <= clip) ? NAN : y);
       }
     }
@@ -168,7 +203,7 @@ class FigureData {
  private:
   const RunLogs& logs_;
   Log data_;
-  std::map<std::string, int> column_of_;            // "run.quantity[/scale]" -> gnuplot column
+  std::map<std::string, int> column_of_;             // "run.quantity[/scale]" -> gnuplot column
   std::vector<std::pair<const Log*, int>> sources_;  // per data column: log and its column
   std::vector<double> scales_;
 };
@@ -180,12 +215,14 @@ fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& fig
   const fs::path csv = out / "figures" / (figure.name + ".csv");
   std::ostringstream plots;
   for (const Panel& p : figure.panels) {
-    plots << "set title '" << p.title << "'\nset xlabel '" << p.xlabel << "'\nset ylabel '" << p.ylabel << "'\n"
+    plots << "set title '" << p.title << "'\nset xlabel '" << p.xlabel << "'\nset ylabel '"
+          << p.ylabel << "'\n"
           << (p.equal_axes ? "set size ratio -1\n" : "set size noratio\n") << "plot ";
     for (std::size_t c = 0; c < p.curves.size(); ++c) {
       const Curve& curve = p.curves[c];
-      plots << (c ? ", " : "") << "'" << csv.string() << "' using " << data.Column(curve.run, curve.x, 1)
-            << ":" << data.Column(curve.run, curve.y, curve.scale) << " with lines lw 1.2 title '"
+      plots << (c ? ", " : "") << "'" << csv.string() << "' using "
+            << data.Column(curve.run, curve.x, 1) << ":"
+            << data.Column(curve.run, curve.y, curve.scale) << " with lines lw 1.2 title '"
             << curve.label << "'";
     }
     plots << "\n";
@@ -194,11 +231,13 @@ fs::path WriteFigure(const fs::path& out, const RunLogs& logs, const Figure& fig
 
   const int rows = (static_cast<int>(figure.panels.size()) + figure.columns - 1) / figure.columns;
   std::ostringstream gp;
-  gp << "set terminal pngcairo size " << 560 * figure.columns << "," << 380 * rows << " font 'Sans,9'\n"
+  gp << "set terminal pngcairo size " << 560 * figure.columns << "," << 380 * rows
+     << " font 'Sans,9'\n"
      << "set output '" << figure.Png(out).string() << "'\n"
      << "set datafile separator comma\nset datafile columnheaders\nset termoption noenhanced\n"
      << "set grid\nset key top right\nset format y \"%.7g\"\n"
-     << "set multiplot layout " << rows << "," << figure.columns << " title '" << figure.title << "'\n"
+     << "set multiplot layout " << rows << "," << figure.columns << " title '" << figure.title
+     << "'\n"
      << plots.str() << "unset multiplot\n";
   WriteFileAtomically(figure.Script(out), gp.str());
   return figure.Script(out);

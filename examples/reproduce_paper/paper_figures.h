@@ -37,7 +37,8 @@ struct Figure {
 
 /// The figures whose runs are all among `jobs`; the estimates figure scales the friction
 /// estimates by `nominal_friction` (the controller's).
-std::vector<Figure> PlanFigures(const std::vector<Job>& jobs, const FrictionParams& nominal_friction);
+std::vector<Figure> PlanFigures(const std::vector<Job>& jobs,
+                                const FrictionParams& nominal_friction);
 
 /// The report logs of the runs, by run name ("sine_AF_DSC").
 using RunLogs = std::map<std::string, const Log*>;

@@ -11,8 +11,8 @@ namespace blocksim {
 
 Log ReportLog(const RunResult& r, const TwoLinkKinematics& kinematics, int every) {
   Log log;
-  log.column_names = {"q1", "q2", "qd1", "qd2", "e1", "e2", "V1", "V2", "i1", "i2",
-                      "x", "y", "xd", "yd", "chi1", "chi2", "Tf_hat1", "Tf_hat2"};
+  log.column_names = {"q1", "q2", "qd1", "qd2", "e1", "e2",   "V1",   "V2",      "i1",
+                      "i2", "x",  "y",   "xd",  "yd", "chi1", "chi2", "Tf_hat1", "Tf_hat2"};
   for (const auto& name : r.estimates.column_names) log.column_names.push_back(name);
   log.column_names.push_back("W2_1_mean");
   log.column_names.push_back("W2_2_mean");
@@ -22,11 +22,13 @@ Log ReportLog(const RunResult& r, const TwoLinkKinematics& kinematics, int every
             tf1 = col("Tf_hat1");
   for (std::size_t k = 0; k < t.num_samples(); k += every) {
     log.times.push_back(t.times[k]);
-    const Eigen::Vector2d q(t.value(k, q1), t.value(k, q1 + 1)), qd(t.value(k, qd1), t.value(k, qd1 + 1));
+    const Eigen::Vector2d q(t.value(k, q1), t.value(k, q1 + 1)),
+        qd(t.value(k, qd1), t.value(k, qd1 + 1));
     const Eigen::Vector2d x = kinematics.Forward(q), xd = kinematics.Forward(qd);
-    for (double v : {q[0], q[1], qd[0], qd[1], q[0] - qd[0], q[1] - qd[1], t.value(k, v1),
-                     t.value(k, v1 + 1), t.value(k, i1), t.value(k, i1 + 1), x[0], x[1], xd[0], xd[1],
-                     t.value(k, chi1), t.value(k, chi1 + 1), t.value(k, tf1), t.value(k, tf1 + 1)}) {
+    for (double v :
+         {q[0], q[1], qd[0], qd[1], q[0] - qd[0], q[1] - qd[1], t.value(k, v1), t.value(k, v1 + 1),
+          t.value(k, i1), t.value(k, i1 + 1), x[0], x[1], xd[0], xd[1], t.value(k, chi1),
+          t.value(k, chi1 + 1), t.value(k, tf1), t.value(k, tf1 + 1)}) {
       log.values.push_back(v);
     }
     const std::size_t w = k / every;  // the estimates and weights are logged every `every` samples
@@ -46,7 +48,8 @@ std::string Diverged(const RunResult& r) {
   return text;
 }
 
-std::string PaperTableMarkdown(const Runs& runs, const std::string& sensors, const PaperTable& table) {
+std::string PaperTableMarkdown(const Runs& runs, const std::string& sensors,
+                               const PaperTable& table) {
   const PaperRow& reference = table.rows.front();
   const RunResult* ref = runs.Find(sensors, reference.scenario, reference.variant);
   const bool beside_ideal = sensors != "ideal";
@@ -66,13 +69,15 @@ std::string PaperTableMarkdown(const Runs& runs, const std::string& sensors, con
     md << "| " << label << (r->diverged ? " (" + Diverged(*r) + ")" : "");
     for (int j = 0; j < 2; ++j) md << " | " << Sci(r->rms_rad[j]);
     for (int j = 0; j < 2; ++j)
-      md << " | " << (ref && ref->rms_rad[j] > 0 ? OneDecimal(100 * r->rms_rad[j] / ref->rms_rad[j]) : "");
+      md << " | "
+         << (ref && ref->rms_rad[j] > 0 ? OneDecimal(100 * r->rms_rad[j] / ref->rms_rad[j]) : "");
     if (beside_ideal) {
       const RunResult* ideal = runs.Find("ideal", row.scenario, row.variant);
       for (int j = 0; j < 2; ++j) md << " | " << (ideal ? Sci(ideal->rms_rad[j]) : "");
     }
     for (int j = 0; j < 2; ++j) md << " | " << Sci(row.rms_rad[j]);
-    for (int j = 0; j < 2; ++j) md << " | " << OneDecimal(100 * row.rms_rad[j] / reference.rms_rad[j]);
+    for (int j = 0; j < 2; ++j)
+      md << " | " << OneDecimal(100 * row.rms_rad[j] / reference.rms_rad[j]);
     md << " |\n";
   }
   md << "\n% columns are relative to " << reference.variant << " on " << reference.scenario
@@ -113,7 +118,8 @@ std::string AblationTable(const Runs& runs, std::uint64_t seed) {
   std::ostringstream md;
   md << "### Ablation: the sine command, one effect of the measurement chain at a time\n\n"
      << "| effects on |";
-  for (const auto& v : AblationVariants()) md << " " << v << " Link1 (rad) | " << v << " Link2 (rad) |";
+  for (const auto& v : AblationVariants())
+    md << " " << v << " Link1 (rad) | " << v << " Link2 (rad) |";
   md << "\n|---|";
   for (std::size_t c = 0; c < 2 * AblationVariants().size(); ++c) md << "---|";
   md << "\n";
@@ -166,8 +172,10 @@ std::string SummaryCsv(const std::vector<Job>& jobs, const std::vector<RunResult
     summary << ',';
     number(r.rms_rad[1]);
     summary << ',';
-    if (paper) summary << (*paper)[0] << ',' << (*paper)[1];
-    else summary << ',';
+    if (paper)
+      summary << (*paper)[0] << ',' << (*paper)[1];
+    else
+      summary << ',';
     summary << ',' << r.wall_s << ',' << (r.diverged ? "diverged" : "completed") << ','
             << r.stop_time_s << ',' << CsvField(r.stop_reason) << '\n';
   }

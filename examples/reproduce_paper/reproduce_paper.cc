@@ -69,25 +69,37 @@ ExperimentOptions OptionsInForce(Settings& s, const CLI::App& app) {
 void AddOptions(CLI::App& app, Settings& s) {
   app.add_option("--out", s.out, "output folder")->capture_default_str();
   app.add_option("--only", s.only, "SCENARIO or SCENARIO,VARIANT (default: all 20 runs)");
-  app.add_option("--jobs", s.jobs, "parallel runs (default: number of cores)")->capture_default_str();
-  app.add_option("--integrator", s.integrator, JoinNames(IntegrationSchemeNames()))->capture_default_str();
+  app.add_option("--jobs", s.jobs, "parallel runs (default: number of cores)")
+      ->capture_default_str();
+  app.add_option("--integrator", s.integrator, JoinNames(IntegrationSchemeNames()))
+      ->capture_default_str();
   app.add_option("--plant", s.plant, JoinNames(ArmBackendNames()))->capture_default_str();
-  app.add_option("--rtol", s.rtol, "RK45 relative tolerance")->check(cli::kPositive)->capture_default_str();
-  app.add_option("--atol", s.atol, "RK45 absolute tolerance")->check(cli::kPositive)->capture_default_str();
-  app.add_option("--log-every", s.log_every, "write every Nth 1 kHz sample to logs/")->capture_default_str();
+  app.add_option("--rtol", s.rtol, "RK45 relative tolerance")
+      ->check(cli::kPositive)
+      ->capture_default_str();
+  app.add_option("--atol", s.atol, "RK45 absolute tolerance")
+      ->check(cli::kPositive)
+      ->capture_default_str();
+  app.add_option("--log-every", s.log_every, "write every Nth 1 kHz sample to logs/")
+      ->capture_default_str();
   std::string effects;
-  for (const SensorEffect& e : SensorEffects()) effects += std::string(", ") + e.name + " (" + e.what + ")";
-  app.add_option("--sensors", s.sensors,
-                 "ideal (CONTROL.md: q, qdot, i exact) | realistic (every effect) | a comma-separated "
-                 "list of effects:" + effects.substr(1))
+  for (const SensorEffect& e : SensorEffects())
+    effects += std::string(", ") + e.name + " (" + e.what + ")";
+  app.add_option(
+         "--sensors", s.sensors,
+         "ideal (CONTROL.md: q, qdot, i exact) | realistic (every effect) | a comma-separated "
+         "list of effects:" +
+             effects.substr(1))
       ->capture_default_str();
   app.add_option("--seed", s.seed, "seed of the sensor noise (0 to 2^64 - 1)")
       ->check(cli::kUnsigned)
       ->capture_default_str();
-  app.add_option("--params", s.params,
-                 "a params file (YAML, as --print-params writes): the experiment's values in place of "
-                 "CONTROL.md's; options given here still win");
-  app.add_flag("--print-params", s.print_params, "write the values in force as YAML to stdout and exit");
+  app.add_option(
+      "--params", s.params,
+      "a params file (YAML, as --print-params writes): the experiment's values in place of "
+      "CONTROL.md's; options given here still win");
+  app.add_flag("--print-params", s.print_params,
+               "write the values in force as YAML to stdout and exit");
 }
 
 // What the runs produce, kept for the tables and figures.
@@ -161,7 +173,8 @@ void RunAll(const Settings& s, const ExperimentOptions& options, const std::vect
     }
     try {
       for (std::size_t f : figures_of_run[k])
-        if (--runs_left[f] == 0) gnuplot.Draw(WriteFigure(out, logs, figures[f]), figures[f].Png(out));
+        if (--runs_left[f] == 0)
+          gnuplot.Draw(WriteFigure(out, logs, figures[f]), figures[f].Png(out));
     } catch (const std::exception& e) {
       r.errors[k] = e.what();
     }
@@ -177,13 +190,16 @@ void WriteOutputs(const Settings& s, const ExperimentOptions& options, const std
   WriteFileAtomically(out / "summary.csv", SummaryCsv(jobs, r.runs));
   std::vector<std::string> drawn;
   for (const Figure& figure : figures) {
-    if (fs::exists(figure.Png(out))) drawn.push_back(figure.name);
-    else std::cerr << "warning: could not draw " << figure.name << " (gnuplot '" << figure.Script(out).string() << "')\n";
+    if (fs::exists(figure.Png(out)))
+      drawn.push_back(figure.name);
+    else
+      std::cerr << "warning: could not draw " << figure.name << " (gnuplot '"
+                << figure.Script(out).string() << "')\n";
   }
   for (const fs::path& svg : r.missing_diagrams) {
     const fs::path dot = fs::path(svg).replace_extension(".dot");
-    std::cerr << "warning: could not draw " << svg.string() << " (dot -Tsvg '" << dot.string() << "' -o '"
-              << svg.string() << "')\n";
+    std::cerr << "warning: could not draw " << svg.string() << " (dot -Tsvg '" << dot.string()
+              << "' -o '" << svg.string() << "')\n";
   }
   const Runs runs(jobs, r.runs);
   const std::string tables = ResultTables(runs, jobs, s.sensors, s.seed);
@@ -195,7 +211,8 @@ void WriteOutputs(const Settings& s, const ExperimentOptions& options, const std
     detail << "step " << options.simulator.rk4_step_s << " s";
   }
   report.integrator_detail = detail.str();
-  report.controller = s.params.empty() ? "`ControllerParams::Paper()` (CONTROL.md 4.10)" : "from `" + s.params + "`";
+  report.controller = s.params.empty() ? "`ControllerParams::Paper()` (CONTROL.md 4.10)"
+                                       : "from `" + s.params + "`";
   report.period_s = options.controller.period_s;
   report.preroll_s = options.preroll_s;
   report.runs = r.runs.size();
@@ -205,8 +222,10 @@ void WriteOutputs(const Settings& s, const ExperimentOptions& options, const std
   report.log_every = s.log_every;
   WriteFileAtomically(out / "report.md", ReportMarkdown(report, tables, drawn));
   std::cout << tables;
-  std::printf("%zu runs: %.1f s for the runs, their logs, figures and diagrams, %.1f s in all; wrote %s/report.md, summary.csv, %zu figures\n",
-              r.runs.size(), r.runs_s, total_s, s.out.c_str(), drawn.size());
+  std::printf(
+      "%zu runs: %.1f s for the runs, their logs, figures and diagrams, %.1f s in all; wrote "
+      "%s/report.md, summary.csv, %zu figures\n",
+      r.runs.size(), r.runs_s, total_s, s.out.c_str(), drawn.size());
 }
 
 }  // namespace
@@ -221,8 +240,10 @@ int main(int argc, char** argv) {
   ExperimentOptions options;
   std::vector<fs::path> dots;
   try {  // every argument is checked before anything is written
-    if (s.jobs < 1) throw std::invalid_argument("--jobs " + std::to_string(s.jobs) + ": must be >= 1");
-    if (s.log_every < 1) throw std::invalid_argument("--log-every " + std::to_string(s.log_every) + ": must be >= 1");
+    if (s.jobs < 1)
+      throw std::invalid_argument("--jobs " + std::to_string(s.jobs) + ": must be >= 1");
+    if (s.log_every < 1)
+      throw std::invalid_argument("--log-every " + std::to_string(s.log_every) + ": must be >= 1");
     options = OptionsInForce(s, app);
     if (s.print_params) {
       std::fputs(ExperimentParamsYaml(options).c_str(), stdout);
@@ -234,7 +255,8 @@ int main(int argc, char** argv) {
       for (const char* sub : {"logs", "figures", "diagrams"}) fs::create_directories(out / sub);
       for (const Job& job : jobs) fs::create_directories((out / "logs" / job.Name()).parent_path());
     } catch (const fs::filesystem_error& e) {
-      throw std::runtime_error("cannot create output folder '" + s.out + "': " + e.code().message());
+      throw std::runtime_error("cannot create output folder '" + s.out +
+                               "': " + e.code().message());
     }
     dots = WriteDiagramSources(out, options.controller);
   } catch (const std::exception& e) {

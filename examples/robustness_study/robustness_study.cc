@@ -189,7 +189,8 @@ std::unique_ptr<StudyDatabase> OpenOutputs(const Study& study, const std::string
     try {
       fs::create_directories(out);
     } catch (const fs::filesystem_error& e) {
-      throw std::runtime_error("cannot create the output folder '" + out + "': " + e.code().message());
+      throw std::runtime_error("cannot create the output folder '" + out +
+                               "': " + e.code().message());
     }
     return database;
   } catch (const std::exception& e) {
@@ -206,8 +207,10 @@ std::vector<StudyItem> SamplesToRun(const Study& study, const std::vector<StudyC
   const auto finished = database.Finished();
   for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
     for (std::int64_t i = 0; i < study.samples_per_cell; ++i) {
-      if (finished.count({cells[c].Name(), i})) ++*already;
-      else items.push_back({c, i});
+      if (finished.count({cells[c].Name(), i}))
+        ++*already;
+      else
+        items.push_back({c, i});
     }
   }
   return items;
@@ -231,7 +234,8 @@ std::optional<int> ReadArguments(int argc, char** argv, bool owner, Arguments& a
   try {
     if (app.count("--samples") && a.samples < 1)
       throw std::invalid_argument("--samples " + std::to_string(a.samples) + ": must be >= 1");
-    if (a.jobs < 0) throw std::invalid_argument("--jobs " + std::to_string(a.jobs) + ": must be >= 0");
+    if (a.jobs < 0)
+      throw std::invalid_argument("--jobs " + std::to_string(a.jobs) + ": must be >= 0");
     study = LoadStudy(a.study_path);
     if (a.samples > 0) study.samples_per_cell = a.samples;
     if (!a.db.empty()) study.database = a.db;

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
 #include <iostream>
+#include <sstream>
 
 #include "blocks/trajectories/csv_joint_trajectory.h"
 #include "blocks/trajectories/sine_trajectory.h"
@@ -66,15 +66,15 @@ bool DrawErrors(const fs::path& out, const std::string& csv, int n, const std::s
      << ",1 title '" << title << "'\nset grid\nset autoscale xfix\n";
   for (int j = 1; j <= n; ++j) {
     const std::string q = "q" + std::to_string(j), qd = "qd" + std::to_string(j);
-    gp << "set ylabel 'e" << j << " [rad]'\n" << (j == n ? "set xlabel 't [s]'\n" : "") << "plot '"
-       << csv << "' using 1:(column('" << q << "') - column('" << qd << "')) with lines lw 1.5 title '"
-       << q << " - " << qd << "'\n";
+    gp << "set ylabel 'e" << j << " [rad]'\n"
+       << (j == n ? "set xlabel 't [s]'\n" : "") << "plot '" << csv << "' using 1:(column('" << q
+       << "') - column('" << qd << "')) with lines lw 1.5 title '" << q << " - " << qd << "'\n";
   }
   gp << "unset multiplot\n";
   WriteFileAtomically(script, gp.str());
   if (DrawFigure(script, out / "errors.png")) return true;
-  std::fprintf(stderr, "warning: could not draw %s (gnuplot '%s')\n", (out / "errors.png").string().c_str(),
-               script.string().c_str());
+  std::fprintf(stderr, "warning: could not draw %s (gnuplot '%s')\n",
+               (out / "errors.png").string().c_str(), script.string().c_str());
   return false;
 }
 
@@ -87,9 +87,11 @@ struct Settings {
 
 void AddOptions(CLI::App& app, Settings& s) {
   app.add_option("--urdf", s.urdf, "the robot (URDF file); gravity along -z")->required();
-  app.add_option("--nominal-urdf", s.nominal_urdf, "the controller's model (default: the plant's file)");
+  app.add_option("--nominal-urdf", s.nominal_urdf,
+                 "the controller's model (default: the plant's file)");
   app.add_option("--variant", s.variant, JoinNames(VariantNames()))->capture_default_str();
-  app.add_option("--trajectory", s.trajectory, "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")
+  app.add_option("--trajectory", s.trajectory,
+                 "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")
       ->capture_default_str();
   app.add_option("--duration", s.duration, "simulated time after the 2 s pre-roll [s]")
       ->check(cli::kPositive)
@@ -97,18 +99,23 @@ void AddOptions(CLI::App& app, Settings& s) {
   app.add_option("--amplitude", s.amplitude, "sine amplitude, or waypoint step, per joint [rad]")
       ->check(cli::kFinite)
       ->capture_default_str();
-  app.add_option("--frequency", s.omega, "sine frequency [rad/s]")->check(cli::kPositive)->capture_default_str();
+  app.add_option("--frequency", s.omega, "sine frequency [rad/s]")
+      ->check(cli::kPositive)
+      ->capture_default_str();
   app.add_option("--out", s.out, "output folder")->capture_default_str();
   app.add_option("--params", s.params,
                  "the robot's actuators, gains and run options (YAML; default: the .yaml beside "
                  "the URDF file, if there is one)");
-  app.add_flag("--print-params", s.print_params, "write the parameters in force as YAML to stdout and exit");
+  app.add_flag("--print-params", s.print_params,
+               "write the parameters in force as YAML to stdout and exit");
 }
 
 // The paper's actuators and gains on every joint, with the robot's own file over them (the
 // one given, else the one beside the URDF, if any). `s.params` is set to the file read.
-RobotParams ParamsInForce(Settings& s, const RobotDescription& robot, const RobotDescription& nominal) {
-  if (s.params.empty() && fs::exists(RobotParamsPathFor(s.urdf))) s.params = RobotParamsPathFor(s.urdf);
+RobotParams ParamsInForce(Settings& s, const RobotDescription& robot,
+                          const RobotDescription& nominal) {
+  if (s.params.empty() && fs::exists(RobotParamsPathFor(s.urdf)))
+    s.params = RobotParamsPathFor(s.urdf);
   if (s.params.empty()) {
     RobotParams params;
     params.setup = PaperActuatorsAndGains(robot, nominal);
@@ -130,7 +137,8 @@ int Track(const Settings& s, const RobotDescription& robot, const RobotParams& p
   for (const fs::path& svg : DrawDiagrams({dot}))
     std::fprintf(stderr, "warning: could not draw %s (dot)\n", svg.string().c_str());
 
-  const ClosedLoopRun r = RunRobotTracking(params.setup, variant, std::move(reference), s.duration, params.run);
+  const ClosedLoopRun r =
+      RunRobotTracking(params.setup, variant, std::move(reference), s.duration, params.run);
   const std::string log = (out / "log.csv").string();
   WriteCsv(log, {&r.tracking, &r.estimates});
   DrawErrors(out, log, n, robot.name + ", " + s.variant + ", " + s.trajectory);

@@ -13,7 +13,8 @@ int JobThreads(int requested, std::size_t count) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int wanted = requested > 0 ? requested : cores;
   if (count == 0) return 1;
-  return std::max(1, static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(wanted), count)));
+  return std::max(1,
+                  static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(wanted), count)));
 }
 
 void RunJobs(std::size_t count, int threads, const std::function<void(std::size_t)>& job) {

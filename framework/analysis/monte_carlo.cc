@@ -44,7 +44,7 @@ std::vector<MonteCarloResult> RunMonteCarlo(std::int64_t num_samples, const Samp
   for (std::int64_t i = 0; i < num_samples; ++i)
     if (!options.skip || !options.skip(i)) todo.push_back(i);
   std::vector<MonteCarloResult> results(todo.size());
-  std::mutex report;         // on_result: one call at a time,
+  std::mutex report;           // on_result: one call at a time,
   bool report_failed = false;  // and none after one threw
   RunJobs(todo.size(), options.num_threads, [&](std::size_t k) {
     results[k] = RunSample(run, todo[k], SampleSeed(options.base_seed, todo[k]));

@@ -5,10 +5,10 @@
 #include "diagrams/controllers.h"
 #include "diagrams/experiment.h"
 #include "diagrams/measurement_chain.h"
+#include "diagrams/params_files.h"
 #include "diagrams/plant_uncertainty.h"
 #include "diagrams/robot_experiment.h"
 #include "diagrams/scorbot_plant.h"
-#include "diagrams/params_files.h"
 #include "python/src/bindings.h"
 #include "python/src/fields_py.h"
 

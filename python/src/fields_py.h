@@ -118,8 +118,9 @@ py::class_<S> BindFields(py::class_<S> c) {
         }),
         (type + "(**fields): the C++ defaults, with the fields given changed." + binder.doc())
             .c_str());
-  c.def("to_yaml", [](const S& s) { return FieldsToYaml(s); },
-        "The fields as YAML (the format of the programs' --params files).");
+  c.def(
+      "to_yaml", [](const S& s) { return FieldsToYaml(s); },
+      "The fields as YAML (the format of the programs' --params files).");
   return c;
 }
 

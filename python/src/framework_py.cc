@@ -3,9 +3,9 @@
 #include "framework/analysis/monte_carlo.h"
 #include "framework/diagram.h"
 #include "framework/diagram_builder.h"
+#include "framework/format.h"
 #include "framework/log.h"
 #include "framework/simulator.h"
-#include "framework/format.h"
 #include "python/src/bindings.h"
 #include "python/src/fields_py.h"
 
@@ -56,7 +56,6 @@ void SetWhole(Vector& state, const Vector& x, const char* what) {
   }
   state = x;
 }
-
 
 void BindPorts(py::module_& m) {
   py::class_<InputPort>(m, "InputPort")
@@ -168,12 +167,16 @@ void BindContext(py::module_& m) {
           "leaf"_a)
       .def(
           "SetContinuousState",
-          [](Context& c, const Vector& x) { SetWhole(c.upd_continuous_state(), x, "SetContinuousState"); },
+          [](Context& c, const Vector& x) {
+            SetWhole(c.upd_continuous_state(), x, "SetContinuousState");
+          },
           "x"_a)
       .def("SetContinuousState", &Context::SetContinuousState, "leaf"_a, "x"_a)
       .def(
           "SetDiscreteState",
-          [](Context& c, const Vector& x) { SetWhole(c.upd_discrete_state(), x, "SetDiscreteState"); },
+          [](Context& c, const Vector& x) {
+            SetWhole(c.upd_discrete_state(), x, "SetDiscreteState");
+          },
           "x"_a)
       .def("SetDiscreteState", &Context::SetDiscreteState, "leaf"_a, "x"_a)
       .def("FixInputPort", py::overload_cast<int, const Vector&>(&Context::FixInputPort), "index"_a,

@@ -35,9 +35,10 @@ TEST(Controllers, VariantsDifferInTheBlocksWiredIn) {
     Variant variant;
     bool deadzone_inverse, friction_observer, sigma0_adapted;
   };
-  for (const Row& row : {Row{Variant::kAfDsc, false, false, false}, Row{Variant::kAfDsmc, false, false, false},
-                         Row{Variant::kAfDsmcD, true, false, false}, Row{Variant::kAfDsmcDf, true, true, true},
-                         Row{Variant::kAfDscDf, true, true, true}}) {
+  for (const Row& row :
+       {Row{Variant::kAfDsc, false, false, false}, Row{Variant::kAfDsmc, false, false, false},
+        Row{Variant::kAfDsmcD, true, false, false}, Row{Variant::kAfDsmcDf, true, true, true},
+        Row{Variant::kAfDscDf, true, true, true}}) {
     const auto d = MakeController(row.variant, ControllerParams::Paper());
     EXPECT_EQ(has(*d, "deadzone_inverse"), row.deadzone_inverse) << d->name();
     EXPECT_EQ(has(*d, "friction_observer"), row.friction_observer) << d->name();
@@ -46,9 +47,9 @@ TEST(Controllers, VariantsDifferInTheBlocksWiredIn) {
     EXPECT_EQ(inputs, (std::vector<std::string>{"qd", "qd_dot", "q", "qdot", "i"})) << d->name();
     std::vector<std::string> outputs;
     for (int k = 0; k < d->num_output_ports(); ++k) outputs.push_back(d->get_output_port(k).name());
-    EXPECT_EQ(outputs, (std::vector<std::string>{"V", "chi", "friction_hat", "rho2", "rho3", "sigma0",
-                                                 "sigma1", "sigma2", "theta", "B_right", "B_left",
-                                                 "m_right", "m_left", "W2"}))
+    EXPECT_EQ(outputs, (std::vector<std::string>{"V", "chi", "friction_hat", "rho2", "rho3",
+                                                 "sigma0", "sigma1", "sigma2", "theta", "B_right",
+                                                 "B_left", "m_right", "m_left", "W2"}))
         << d->name();
   }
 }
@@ -124,8 +125,9 @@ TEST(ClosedLoop, BadControllerParametersAreNamed) {
                   HasSubstr("laws.rho2.initial[0] = 3, must be within [lower, upper] = [0, 2]")));
   p = ControllerParams::Paper();
   p.c2 = Vector::Constant(3, 20.0);
-  EXPECT_THAT([&] { MakeController(Variant::kAfDsmcDf, p); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr(
-                                            "c2 has 3 entries, expected one per joint (2)")));
+  EXPECT_THAT([&] { MakeController(Variant::kAfDsmcDf, p); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("c2 has 3 entries, expected one per joint (2)")));
   p = ControllerParams::Paper();
   p.model = nullptr;
   EXPECT_THAT([&] { MakeController(Variant::kAfDsc, p); },

@@ -102,7 +102,8 @@ void ExpectRoundTrip(const P& defaults, int joints) {
   const Flatten reread = FlattenOf(read);
   ASSERT_EQ(reread.values.size(), after.values.size());
   for (std::size_t i = 0; i < after.values.size(); ++i)
-    EXPECT_EQ(reread.values[i], after.values[i]) << "value " << i << " in\n" << text;  // bit for bit
+    EXPECT_EQ(reread.values[i], after.values[i]) << "value " << i << " in\n"
+                                                 << text;  // bit for bit
   EXPECT_EQ(reread.texts, after.texts);
 }
 
@@ -127,7 +128,8 @@ TEST(ParamsFile, EveryStructRoundTripsBitForBit) {
 
 TEST(ParamsFile, AFileGivesOnlyWhatItChanges) {
   ControllerParams c = ControllerParams::Paper();
-  const YamlFile file = YamlFile::FromText("k1: [10, 20]\nlaws:\n  rho3:\n    gain: [0, 0]\n", "f.yaml");
+  const YamlFile file =
+      YamlFile::FromText("k1: [10, 20]\nlaws:\n  rho3:\n    gain: [0, 0]\n", "f.yaml");
   file.Read(file.root(), "", &c, 2);
   EXPECT_EQ(c.k1, V2(10, 20));
   EXPECT_EQ(c.laws.rho3.gain, V2(0, 0));
@@ -155,12 +157,16 @@ TEST(ParamsFile, BadFilesNameTheFileLineAndKey) {
   ExpectReadError("controller:\n  c1: 3\n",
                   "bad.yaml:2: key 'controller.c1': must be a list, one number per joint");
   ExpectReadError("plant:\n  motor: 3\n", "bad.yaml:2: key 'plant.motor': must be a map");
-  ExpectReadError("sensors:\n  adc_bits: 40\n", "bad.yaml:2: key 'sensors.adc_bits': 40, must be in [1, 32]");
+  ExpectReadError("sensors:\n  adc_bits: 40\n",
+                  "bad.yaml:2: key 'sensors.adc_bits': 40, must be in [1, 32]");
   ExpectReadError("sensors:\n  adc_bits: 4.5\n", "key 'sensors.adc_bits': '4.5' is not an integer");
-  ExpectReadError("sensors:\n  encoders: maybe\n", "key 'sensors.encoders': 'maybe' is not true or false");
-  ExpectReadError("backend: fast\n", "bad.yaml:1: key 'backend': unknown name 'fast' (valid: simbody, analytic)");
+  ExpectReadError("sensors:\n  encoders: maybe\n",
+                  "key 'sensors.encoders': 'maybe' is not true or false");
+  ExpectReadError("backend: fast\n",
+                  "bad.yaml:1: key 'backend': unknown name 'fast' (valid: simbody, analytic)");
   ExpectReadError("random_seed: -1\n", "key 'random_seed': '-1' is not an integer >= 0");
-  ExpectReadError("preroll_s: 1\npreroll_s: 2\n", "bad.yaml:2: key 'preroll_s': written twice (first on line 1)");
+  ExpectReadError("preroll_s: 1\npreroll_s: 2\n",
+                  "bad.yaml:2: key 'preroll_s': written twice (first on line 1)");
   ExpectReadError("plant:\n  arm:\n    links:\n      - {length_m: 0.3, mass_kg: 0}\n",
                   "bad.yaml:4: key 'plant.arm.links[0].mass_kg': 0, must be > 0");
   EXPECT_THAT([] { YamlFile::FromText("a: [1, 2\n", "syntax.yaml"); },
@@ -172,16 +178,18 @@ TEST(ParamsFile, BadFilesNameTheFileLineAndKey) {
 TEST(ParamsFile, ValidationMessagesComeFromTheFieldList) {
   DcMotorParams m = DcMotorParams::Paper();
   m.inductance_h[1] = -1;
-  EXPECT_THAT([&] { m.Validate("motor"); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("motor: inductance_h[1] = -1, must be > 0")));
+  EXPECT_THAT(
+      [&] { m.Validate("motor"); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("motor: inductance_h[1] = -1, must be > 0")));
   ControllerParams c = ControllerParams::Paper();
   c.friction.sigma1 = V2(1, -2);
-  EXPECT_THAT([&] { c.Validate(); }, ThrowsMessage<std::invalid_argument>(
-                                          HasSubstr("ControllerParams: friction.sigma1[1] = -2, must be >= 0")));
+  EXPECT_THAT([&] { c.Validate(); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("ControllerParams: friction.sigma1[1] = -2, must be >= 0")));
   SensorOptions s = SensorOptions::Realistic(2);
   s.dac_bits = 0;
-  EXPECT_THAT([&] { s.Validate(2); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("SensorOptions: dac_bits = 0, must be in [1, 32]")));
+  EXPECT_THAT([&] { s.Validate(2); }, ThrowsMessage<std::invalid_argument>(HasSubstr(
+                                          "SensorOptions: dac_bits = 0, must be in [1, 32]")));
   EXPECT_EQ(Limits::Finite().Describe(), "finite");
   EXPECT_EQ(Limits::Positive().Describe(), "> 0");
   EXPECT_EQ(Limits::NonNegative().Describe(), ">= 0");

@@ -2,6 +2,8 @@
 // (only what is uncertain moves, non-physical ranges are refused), the study file's errors with
 // their line and key, a study sample against the plain experiment, and the SQLite store (exact
 // round trip, resume, another study's database refused).
+#include "diagrams/study.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -15,7 +17,6 @@
 #include <iterator>
 
 #include "diagrams/plant_uncertainty.h"
-#include "diagrams/study.h"
 #include "diagrams/study_database.h"
 #include "framework/random.h"
 
@@ -138,8 +139,9 @@ TEST(Study, ReadsItsSettings) {
 // them is another study (its identity says so), one without them keeps the paper's identity.
 TEST(Study, ControllerAndPlantSectionsOverlayThePaper) {
   std::string text = kStudy;
-  text.replace(text.find("plant: analytic"), 15,
-               "plant: {backend: simbody, friction: {sigma0: [5000, 8000]}}\ncontroller: {k1: [100, 200]}");
+  text.replace(
+      text.find("plant: analytic"), 15,
+      "plant: {backend: simbody, friction: {sigma0: [5000, 8000]}}\ncontroller: {k1: [100, 200]}");
   const Study s = ParseStudy(text, "sections.yaml");
   EXPECT_EQ(s.backend, ArmBackend::kSimbody);
   EXPECT_EQ(s.plant.friction.sigma0[0], 5000);
@@ -149,24 +151,30 @@ TEST(Study, ControllerAndPlantSectionsOverlayThePaper) {
   EXPECT_EQ(s.controller.c1, ControllerParams::Paper().c1);
   const auto identity = s.Identity();
   auto has = [&](const char* key) {
-    return std::any_of(identity.begin(), identity.end(), [&](const auto& kv) { return kv.first == key; });
+    return std::any_of(identity.begin(), identity.end(),
+                       [&](const auto& kv) { return kv.first == key; });
   };
   EXPECT_TRUE(has("plant_params") && has("controller_params"));
   const auto paper = ParseStudy(kStudy, "paper.yaml").Identity();
-  EXPECT_TRUE(std::none_of(paper.begin(), paper.end(), [](const auto& kv) { return kv.first == "controller_params"; }));
+  EXPECT_TRUE(std::none_of(paper.begin(), paper.end(),
+                           [](const auto& kv) { return kv.first == "controller_params"; }));
 
   std::string bad = kStudy;
   bad.replace(bad.find("plant: analytic"), 15, "plant: analytic\ncontroller:\n  k9: [1, 1]");
   EXPECT_THAT([&] { ParseStudy(bad, "bad.yaml"); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("bad.yaml:7: key 'controller.k9': unknown key")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("bad.yaml:7: key 'controller.k9': unknown key")));
   bad = kStudy;
   bad.replace(bad.find("plant: analytic"), 15, "plant: {backend: fast}");
   EXPECT_THAT([&] { ParseStudy(bad, "bad.yaml"); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("bad.yaml:5: key 'plant.backend': unknown name 'fast'")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("bad.yaml:5: key 'plant.backend': unknown name 'fast'")));
   bad = kStudy;
   bad.replace(bad.find("plant: analytic"), 15, "plant: {deadzone: {break_left: [1, 1]}}");
-  EXPECT_THAT([&] { ParseStudy(bad, "bad.yaml"); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("bad.yaml:5: key 'plant': ScorbotParams.deadzone: break_left[0] = 1 > break_right[0]")));
+  EXPECT_THAT(
+      [&] { ParseStudy(bad, "bad.yaml"); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr(
+          "bad.yaml:5: key 'plant': ScorbotParams.deadzone: break_left[0] = 1 > break_right[0]")));
 }
 
 void ExpectStudyError(const std::string& text, const std::string& message) {

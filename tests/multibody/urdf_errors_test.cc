@@ -17,7 +17,6 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-
 void ExpectRejected(const std::string& xml, const std::vector<std::string>& fragments) {
   try {
     ParseUrdf(xml, "bad.urdf");
@@ -36,9 +35,9 @@ TEST(UrdfErrors, MissingFileIsNamed) {
 }
 
 TEST(UrdfErrors, AFolderIsNotAUrdfFile) {
-  EXPECT_THAT(
-      [] { LoadUrdf(std::string(BLOCKSIM_MODELS_DIR)); },
-      ThrowsMessage<std::invalid_argument>(HasSubstr(std::string(BLOCKSIM_MODELS_DIR) + ": is a folder, not a URDF file")));
+  EXPECT_THAT([] { LoadUrdf(std::string(BLOCKSIM_MODELS_DIR)); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr(std::string(BLOCKSIM_MODELS_DIR) + ": is a folder, not a URDF file")));
 }
 
 // urdfdom reads "12,1" as 12 and "abc", "nan" or a missing <mass> as 0 kg, with a warning at most:

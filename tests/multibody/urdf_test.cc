@@ -29,8 +29,6 @@ using ::testing::ThrowsMessage;
 
 const std::string kModels = BLOCKSIM_MODELS_DIR;
 
-
-
 TEST(Urdf, PaperArmLoadsWithItsJointsAndMasses) {
   const RobotDescription robot = LoadUrdf(kModels + "/scorbot_2link.urdf");
   ASSERT_EQ(robot.num_joints(), 2);

@@ -20,10 +20,10 @@ inline std::string Link(
     << "\"/><mass value=\"" << mass << "\"/><inertia " << inertia << "/></inertial></link>\n";
   return s.str();
 }
-inline std::string Joint(const std::string& name, const std::string& type, const std::string& parent,
-                  const std::string& child, const std::string& axis = "0 0 1",
-                  const std::string& xyz = "0 0 0", const std::string& rpy = "0 0 0",
-                  const std::string& extra = "") {
+inline std::string Joint(const std::string& name, const std::string& type,
+                         const std::string& parent, const std::string& child,
+                         const std::string& axis = "0 0 1", const std::string& xyz = "0 0 0",
+                         const std::string& rpy = "0 0 0", const std::string& extra = "") {
   return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent +
          "\"/><child link=\"" + child + "\"/><origin xyz=\"" + xyz + "\" rpy=\"" + rpy +
          "\"/><axis xyz=\"" + axis + "\"/>" + extra + "</joint>\n";
