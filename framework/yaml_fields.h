@@ -165,7 +165,7 @@ class YamlFieldReader {
   }
 
   const YamlFile& file_;
-  YAML::Node map_;
+  const YAML::Node map_;  // const: a lookup of an absent key must not add it
   std::string prefix_;
   int joints_;
 };
