@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "diagrams/experiment.h"
+#include "diagrams/params_files.h"
 #include "diagrams/robot_experiment.h"
 #include "framework/yaml_fields.h"
 #include "tests/vectors.h"
@@ -119,10 +120,12 @@ TEST(ParamsFile, EveryStructRoundTripsBitForBit) {
   ExpectRoundTrip(SimulatorConfig{}, -1);
   ExpectRoundTrip(RobotRunOptions{}, -1);
   ExpectRoundTrip(ExperimentOptions{}, 2);
-  RobotPlantParams robot;
-  robot.motor = DcMotorParams::Paper();
-  robot.deadzone = DeadzoneParams::Paper();
-  robot.friction = FrictionParams::Paper();
+  ExpectRoundTrip(ScenarioByName("circle_dist"), -1);
+  RobotParams robot;  // RobotPlantParams, ControllerParams and RobotRunOptions together
+  robot.setup.plant.motor = DcMotorParams::Paper();
+  robot.setup.plant.deadzone = DeadzoneParams::Paper();
+  robot.setup.plant.friction = FrictionParams::Paper();
+  robot.setup.controller = ControllerParams::Paper();
   ExpectRoundTrip(robot, 2);
 }
 
