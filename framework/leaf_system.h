@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <typeinfo>
@@ -103,6 +104,19 @@ class LeafSystem : public System {
   const InputPort& DeclareInputPort(std::string name, int size) {
     CheckStillDeclarable("input port '" + name + "' declared");
     return AddInputPort(std::move(name), size);
+  }
+  /// For the per-evaluation path of a plant block, which reads its inputs by a compile-time
+  /// index (`static constexpr int kV = 0;`): declares the port and checks that it got `index`,
+  /// so the constant cannot fall out of step with the declarations. A member index costs a
+  /// load per read, which measured 3 % of the closed loop (docs/design_notes.md).
+  const InputPort& DeclareInputPortAt(int index, std::string name, int size) {
+    const InputPort& port = DeclareInputPort(std::move(name), size);
+    if (port.index() != index) {
+      throw std::logic_error(path() + ": input port '" + port.name() + "' got index " +
+                             std::to_string(port.index()) + ", declared for " +
+                             std::to_string(index));
+    }
+    return port;
   }
   template <class Derived>
   const OutputPort& DeclareOutputPort(std::string name, int size,

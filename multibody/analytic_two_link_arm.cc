@@ -7,7 +7,7 @@ AnalyticTwoLinkArm::AnalyticTwoLinkArm(const ArmModel& arm, std::string name)
         arm.Validate(this->name());
         return TwoLinkModel(arm);
       }()) {
-  tau_ = DeclareInputPort("tau", 2).index();
+  DeclareInputPortAt(kTau, "tau", 2);
   DeclareOutputPort("q", 2, &AnalyticTwoLinkArm::CalcQ, DirectFeedthrough::None());
   DeclareOutputPort("qdot", 2, &AnalyticTwoLinkArm::CalcQdot, DirectFeedthrough::None());
   DeclareContinuousState(Vector::Zero(4));
@@ -18,7 +18,7 @@ void AnalyticTwoLinkArm::DoCalcTimeDerivatives(const LeafContext& c, VectorRef x
   const auto x = c.continuous_state();
   const Eigen::Vector2d q = x.head<2>(), qdot = x.tail<2>();
   xdot.head<2>() = qdot;
-  xdot.tail<2>() = model_.Acceleration(q, qdot, c.input(tau_));  // q̈ = M⁻¹(τ − Cq̇ − G)
+  xdot.tail<2>() = model_.Acceleration(q, qdot, c.input(kTau));  // q̈ = M⁻¹(τ − Cq̇ − G)
 }
 
 }  // namespace blocksim

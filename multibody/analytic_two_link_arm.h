@@ -22,7 +22,7 @@ class AnalyticTwoLinkArm final : public LeafSystem {
   void DoCalcTimeDerivatives(const LeafContext& c, VectorRef xdot) const override;
 
   TwoLinkModel model_;
-  int tau_ = 0;  // input port
+  static constexpr int kTau = 0;  // input port (DeclareInputPortAt)
 };
 
 }  // namespace blocksim

@@ -24,8 +24,8 @@ DcMotor::DcMotor(const DcMotorParams& params, std::string name)
     : LeafSystem(std::move(name)), p_(params) {
   p_.Validate(path());
   const int n = p_.num_joints();
-  v_ = DeclareInputPort("V", n).index();
-  qdot_ = DeclareInputPort("qdot", n).index();
+  DeclareInputPortAt(kV, "V", n);
+  DeclareInputPortAt(kQdot, "qdot", n);
   DeclareOutputPort("torque", n, &DcMotor::CalcTorque, DirectFeedthrough::None());
   DeclareOutputPort("i", n, &DcMotor::CalcCurrent, DirectFeedthrough::None());
   DeclareContinuousState(Vector::Zero(n));
@@ -41,8 +41,8 @@ void DcMotor::CalcTorque(const LeafContext& c, VectorRef torque) const {
 
 void DcMotor::DoCalcTimeDerivatives(const LeafContext& c, VectorRef di) const {
   const double* i = c.continuous_state().data();
-  const double* v = c.input(v_).data();
-  const double* qdot = c.input(qdot_).data();
+  const double* v = c.input(kV).data();
+  const double* qdot = c.input(kQdot).data();
   ForEachIndex(di.size(), [&](Eigen::Index j) {
     // eq. (2) with back-EMF through the gear: L di/dt = V − R i − k_b n q̇
     di[j] = (v[j] - p_.resistance_ohm[j] * i[j] - back_emf_gear_[j] * qdot[j]) / p_.inductance_h[j];

@@ -47,7 +47,7 @@ class DcMotor final : public LeafSystem {
   DcMotorParams p_;
   Vector torque_per_amp_;   // n k_t, per joint
   Vector back_emf_gear_;    // k_b n, per joint
-  int v_ = 0, qdot_ = 0;    // input ports
+  static constexpr int kV = 0, kQdot = 1;  // input ports (DeclareInputPortAt)
 };
 
 }  // namespace blocksim

@@ -29,13 +29,13 @@ void DeadzoneParams::Validate(const std::string& who) const {
 Deadzone::Deadzone(const DeadzoneParams& params, std::string name)
     : LeafSystem(std::move(name)), p_(params) {
   p_.Validate(path());
-  u_ = DeclareInputPort("u", p_.num_joints()).index();
+  DeclareInputPortAt(kU, "u", p_.num_joints());
   DeclareOutputPort("tau", p_.num_joints(), &Deadzone::CalcTau, DirectFeedthrough::All(),
                     ReadsTimeOrState::kNo);
 }
 
 void Deadzone::CalcTau(const LeafContext& c, VectorRef tau) const {
-  const double* u = c.input(u_).data();
+  const double* u = c.input(kU).data();
   ForEachIndex(tau.size(),
                [&](Eigen::Index j) { tau[j] = p_.Apply(static_cast<int>(j), u[j]); });  // eq. (6)
 }

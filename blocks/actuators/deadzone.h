@@ -45,7 +45,7 @@ class Deadzone final : public LeafSystem {
  private:
   void CalcTau(const LeafContext& c, VectorRef tau) const;
   DeadzoneParams p_;
-  int u_ = 0;  // input port
+  static constexpr int kU = 0;  // input port (DeclareInputPortAt)
 };
 
 }  // namespace blocksim

@@ -31,7 +31,7 @@ ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::
   theta_sigma0_ = p_.theta.cwiseProduct(p_.sigma0);
   inverse_stribeck_ = p_.stribeck_rad_s.cwiseInverse();
   static_minus_coulomb_ = p_.static_nm - p_.coulomb_nm;
-  qdot_ = DeclareInputPort("qdot", p_.num_joints()).index();
+  DeclareInputPortAt(kQdot, "qdot", p_.num_joints());
   DeclareOutputPort("torque", p_.num_joints(), &ElastoplasticFriction::CalcTorque,
                     DirectFeedthrough::All());
   DeclareContinuousState(Vector::Zero(p_.num_joints()));
@@ -41,7 +41,7 @@ ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::
 // Scalar loops: Eigen's dynamic-size expressions cost more than the arithmetic on 2 joints.
 void ElastoplasticFriction::CalcZDot(const LeafContext& c, VectorRef zdot) const {
   const double* z = c.continuous_state().data();
-  const double* v = c.input(qdot_).data();
+  const double* v = c.input(kQdot).data();
   ForEachIndex(zdot.size(), [&](Eigen::Index j) {
     // eq. (10) with h = |v|/g(v), arranged so that one division follows the exp: the
     // numerator is ready by then.
@@ -54,7 +54,7 @@ void ElastoplasticFriction::CalcZDot(const LeafContext& c, VectorRef zdot) const
 void ElastoplasticFriction::CalcTorque(const LeafContext& c, VectorRef torque) const {
   const double* zdot = c.cache(zdot_).data();
   const double* z = c.continuous_state().data();
-  const double* v = c.input(qdot_).data();
+  const double* v = c.input(kQdot).data();
   ForEachIndex(torque.size(), [&](Eigen::Index j) {
     torque[j] = p_.sigma0[j] * z[j] + p_.sigma1[j] * zdot[j] + p_.sigma2[j] * v[j];  // eq. (12)
   });

@@ -62,7 +62,7 @@ class ElastoplasticFriction final : public LeafSystem {
   // Per joint, for the hot path: θ σ0, 1/v_s, F_s − F_c.
   Vector theta_sigma0_, inverse_stribeck_, static_minus_coulomb_;
   int zdot_;             // cache entry
-  int qdot_ = 0;         // input port
+  static constexpr int kQdot = 0;  // input port (DeclareInputPortAt)
 };
 
 }  // namespace blocksim

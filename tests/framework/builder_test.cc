@@ -233,5 +233,21 @@ TEST(LeafSystem, NothingIsDeclaredAfterTheBlockJoinedADiagramOrMadeAContext) {
                   HasSubstr("late: discrete state declared after the system made a context")));
 }
 
+// A compile-time input index is checked against the declaration order when it is declared.
+class FixedIndexBlock final : public LeafSystem {
+ public:
+  explicit FixedIndexBlock(int index) : LeafSystem("fixed") {
+    DeclareInputPortAt(0, "a", 1);
+    DeclareInputPortAt(index, "b", 1);
+  }
+};
+
+TEST(Builder, AnInputDeclaredAtTheWrongIndexIsNamed) {
+  EXPECT_NO_THROW(FixedIndexBlock(1));
+  EXPECT_THAT([] { FixedIndexBlock(0); },
+              ::testing::ThrowsMessage<std::logic_error>(
+                  ::testing::HasSubstr("fixed: input port 'b' got index 1, declared for 0")));
+}
+
 }  // namespace
 }  // namespace blocksim
