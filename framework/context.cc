@@ -29,6 +29,17 @@ Context::Context(const System& system, const Program& program)
 
 Context::~Context() = default;
 
+std::unique_ptr<Context> Context::Clone() const {
+  auto copy = std::make_unique<Context>(*system_, *program_);
+  copy->time_ = time_;
+  copy->xc_ = xc_;
+  copy->xd_ = xd_;
+  copy->signals_ = signals_;
+  copy->input_fixed_ = input_fixed_;
+  copy->random_seed_ = random_seed_;
+  return copy;
+}
+
 ConstVectorRef Context::continuous_state(const System& leaf) const {
   const Segment& s = program_->slots[program_->SlotOf(leaf)].xc;
   return ConstVectorRef(xc_.data() + s.begin, s.size);
@@ -82,6 +93,12 @@ void Context::FixInputPort(const InputPort& port, const Vector& value) {
                                 " is not an input of the context's system " + system_->path());
   }
   FixInputPort(port.index(), value);
+}
+
+ConstVectorRef Context::fixed_input(int index) const {
+  const InputPort& port = system_->get_input_port(index);  // throws naming the ports there are
+  const Segment& s = program_->inputs[port.index()];
+  return ConstVectorRef(signals_.data() + s.begin, s.size);
 }
 
 void Context::CheckInputsFixed() const {

@@ -22,6 +22,10 @@ class Context {
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
+  /// A new context with this one's time, states, fixed inputs and seed, and empty records (no
+  /// logs): a start to simulate from without touching this one.
+  std::unique_ptr<Context> Clone() const;
+
   const System& system() const { return *system_; }
   double time() const { return time_; }
   void set_time(double t) { time_ = t; }
@@ -43,6 +47,8 @@ class Context {
   /// Gives a value to an input port of the context's own system (one not driven by a wire).
   void FixInputPort(int index, const Vector& value);
   void FixInputPort(const InputPort& port, const Vector& value);
+  /// The value input `index` of the system was fixed to (zeros if it was not).
+  ConstVectorRef fixed_input(int index) const;
   /// Throws naming the first input port of the system that has no fixed value.
   void CheckInputsFixed() const;
 

@@ -27,18 +27,42 @@ const OutputPort& LeafSystem::AddOutput(std::string name, int size, OutputCalcs 
   return port;
 }
 
-void LeafSystem::DeclareContinuousState(const Vector& initial) {
+namespace {
+std::string StateName(const std::vector<std::string>& names, int i, const char* stem) {
+  return i < static_cast<int>(names.size()) ? names[i] : stem + ("[" + std::to_string(i + 1) + "]");
+}
+}  // namespace
+
+std::vector<std::string> IndexedNames(const std::vector<std::string>& stems, int n) {
+  std::vector<std::string> names;
+  for (const std::string& stem : stems)
+    for (int j = 1; j <= n; ++j) names.push_back(stem + "[" + std::to_string(j) + "]");
+  return names;
+}
+
+std::string LeafSystem::continuous_state_name(int i) const { return StateName(xc_names_, i, "xc"); }
+std::string LeafSystem::discrete_state_name(int i) const { return StateName(xd_names_, i, "xd"); }
+
+void LeafSystem::DeclareContinuousState(const Vector& initial, std::vector<std::string> names) {
   CheckStillDeclarable("continuous state declared");
   if (initial.size() == 0) ThrowInvalid("DeclareContinuousState needs at least one state");
   if (default_xc_.size() != 0) ThrowInvalid("continuous state declared twice");
+  if (!names.empty() && names.size() != static_cast<std::size_t>(initial.size()))
+    ThrowInvalid("continuous state of size " + std::to_string(initial.size()) + " with " +
+                 std::to_string(names.size()) + " names");
   default_xc_ = initial;
+  xc_names_ = std::move(names);
 }
 
-void LeafSystem::DeclareDiscreteState(const Vector& initial) {
+void LeafSystem::DeclareDiscreteState(const Vector& initial, std::vector<std::string> names) {
   CheckStillDeclarable("discrete state declared");
   if (initial.size() == 0) ThrowInvalid("DeclareDiscreteState needs at least one state");
   if (default_xd_.size() != 0) ThrowInvalid("discrete state declared twice");
+  if (!names.empty() && names.size() != static_cast<std::size_t>(initial.size()))
+    ThrowInvalid("discrete state of size " + std::to_string(initial.size()) + " with " +
+                 std::to_string(names.size()) + " names");
   default_xd_ = initial;
+  xd_names_ = std::move(names);
 }
 
 void LeafSystem::AddPeriodicEvent(double period_s, double offset_s, UpdateMethod update,

@@ -72,6 +72,10 @@ class LeafSystem : public System {
   int num_discrete_states() const { return static_cast<int>(default_xd_.size()); }
   const Vector& default_continuous_state() const { return default_xc_; }
   const Vector& default_discrete_state() const { return default_xd_; }
+  /// The name of continuous (discrete) state `i`, as declared ("q[1]"), else "xc[i+1]" ("xd[…]"):
+  /// what analyses call a state (framework/analysis/linearize.h).
+  std::string continuous_state_name(int i) const;
+  std::string discrete_state_name(int i) const;
 
   // --- used by the framework's evaluation program -------------------------------------------
   struct OutputCalcs {  // a method of the derived block, or else a function
@@ -148,9 +152,10 @@ class LeafSystem : public System {
   }
 
   /// Continuous state x whose ẋ DoCalcTimeDerivatives gives; the shared integrator owns it.
-  void DeclareContinuousState(const Vector& initial);
-  /// Discrete state changed only by discrete updates.
-  void DeclareDiscreteState(const Vector& initial);
+  /// `names`: one per entry (IndexedNames builds them), or none.
+  void DeclareContinuousState(const Vector& initial, std::vector<std::string> names = {});
+  /// Discrete state changed only by discrete updates; `names` as above.
+  void DeclareDiscreteState(const Vector& initial, std::vector<std::string> names = {});
 
   /// At t = k·period + offset (k integer) `update` computes the next discrete state of this
   /// leaf from the pre-event context; the simulator commits every leaf's update together.
@@ -210,9 +215,13 @@ class LeafSystem : public System {
   std::vector<bool> reads_time_or_state_;
   Vector default_xc_;
   Vector default_xd_;
+  std::vector<std::string> xc_names_, xd_names_;
   std::vector<PeriodicEvent> periodic_events_;
   UpdateMethod initialization_update_ = nullptr;
 };
+
+/// {"q[1]", …, "q[n]", "qdot[1]", …}: `n` names per stem, numbered from 1 as the joints are.
+std::vector<std::string> IndexedNames(const std::vector<std::string>& stems, int n);
 
 ConstVectorRef LeafContext::cache(int entry) const {
   assert(entry >= 0 && entry < static_cast<int>(slot_->caches.size()) &&

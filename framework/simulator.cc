@@ -214,6 +214,23 @@ void Simulator::AdvanceTo(double t_final) {
   context_->xc_ = x_;
 }
 
+void Simulator::SkipEventsAtStart() {
+  if (!initialized_) Initialize();
+  const double t0 = context_->time_;
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    while (EventTime(g, next_k_[g]) <= t0) ++next_k_[g];
+  }
+  next_event_time_ = NextEventTime();
+}
+
+void Simulator::AdvanceToAfterEvents(double t_final) {
+  AdvanceTo(t_final);
+  if (next_event_time_ <= t_final) {
+    x_ = context_->xc_;
+    HandleEventsAt(t_final);
+  }
+}
+
 void Simulator::ThrowNonFinite(double t, const Vector& x) {
   auto name_state = [&](const Vector& v, const char* what) -> std::string {
     for (Eigen::Index i = 0; i < v.size(); ++i) {

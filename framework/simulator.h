@@ -57,6 +57,14 @@ class Simulator {
   /// threw), the context holds the last time and state the run reached whole.
   void AdvanceTo(double t_final);
 
+  /// For a context that already holds the results of the events at its time (the start of a
+  /// map over one period, framework/analysis/linearize.h): the first events handled are the
+  /// ones after it. Call before the first AdvanceTo.
+  void SkipEventsAtStart();
+  /// AdvanceTo(t_final), then the events due at t_final, which AdvanceTo leaves for the next
+  /// call: the context holds their results.
+  void AdvanceToAfterEvents(double t_final);
+
   /// Called after the events of every event time are committed (e.g. to stop on divergence by
   /// throwing). Not on the derivative hot path.
   void set_monitor(std::function<void(const Context&)> monitor) { monitor_ = std::move(monitor); }

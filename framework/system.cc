@@ -5,6 +5,8 @@
 #include "framework/context.h"
 #include "framework/diagram.h"
 #include "framework/graphviz.h"
+#include "framework/leaf_context.h"
+#include "framework/leaf_system.h"
 #include "framework/program.h"
 
 namespace blocksim {
@@ -111,15 +113,27 @@ std::unique_ptr<Context> System::CreateDefaultContext() const {
 }
 
 ConstVectorRef System::EvalOutput(Context& context, const OutputPort& port) const {
-  if (&port.system() != this) {
-    ThrowInvalid("EvalOutput: port " + port.FullName() + " is not an output of this system");
-  }
   if (&context.system() != this) ThrowInvalid("EvalOutput: the context belongs to " + context.system().path());
-  context.CheckInputsFixed();
   const Program& p = program();
+  // The segment of the port: one of this system's outputs, or one of a system inside it (a
+  // subdiagram's output is its leaf's).
+  const Segment* s = nullptr;
+  if (&port.system() == this) {
+    s = &p.outputs[port.index()];
+  } else {
+    const OutputPort* leaf_port = &port;
+    while (leaf_port->system().is_diagram()) {
+      leaf_port = &static_cast<const Diagram&>(leaf_port->system()).GetExportedOutput(leaf_port->index());
+    }
+    const auto slot = p.slot_of.find(&leaf_port->system());
+    if (slot == p.slot_of.end()) {
+      ThrowInvalid("EvalOutput: port " + port.FullName() + " is not an output of this system or of one inside it");
+    }
+    s = &p.slots[slot->second].outputs[leaf_port->index()];
+  }
+  context.CheckInputsFixed();
   p.CalcOutputs(context);
-  const Segment& s = p.outputs[port.index()];
-  return ConstVectorRef(context.signals_.data() + s.begin, s.size);
+  return ConstVectorRef(context.signals_.data() + s->begin, s->size);
 }
 
 ConstVectorRef System::EvalOutput(Context& context, std::string_view port_name) const {
@@ -135,6 +149,24 @@ void System::CalcTimeDerivatives(Context& context, Vector* derivatives) const {
   derivatives->resize(p.num_continuous);
   p.RefreshSampledOutputs(context);  // the context may have been edited since the last event
   p.CalcDerivatives(context, derivatives->data());
+}
+
+void System::CalcDiscreteUpdate(Context& context, Vector* next) const {
+  if (&context.system() != this) {
+    ThrowInvalid("CalcDiscreteUpdate: the context belongs to " + context.system().path());
+  }
+  context.CheckInputsFixed();
+  const Program& p = program();
+  p.RefreshSampledOutputs(context);
+  p.CalcEventOutputs(context);
+  *next = context.xd_;
+  for (const ScheduledEvent& ev : p.events) {
+    const LeafSlot& slot = p.slots[ev.slot];
+    const auto& event = slot.leaf->periodic_events()[ev.event];
+    if (!event.update) continue;
+    (slot.leaf->*event.update)(LeafContext(context, slot),
+                               VectorRef(next->data() + slot.xd.begin, slot.xd.size));
+  }
 }
 
 std::string System::GetGraphvizString() const { return MakeGraphviz(*this); }

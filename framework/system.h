@@ -41,11 +41,15 @@ class System {
 
   /// A context holding this system's default states, time 0 and zero inputs (unfixed).
   std::unique_ptr<Context> CreateDefaultContext() const;
-  /// Computes every output from the context and returns the one asked for.
+  /// Computes every output from the context and returns the one asked for: an output of this
+  /// system, or of any system inside it.
   ConstVectorRef EvalOutput(Context& context, const OutputPort& port) const;
   ConstVectorRef EvalOutput(Context& context, std::string_view port_name) const;
   /// ẋ of the whole continuous state at the context's time and state.
   void CalcTimeDerivatives(Context& context, Vector* derivatives) const;
+  /// The next discrete state of the whole system if every periodic update fired now, from the
+  /// context's values (the updates' semantics: all read the pre-event context).
+  void CalcDiscreteUpdate(Context& context, Vector* next) const;
   /// DOT text: leaves as nodes with their ports, subdiagrams as clusters.
   std::string GetGraphvizString() const;
 

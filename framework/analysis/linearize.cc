@@ -1,0 +1,370 @@
+#include "framework/analysis/linearize.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "framework/format.h"
+#include "framework/leaf_system.h"
+#include "framework/program.h"
+
+namespace blocksim {
+
+namespace {
+
+// The Jacobian of f at z by central differences, with h and h/2 combined by Richardson
+// extrapolation; `error` gets |D(h) − D(h/2)| per entry, the estimate of the error left.
+Matrix CentralDifferences(const std::function<Vector(const Vector&)>& f, const Vector& z,
+                          int rows, double relative_step, Matrix* error) {
+  Matrix J(rows, z.size());
+  error->resize(rows, z.size());
+  Vector zp = z;
+  auto difference = [&](Eigen::Index i, double h) {
+    zp[i] = z[i] + h;
+    const Vector plus = f(zp);
+    zp[i] = z[i] - h;
+    const Vector minus = f(zp);
+    zp[i] = z[i];
+    return Vector((plus - minus) / (2 * h));
+  };
+  for (Eigen::Index i = 0; i < z.size(); ++i) {
+    const double h = relative_step * std::max(1.0, std::abs(z[i]));
+    const Vector coarse = difference(i, h), fine = difference(i, h / 2);
+    J.col(i) = (4 * fine - coarse) / 3;
+    error->col(i) = (coarse - fine).cwiseAbs();
+  }
+  return J;
+}
+
+struct Block {
+  const Matrix* value;
+  const Matrix* error;
+  const std::vector<std::string>* rows;
+  const std::vector<std::string>* cols;
+  const char* row_what;
+  const char* col_what;
+};
+
+// The largest relative error over the blocks of a model, and where.
+void Judge(LinearModel& m, const std::vector<Block>& blocks, const LinearizeOptions& options) {
+  m.error_estimate = 0;
+  for (const Block& b : blocks) {
+    if (b.value->size() == 0) continue;
+    const double scale = b.value->cwiseAbs().maxCoeff();
+    Eigen::Index r = 0, c = 0;
+    const double worst = b.error->maxCoeff(&r, &c) / (scale > 0 ? scale : 1.0);
+    if (worst > m.error_estimate || m.worst_entry.empty()) {
+      m.error_estimate = worst;
+      m.worst_entry = std::string("d ") + b.row_what + " '" + (*b.rows)[r] + "' / d " +
+                      b.col_what + " '" + (*b.cols)[c] + "'";
+    }
+  }
+  m.trusted = m.error_estimate <= options.tolerance;
+}
+
+std::vector<int> PortIndices(const std::vector<std::string>& names, int count,
+                             const std::function<int(const std::string&)>& index_of) {
+  std::vector<int> indices;
+  if (names.empty()) {
+    for (int i = 0; i < count; ++i) indices.push_back(i);
+  }
+  for (const std::string& n : names) indices.push_back(index_of(n));
+  return indices;
+}
+
+template <class Port>
+std::vector<std::string> EntryNames(const std::vector<const Port*>& ports) {
+  std::vector<std::string> names;
+  for (const Port* p : ports)
+    for (int k = 1; k <= p->size(); ++k) names.push_back(p->name() + "[" + std::to_string(k) + "]");
+  return names;
+}
+
+void CheckOptions(const LinearizeOptions& o) {
+  if (!(o.relative_step > 0) || !std::isfinite(o.relative_step))
+    throw std::invalid_argument("LinearizeOptions.relative_step = " + FormatNumber(o.relative_step) + ", must be > 0");
+  if (!(o.tolerance > 0))
+    throw std::invalid_argument("LinearizeOptions.tolerance = " + FormatNumber(o.tolerance) + ", must be > 0");
+}
+
+// The input values of `ports` in the context, concatenated, and a setter for them.
+struct HeldInputs {
+  std::vector<const InputPort*> ports;
+  Vector Values(const Context& context) const {
+    int size = 0;
+    for (const InputPort* p : ports) size += p->size();
+    Vector u(size);
+    int at = 0;
+    for (const InputPort* p : ports) {
+      u.segment(at, p->size()) = context.fixed_input(p->index());
+      at += p->size();
+    }
+    return u;
+  }
+  void Set(Context& context, const Vector& u) const {
+    int at = 0;
+    for (const InputPort* p : ports) {
+      context.FixInputPort(p->index(), u.segment(at, p->size()));
+      at += p->size();
+    }
+  }
+};
+
+// The event time nearest t when one is within a billionth of a period of it, else t: a time
+// written as 0.3 means the event at 3 × 0.1, which is 0.30000000000000004.
+double SnapToEvent(const Program& p, double t, double period_s) {
+  for (const ScheduledEvent& ev : p.events) {
+    const double k = std::round((t - ev.offset_s) / ev.period_s);
+    const double event_time = k * ev.period_s + ev.offset_s;
+    if (std::abs(event_time - t) <= 1e-9 * period_s) return event_time;
+  }
+  return t;
+}
+
+}  // namespace
+
+std::vector<std::string> StateNames(const System& system) {
+  const Program& p = system.program();
+  std::vector<std::string> names(p.num_continuous + p.num_discrete);
+  const std::string root = system.path() + "/";
+  for (const LeafSlot& slot : p.slots) {
+    std::string path = slot.leaf->path();
+    if (path.rfind(root, 0) == 0) path = path.substr(root.size());
+    for (int i = 0; i < slot.xc.size; ++i)
+      names[slot.xc.begin + i] = path + "." + slot.leaf->continuous_state_name(i);
+    for (int i = 0; i < slot.xd.size; ++i)
+      names[p.num_continuous + slot.xd.begin + i] = path + "." + slot.leaf->discrete_state_name(i);
+  }
+  return names;
+}
+
+double LinearModel::EquilibriumMiss(std::string* state) const {
+  const Vector miss = discrete() ? Vector(f0 - x0) : f0;
+  if (miss.size() == 0) return 0;
+  Eigen::Index worst = 0;
+  const double m = miss.cwiseAbs().maxCoeff(&worst);
+  if (state) *state = worst < static_cast<Eigen::Index>(state_names.size()) ? state_names[worst] : "";
+  return m;
+}
+
+void LinearModel::CheckEquilibrium(double tolerance) const {
+  std::string state;
+  const double miss = EquilibriumMiss(&state);
+  if (miss <= tolerance) return;
+  throw std::runtime_error("not an equilibrium: state '" + state + "' has " +
+                           (discrete() ? "x(k+1) - x(k) = " : "dx/dt = ") +
+                           FormatNumber(miss) + " > " +
+                           FormatNumber(tolerance) + " (the affine term f0 of the model)");
+}
+
+LinearModel Linearize(const System& system, const Context& context,
+                      const std::vector<std::string>& inputs,
+                      const std::vector<std::string>& outputs, const LinearizeOptions& options) {
+  CheckOptions(options);
+  if (&context.system() != &system)
+    throw std::invalid_argument("Linearize: the context belongs to " + context.system().path() +
+                                ", not to " + system.path());
+  context.CheckInputsFixed();
+  const Program& p = system.program();
+  const bool continuous = p.num_continuous > 0;
+  double period = 0, offset = 0;
+  for (const ScheduledEvent& ev : p.events) {
+    if (!p.slots[ev.slot].leaf->periodic_events()[ev.event].update) continue;  // publishes: no state
+    if (continuous)
+      throw std::invalid_argument("Linearize: " + system.path() + " has continuous state and a periodic update (of '" +
+                                  p.slots[ev.slot].leaf->path() +
+                                  "'): a sampled-data system; use LinearizePeriodicMap");
+    if (period > 0 && (ev.period_s != period || ev.offset_s != offset))
+      throw std::invalid_argument("Linearize: " + system.path() + " has updates of more than one period or offset (" +
+                                  FormatNumber(period) + " s and " + FormatNumber(ev.period_s) +
+                                  " s): use LinearizePeriodicMap over their common period");
+    period = ev.period_s;
+    offset = ev.offset_s;
+  }
+  HeldInputs u_ports;
+  for (int i : PortIndices(inputs, system.num_input_ports(),
+                           [&](const std::string& n) { return system.get_input_port(n).index(); }))
+    u_ports.ports.push_back(&system.get_input_port(i));
+  std::vector<const OutputPort*> y_ports;
+  for (int i : PortIndices(outputs, system.num_output_ports(),
+                           [&](const std::string& n) { return system.get_output_port(n).index(); }))
+    y_ports.push_back(&system.get_output_port(i));
+
+  LinearModel m;
+  m.period_s = period;
+  const std::vector<std::string> all_names = StateNames(system);
+  m.state_names.assign(all_names.begin() + (continuous ? 0 : p.num_continuous),
+                       continuous ? all_names.begin() + p.num_continuous : all_names.end());
+  m.input_names = EntryNames(u_ports.ports);
+  m.output_names = EntryNames(y_ports);
+  const int nx = continuous ? p.num_continuous : p.num_discrete;
+  m.x0 = continuous ? context.continuous_state() : context.discrete_state();
+  m.u0 = u_ports.Values(context);
+  int ny = 0;
+  for (const OutputPort* y : y_ports) ny += y->size();
+
+  auto work = context.Clone();
+  // [f(x, u); g(x, u)] at a point w = [x; u].
+  auto f = [&](const Vector& w) {
+    (continuous ? work->upd_continuous_state() : work->upd_discrete_state()) = w.head(nx);
+    u_ports.Set(*work, w.tail(w.size() - nx));
+    Vector out(nx + ny), next;
+    if (continuous) {
+      system.CalcTimeDerivatives(*work, &next);
+    } else {
+      system.CalcDiscreteUpdate(*work, &next);
+    }
+    out.head(nx) = next;
+    int at = nx;
+    for (const OutputPort* y : y_ports) {
+      out.segment(at, y->size()) = system.EvalOutput(*work, *y);
+      at += y->size();
+    }
+    return out;
+  };
+  Vector w0(nx + m.u0.size());
+  w0 << m.x0, m.u0;
+  const Vector f_at_w0 = f(w0);
+  m.f0 = f_at_w0.head(nx);
+  m.y0 = f_at_w0.tail(ny);
+  Matrix error;
+  const Matrix J = CentralDifferences(f, w0, nx + ny, options.relative_step, &error);
+  const Eigen::Index nu = m.u0.size();
+  m.A = J.topLeftCorner(nx, nx);
+  m.B = J.topRightCorner(nx, nu);
+  m.C = J.bottomLeftCorner(ny, nx);
+  m.D = J.bottomRightCorner(ny, nu);
+  const Matrix eA = error.topLeftCorner(nx, nx), eB = error.topRightCorner(nx, nu),
+               eC = error.bottomLeftCorner(ny, nx), eD = error.bottomRightCorner(ny, nu);
+  const char* dx = continuous ? "dx/dt" : "x(k+1)";
+  Judge(m,
+        {{&m.A, &eA, &m.state_names, &m.state_names, dx, "x"},
+         {&m.B, &eB, &m.state_names, &m.input_names, dx, "u"},
+         {&m.C, &eC, &m.output_names, &m.state_names, "y", "x"},
+         {&m.D, &eD, &m.output_names, &m.input_names, "y", "u"}},
+        options);
+  return m;
+}
+
+LinearModel LinearizePeriodicMap(const System& system, const Context& context, double period_s,
+                                 const PeriodicMapOptions& options) {
+  CheckOptions(options.differences);
+  if (!(period_s > 0) || !std::isfinite(period_s))
+    throw std::invalid_argument("LinearizePeriodicMap: period_s = " + FormatNumber(period_s) + ", must be > 0");
+  if (&context.system() != &system)
+    throw std::invalid_argument("LinearizePeriodicMap: the context belongs to " +
+                                context.system().path() + ", not to " + system.path());
+  context.CheckInputsFixed();
+  const Program& p = system.program();
+  const int nc = p.num_continuous, nz = p.num_continuous + p.num_discrete;
+  HeldInputs u_ports;
+  for (const std::string& n : options.inputs) u_ports.ports.push_back(&system.get_input_port(n));
+
+  // z(t_k⁺): the events at t_k handled, as the run would (unless the context is already past them).
+  const double t0 = std::max(context.time(), SnapToEvent(p, context.time(), period_s));
+  const double t1 = SnapToEvent(p, t0 + period_s, period_s);
+  auto start = context.Clone();
+  {
+    Simulator sim(system, context.Clone(), options.simulator);
+    sim.AdvanceToAfterEvents(t0);
+    start->set_time(t0);
+    start->upd_continuous_state() = sim.get_context().continuous_state();
+    start->upd_discrete_state() = sim.get_context().discrete_state();
+  }
+  LinearModel m;
+  m.period_s = period_s;
+  m.state_names = StateNames(system);
+  m.input_names = EntryNames(u_ports.ports);
+  m.x0.resize(nz);
+  m.x0 << start->continuous_state(), start->discrete_state();
+  m.u0 = u_ports.Values(*start);
+  auto map = [&](const Vector& w) {
+    auto c = start->Clone();
+    c->upd_continuous_state() = w.head(nc);
+    c->upd_discrete_state() = w.segment(nc, nz - nc);
+    u_ports.Set(*c, w.tail(w.size() - nz));
+    Simulator sim(system, std::move(c), options.simulator);
+    sim.SkipEventsAtStart();
+    sim.AdvanceToAfterEvents(t1);
+    Vector z(nz);
+    z << sim.get_context().continuous_state(), sim.get_context().discrete_state();
+    return z;
+  };
+  Vector w0(nz + m.u0.size());
+  w0 << m.x0, m.u0;
+  m.f0 = map(w0);
+  Matrix error;
+  const Matrix J = CentralDifferences(map, w0, nz, options.differences.relative_step, &error);
+  m.A = J.leftCols(nz);
+  m.B = J.rightCols(m.u0.size());
+  m.C.resize(0, nz);
+  m.D.resize(0, m.u0.size());
+  m.y0.resize(0);
+  const Matrix eA = error.leftCols(nz), eB = error.rightCols(m.u0.size());
+  Judge(m,
+        {{&m.A, &eA, &m.state_names, &m.state_names, "z(k+1)", "z(k)"},
+         {&m.B, &eB, &m.state_names, &m.input_names, "z(k+1)", "u"}},
+        options.differences);
+  return m;
+}
+
+std::vector<Mode> Modes(const LinearModel& model, double min_share) {
+  const Eigen::Index n = model.A.rows();
+  std::vector<Mode> modes;
+  if (n == 0) return modes;
+  Eigen::EigenSolver<Matrix> eig(model.A, true);
+  if (eig.info() != Eigen::Success) throw std::runtime_error("Modes: the eigenvalue solver did not converge");
+  const Eigen::MatrixXcd V = eig.eigenvectors();
+  const Eigen::MatrixXcd W = V.fullPivLu().inverse();  // rows: left eigenvectors, wᵢ vⱼ = δᵢⱼ
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const std::complex<double> lambda = eig.eigenvalues()[k];
+    if (lambda.imag() < 0) continue;  // its conjugate is listed
+    Mode mode;
+    mode.eigenvalue = lambda;
+    mode.conjugate_pair = lambda.imag() > 0;
+    if (model.discrete()) {
+      mode.s = std::abs(lambda) > 0 ? std::log(lambda) / model.period_s
+                                    : std::complex<double>(-std::numeric_limits<double>::infinity(), 0);
+      mode.magnitude = std::abs(lambda);
+    } else {
+      mode.s = lambda;
+      mode.magnitude = lambda.real();
+    }
+    mode.frequency_hz = std::abs(mode.s.imag()) / (2 * M_PI);
+    Vector share(n);
+    for (Eigen::Index i = 0; i < n; ++i) share[i] = std::abs(V(i, k) * W(k, i));
+    const double total = share.sum();
+    if (total > 0) share /= total;
+    std::vector<Eigen::Index> order(n);
+    for (Eigen::Index i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return share[a] > share[b]; });
+    for (Eigen::Index i : order) {
+      if (share[i] < min_share) break;
+      const std::string name = i < static_cast<Eigen::Index>(model.state_names.size())
+                                   ? model.state_names[i]
+                                   : "x[" + std::to_string(i + 1) + "]";
+      mode.states.emplace_back(name, share[i]);
+    }
+    modes.push_back(std::move(mode));
+  }
+  std::stable_sort(modes.begin(), modes.end(),
+                   [](const Mode& a, const Mode& b) { return a.magnitude > b.magnitude; });
+  return modes;
+}
+
+double StabilityMeasure(const LinearModel& model) {
+  if (model.A.rows() == 0) return model.discrete() ? 0 : -std::numeric_limits<double>::infinity();
+  const Eigen::VectorXcd lambda = model.A.eigenvalues();
+  return model.discrete() ? lambda.cwiseAbs().maxCoeff() : lambda.real().maxCoeff();
+}
+
+bool IsStable(const LinearModel& model) {
+  const double measure = StabilityMeasure(model);
+  return model.discrete() ? measure < 1 : measure < 0;
+}
+
+}  // namespace blocksim
