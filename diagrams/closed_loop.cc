@@ -45,7 +45,7 @@ struct Chain {
 Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, double period_s,
                 int n) {
   Chain c{&plant.get_output_port("q"), &plant.get_output_port("qdot"), &plant.get_output_port("i")};
-  if (s.encoders) {
+  if (s.encoders && s.quantize) {
     auto& encoder = b.AddSystem<RotaryEncoder>(s.counts_per_revolution, "encoder");
     b.Connect(*c.q, encoder.get_input_port("q"));
     c.q = &encoder.get_output_port("y");
@@ -63,13 +63,16 @@ Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, 
     auto& noisy = b.AddSystem<Adder>(std::vector<double>{1, 1}, n, "current_sensor");
     auto& range = b.AddSystem<Saturation>(Vector::Constant(n, -s.current_range_a),
                                           Vector::Constant(n, s.current_range_a), "adc_range");
-    auto& adc =
-        b.AddSystem<Quantizer>(n, 2 * s.current_range_a / std::ldexp(1.0, s.adc_bits), 0.0, "adc");
     b.Connect(*c.i, noisy.get_input_port("u0"));
     b.Connect(source.get_output_port("y"), noisy.get_input_port("u1"));
     b.Connect(noisy.get_output_port("y"), range.get_input_port("u"));
-    b.Connect(range.get_output_port("y"), adc.get_input_port("u"));
-    c.i = &adc.get_output_port("y");
+    c.i = &range.get_output_port("y");
+    if (s.quantize) {
+      auto& adc = b.AddSystem<Quantizer>(n, 2 * s.current_range_a / std::ldexp(1.0, s.adc_bits),
+                                         0.0, "adc");
+      b.Connect(*c.i, adc.get_input_port("u"));
+      c.i = &adc.get_output_port("y");
+    }
   }
   // The hold: a ZOH, or one more sample of delay (V computed at t_k acts from t_k+1).
   if (s.computation_delay) {
@@ -86,15 +89,19 @@ Chain WireChain(DiagramBuilder& b, const System& plant, const SensorOptions& s, 
     auto& to_dac = b.AddSystem<Gain>(1.0 / s.amplifier_gain, n, "dac_command");
     auto& dac_range = b.AddSystem<Saturation>(Vector::Constant(n, -s.dac_range_v),
                                               Vector::Constant(n, s.dac_range_v), "dac_range");
-    auto& dac =
-        b.AddSystem<Quantizer>(n, 2 * s.dac_range_v / std::ldexp(1.0, s.dac_bits), 0.0, "dac");
     auto& amplifier = b.AddSystem<Gain>(s.amplifier_gain, n, "amplifier");
     auto& limit =
         b.AddSystem<Saturation>(Vector::Constant(n, -s.amplifier_limit_v),
                                 Vector::Constant(n, s.amplifier_limit_v), "amplifier_limit");
     b.Connect(to_dac.get_output_port("y"), dac_range.get_input_port("u"));
-    b.Connect(dac_range.get_output_port("y"), dac.get_input_port("u"));
-    b.Connect(dac.get_output_port("y"), amplifier.get_input_port("u"));
+    const OutputPort* dac_out = &dac_range.get_output_port("y");
+    if (s.quantize) {
+      auto& dac =
+          b.AddSystem<Quantizer>(n, 2 * s.dac_range_v / std::ldexp(1.0, s.dac_bits), 0.0, "dac");
+      b.Connect(*dac_out, dac.get_input_port("u"));
+      dac_out = &dac.get_output_port("y");
+    }
+    b.Connect(*dac_out, amplifier.get_input_port("u"));
     b.Connect(amplifier.get_output_port("y"), limit.get_input_port("u"));
     b.Connect(limit.get_output_port("y"), *c.command);
     c.command = &to_dac.get_input_port("u");
@@ -191,6 +198,7 @@ ClosedLoop BuildClosedLoop(const std::string& name, ArmPlant plant_parts,
   loop.plant = std::move(plant_parts);
   const Chain chain = WireChain(b, plant, sensors, period_s, n);
   loop.computation_delay = chain.delay;
+  loop.held_voltage = chain.held;
   auto& volts = b.AddSystem<Adder>(std::vector<double>{1, 1}, n, "V_applied");
   const OutputPort& extra =
       disturbance ? b.AddSystem(std::move(disturbance)).get_output_port("y")
@@ -223,9 +231,7 @@ void CheckRunSettings(const std::string& who, double preroll_s, double duration_
   require(divergence.speed_rad_s >= 0, "divergence speed_rad_s", divergence.speed_rad_s, ">= 0");
 }
 
-ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start, double duration_s,
-                            const Divergence& divergence, const SimulatorConfig& simulator) {
-  const int n = loop.num_joints;
+std::unique_ptr<Context> StartContext(const ClosedLoop& loop, const ClosedLoopStart& start) {
   auto context = loop.diagram->CreateDefaultContext();
   context->set_time(start.time_s);
   context->SetRandomSeed(start.random_seed);
@@ -237,8 +243,13 @@ ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start
         motor.back_emf_constant.cwiseProduct(motor.gear_ratio).cwiseProduct(start.qdot);
     context->SetDiscreteState(*loop.computation_delay, held.replicate(2, 1));
   }
+  return context;
+}
 
-  Simulator sim(*loop.diagram, std::move(context), simulator);
+ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start, double duration_s,
+                            const Divergence& divergence, const SimulatorConfig& simulator) {
+  const int n = loop.num_joints;
+  Simulator sim(*loop.diagram, StartContext(loop, start), simulator);
   const LeafSystem& arm = *loop.plant.arm;
   Vector qd(n), qd_dot(n);  // the reference at each event, without allocating
   sim.set_monitor([&](const Context& c) {

@@ -57,6 +57,9 @@ struct ClosedLoop {
   const LogSink* w2_log = nullptr;         // every fuzzy weight, joint by joint
   /// The one-sample computation delay of the chain (SensorOptions::computation_delay), or null.
   const DiscreteTimeDelay* computation_delay = nullptr;
+  /// The voltage held over each sample, before the disturbance: the ZOH's output, or the
+  /// computation delay's. Where loop analysis breaks the loop (framework/analysis/loop_margins.h).
+  const OutputPort* held_voltage = nullptr;
 };
 
 /// `sensors` puts the measurement and actuation chain of measurement_chain.h between plant and
@@ -79,6 +82,10 @@ struct ClosedLoopStart {
   Vector q, qdot, current;
   std::uint64_t random_seed = 0;  // the context's (Context::SetRandomSeed): the sensor noise
 };
+
+/// The loop's context at `start`: its time, seed, the plant's state and the delay's register (as
+/// RunClosedLoop starts from; analyses simulate from it to the point they look at).
+std::unique_ptr<Context> StartContext(const ClosedLoop& loop, const ClosedLoopStart& start);
 
 struct Divergence {
   double error_rad = 0.5;    // |q − qd| at t ≥ 0

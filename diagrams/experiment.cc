@@ -93,16 +93,18 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   return e;
 }
 
+ClosedLoopStart ExperimentStart(const ExperimentDiagram& e, const ExperimentOptions& options) {
+  const Eigen::Vector2d qd0 = e.loop.reference->Eval(0.0).qd;
+  return {-options.preroll_s, qd0, Vector::Zero(2), e.plant_params.HoldingCurrent(qd0),
+          options.random_seed};
+}
+
 RunResult RunExperiment(const Scenario& preset, Variant variant, const ExperimentOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   CheckRunSettings("ExperimentOptions", options.preroll_s, preset.duration_s,
                    {options.divergence_error_rad, options.divergence_speed_rad_s});
   const ExperimentDiagram e = BuildExperiment(preset, variant, options);
-  // At rest at qd(0), held by the current that balances gravity through the deadzone.
-  const Eigen::Vector2d qd0 = e.loop.reference->Eval(0.0).qd;
-  const ClosedLoopStart at_rest{-options.preroll_s, qd0, Vector::Zero(2),
-                                e.plant_params.HoldingCurrent(qd0), options.random_seed};
-  ClosedLoopRun run = RunClosedLoop(e.loop, at_rest, e.scenario.duration_s,
+  ClosedLoopRun run = RunClosedLoop(e.loop, ExperimentStart(e, options), e.scenario.duration_s,
                                     {options.divergence_error_rad, options.divergence_speed_rad_s},
                                     options.simulator);
   RunResult r;

@@ -113,6 +113,10 @@ struct RunResult {
 
 /// Builds the experiment, initialises it (CONTROL.md 6), runs it to T and measures it. A run
 /// that diverges stops with diverged = true and the reason; it never throws for divergence.
+/// The start of CONTROL.md 6: at rest at qd(0) at −preroll, held by the current that balances
+/// gravity through the deadzone, with the options' seed.
+ClosedLoopStart ExperimentStart(const ExperimentDiagram& e, const ExperimentOptions& options);
+
 RunResult RunExperiment(const Scenario& scenario, Variant variant, const ExperimentOptions& options);
 
 }  // namespace blocksim

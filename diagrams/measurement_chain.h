@@ -44,6 +44,10 @@ struct SensorOptions {
   double dac_range_v = 10;
   double amplifier_gain = 6;
   double amplifier_limit_v = 60;
+  /// false: the encoders, the ADC and the DAC pass their input exactly. What loop analysis
+  /// linearizes: a quantizer has no derivative (its output is flat between levels), and for a
+  /// signal many steps wide its error is a bounded noise of ±Δ/2, not dynamics.
+  bool quantize = true;
 
   /// Every effect off, every value above filled in: the controller sees the plant exactly
   /// (CONTROL.md).
@@ -80,6 +84,7 @@ struct SensorOptions {
     a->Visit("dac_range_v", dac_range_v, "V", Limits::Positive());
     a->Visit("amplifier_gain", amplifier_gain, "V/V", Limits::Positive());
     a->Visit("amplifier_limit_v", amplifier_limit_v, "V", Limits::Positive());
+    a->Visit("quantize", quantize);
   }
 };
 

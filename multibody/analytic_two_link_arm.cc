@@ -10,7 +10,7 @@ AnalyticTwoLinkArm::AnalyticTwoLinkArm(const ArmModel& arm, std::string name)
   DeclareInputPortAt(kTau, "tau", 2);
   DeclareOutputPort("q", 2, &AnalyticTwoLinkArm::CalcQ, DirectFeedthrough::None());
   DeclareOutputPort("qdot", 2, &AnalyticTwoLinkArm::CalcQdot, DirectFeedthrough::None());
-  DeclareContinuousState(Vector::Zero(4));
+  DeclareContinuousState(Vector::Zero(4), IndexedNames({"q", "qdot"}, 2));
 }
 
 // Hot path: one evaluation per integrator stage.

@@ -26,7 +26,7 @@ SimbodyArm::SimbodyArm(const RobotDescription& robot, std::string name)
   tau_ = DeclareInputPort("tau", num_joints_).index();
   DeclareOutputPort("q", num_joints_, &SimbodyArm::CalcQ, DirectFeedthrough::None());
   DeclareOutputPort("qdot", num_joints_, &SimbodyArm::CalcQdot, DirectFeedthrough::None());
-  DeclareContinuousState(Vector::Zero(2 * num_joints_));
+  DeclareContinuousState(Vector::Zero(2 * num_joints_), IndexedNames({"q", "qdot"}, num_joints_));
 }
 
 SimbodyArm::SimbodyArm(const ArmModel& arm, std::string name)

@@ -28,7 +28,7 @@ DcMotor::DcMotor(const DcMotorParams& params, std::string name)
   DeclareInputPortAt(kQdot, "qdot", n);
   DeclareOutputPort("torque", n, &DcMotor::CalcTorque, DirectFeedthrough::None());
   DeclareOutputPort("i", n, &DcMotor::CalcCurrent, DirectFeedthrough::None());
-  DeclareContinuousState(Vector::Zero(n));
+  DeclareContinuousState(Vector::Zero(n), IndexedNames({"i"}, n));
   torque_per_amp_ = p_.gear_ratio.cwiseProduct(p_.torque_constant);
   back_emf_gear_ = p_.back_emf_constant.cwiseProduct(p_.gear_ratio);
 }

@@ -34,7 +34,7 @@ ElastoplasticFriction::ElastoplasticFriction(const FrictionParams& params, std::
   DeclareInputPortAt(kQdot, "qdot", p_.num_joints());
   DeclareOutputPort("torque", p_.num_joints(), &ElastoplasticFriction::CalcTorque,
                     DirectFeedthrough::All());
-  DeclareContinuousState(Vector::Zero(p_.num_joints()));
+  DeclareContinuousState(Vector::Zero(p_.num_joints()), IndexedNames({"z"}, p_.num_joints()));
   zdot_ = DeclareCacheEntry(p_.num_joints(), &ElastoplasticFriction::CalcZDot);
 }
 

@@ -18,7 +18,9 @@ DscFilter::DscFilter(const Vector& time_constant_s, double period_s, std::string
   u_ = DeclareInputPort("u", n_).index();
   DeclareOutputPort("xi", n_, &DscFilter::CalcXi, DirectFeedthrough::All());
   DeclareOutputPort("xi_dot", n_, &DscFilter::CalcXiDot, DirectFeedthrough::All());
-  DeclareDiscreteState(Vector::Zero(n_ + 1));
+  std::vector<std::string> names = IndexedNames({"xi"}, n_);
+  names.push_back("started");
+  DeclareDiscreteState(Vector::Zero(n_ + 1), std::move(names));
   DeclarePeriodicDiscreteUpdate(period_s, 0.0, &DscFilter::Step);
 }
 

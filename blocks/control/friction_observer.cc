@@ -24,7 +24,7 @@ FrictionObserver::FrictionObserver(const FrictionParams& nominal, double period_
   DeclareOutputPort("theta_regressor", n, &FrictionObserver::CalcThetaRegressor,
                     DirectFeedthrough::On({"qdot", "sigma0", "sigma1"}));
   DeclareOutputPort("z_hat", n, &FrictionObserver::CalcZ, DirectFeedthrough::None());
-  DeclareDiscreteState(Vector::Zero(n));
+  DeclareDiscreteState(Vector::Zero(n), IndexedNames({"z_hat"}, n));
   DeclarePeriodicDiscreteUpdate(period_s, 0.0, &FrictionObserver::Step);
   h_ = DeclareCacheEntry(n, &FrictionObserver::CalcH);
 }

@@ -37,7 +37,7 @@ ProjectionAdaptation::ProjectionAdaptation(const ProjectionAdaptationParams& par
   if (p_.signal_size > 0) signal_ = DeclareInputPort("signal", p_.signal_size).index();
   DeclareOutputPort("estimate", static_cast<int>(n), &ProjectionAdaptation::CalcEstimate,
                     DirectFeedthrough::None());
-  DeclareDiscreteState(p_.initial);
+  DeclareDiscreteState(p_.initial, IndexedNames({"estimate"}, static_cast<int>(p_.initial.size())));
   DeclarePeriodicDiscreteUpdate(p_.period_s, 0.0, &ProjectionAdaptation::Step);
 }
 

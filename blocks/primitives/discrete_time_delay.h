@@ -25,7 +25,10 @@ class DiscreteTimeDelay final : public LeafSystem {
     u_ = DeclareInputPort("u", n_).index();
     DeclareOutputPort("y", n_, &DiscreteTimeDelay::CalcY, DirectFeedthrough::None(),
                       ReadsTimeOrState::kNo);
-    DeclareDiscreteState(initial.replicate(slots_, 1));
+    // The oldest sample is the one held at the output; then the queued ones, oldest first.
+    std::vector<std::string> stems{"held"};
+    for (int s = 1; s < slots_; ++s) stems.push_back("queued" + std::to_string(s));
+    DeclareDiscreteState(initial.replicate(slots_, 1), IndexedNames(stems, n_));
     DeclarePeriodicDiscreteUpdate(period_s, 0.0, &DiscreteTimeDelay::Shift);
   }
   DiscreteTimeDelay(double period_s, int delay_samples, int size, std::string name = "delay")

@@ -26,7 +26,7 @@ class ZeroOrderHold final : public LeafSystem {
     u_ = DeclareInputPort("u", n).index();
     DeclareOutputPort("y", n, &ZeroOrderHold::CalcY, DirectFeedthrough::None(),
                       ReadsTimeOrState::kNo);
-    DeclareDiscreteState(initial);
+    DeclareDiscreteState(initial, IndexedNames({"held"}, n));
     DeclarePeriodicDiscreteUpdate(period_s, offset_s, &ZeroOrderHold::Latch);
   }
 

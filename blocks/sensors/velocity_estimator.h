@@ -29,7 +29,9 @@ class VelocityEstimator final : public LeafSystem {
     q_ = DeclareInputPort("q", n_).index();
     DeclareOutputPort("qdot", n_, &VelocityEstimator::CalcQdot, DirectFeedthrough::All(),
                       ReadsTimeOrState::kNo);
-    DeclareDiscreteState(Vector::Zero(2 * n_ + 1));
+    std::vector<std::string> names = IndexedNames({"q_previous", "qdot"}, n_);
+    names.push_back("started");
+    DeclareDiscreteState(Vector::Zero(2 * n_ + 1), std::move(names));
     DeclarePeriodicDiscreteUpdate(period_s, 0.0, &VelocityEstimator::Sample);
   }
 

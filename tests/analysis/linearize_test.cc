@@ -189,7 +189,7 @@ TEST(PeriodicMap, OfAPlantUnderAZohIsTheExactDiscretisation) {
   EXPECT_NEAR(m.B(2, 0), 1, 1e-9);                           // ... by u at t_k+1
   EXPECT_LT(m.B.topRows(2).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_TRUE(m.trusted);
-  EXPECT_EQ(m.state_names[2], "zoh.xd[1]");
+  EXPECT_EQ(m.state_names[2], "zoh.held[1]");
   // The start is just after the events at t_k: the hold holds u.
   EXPECT_DOUBLE_EQ(m.x0[2], 0.7);
 }
@@ -268,7 +268,7 @@ TEST(PeriodicMap, ModesNameTheStatesTheyLiveIn) {
   // a mode sum to 1.
   double total = 0;
   for (const auto& [name, share] : modes[0].states) {
-    EXPECT_THAT(name, ::testing::AnyOf(HasSubstr("plant.xc["), HasSubstr("hold.xd[1]")));
+    EXPECT_THAT(name, ::testing::AnyOf(HasSubstr("plant.xc["), HasSubstr("hold.held[1]")));
     total += share;
   }
   EXPECT_NEAR(total, 1, 1e-9);
