@@ -1,5 +1,5 @@
 blocksim_add_library(blocksim_diagrams
-  SOURCES scorbot_plant.cc controller_params.cc controllers.cc measurement_chain.cc closed_loop.cc experiment.cc robot_experiment.cc plant_uncertainty.cc
+  SOURCES scorbot_plant.cc controller_params.cc controllers.cc measurement_chain.cc closed_loop.cc experiment.cc robot_experiment.cc plant_uncertainty.cc loop_analysis.cc
   PUBLIC_DEPS blocksim_blocks blocksim_multibody blocksim_framework)
 
 # Robustness studies: the YAML study file and the SQLite results store (not part of the

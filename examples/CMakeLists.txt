@@ -17,6 +17,8 @@ endforeach()
 add_executable(reproduce_paper reproduce_paper/reproduce_paper.cc reproduce_paper/paper_runs.cc
                reproduce_paper/paper_report.cc reproduce_paper/paper_figures.cc)
 target_link_libraries(reproduce_paper PRIVATE blocksim_example_common blocksim_study Threads::Threads blocksim_warnings)
+add_executable(loop_analysis loop_analysis/loop_analysis.cc loop_analysis/loop_report.cc)
+target_link_libraries(loop_analysis PRIVATE blocksim_example_common blocksim_study Threads::Threads blocksim_warnings)
 add_executable(urdf_info urdf_info/urdf_info.cc)
 target_link_libraries(urdf_info PRIVATE blocksim_example_common blocksim_warnings)
 add_executable(urdf_tracking urdf_tracking/urdf_tracking.cc)

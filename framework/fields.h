@@ -155,4 +155,88 @@ void CheckFields(const P& params, const std::string& who, int joints) {
   const_cast<P&>(params).Serialize(&checker);
 }
 
+/// Sets one number field by its path, as files and messages name it: "controller.k1" (a per-joint
+/// field: every entry), "controller.k1[1]" (one entry), "sensors.velocity_cutoff_hz". The value
+/// must be within the field's limits (and whole for an integer field); anything else throws
+/// std::invalid_argument naming the field, or listing the number fields there are.
+class NumberSetter {
+ public:
+  NumberSetter(std::string path, double value) : path_(std::move(path)), value_(value) {}
+
+  template <class T>
+  void Visit(const char* name, T& field, const char* /*unit*/ = "", Limits limits = {}) {
+    const std::string full = prefix_ + name;
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> ||
+                  std::is_same_v<T, std::uint64_t>) {
+      names_ += (names_.empty() ? "" : ", ") + full;
+      if (full != path_) return;
+      Check(full, limits);
+      if constexpr (!std::is_same_v<T, double>) {
+        if (value_ != std::floor(value_))
+          throw std::invalid_argument(full + " = " + FormatNumber(value_) + ", must be a whole number");
+      }
+      field = static_cast<T>(value_);
+      found_ = true;
+    } else if constexpr (std::is_same_v<T, Vector>) {
+      names_ += (names_.empty() ? "" : ", ") + full;
+      for (Eigen::Index j = -1; j < field.size(); ++j) {
+        const std::string entry = j < 0 ? full : full + "[" + std::to_string(j) + "]";
+        if (entry != path_) continue;
+        Check(entry, limits);
+        if (j < 0) {
+          field.setConstant(value_);
+        } else {
+          field[j] = value_;
+        }
+        found_ = true;
+      }
+    } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
+      // Not a number.
+    } else if constexpr (requires {
+                           field.size();
+                           field[0].Serialize(this);
+                         }) {
+      for (std::size_t i = 0; i < field.size(); ++i)
+        Nested(full + "[" + std::to_string(i) + "].", field[i]);
+    } else {
+      Nested(full + ".", field);
+    }
+  }
+  template <class E>
+  void Visit(const char*, E&, const NameTable<E>&) {}
+
+  /// Throws unless the path named a field.
+  void CheckFound() const {
+    if (!found_)
+      throw std::invalid_argument("no number field '" + path_ + "' (the fields: " + names_ +
+                                  "; a per-joint one takes [j], from 0)");
+  }
+
+ private:
+  template <class S>
+  void Nested(const std::string& prefix, S& s) {
+    const std::string saved = prefix_;
+    prefix_ = prefix;
+    s.Serialize(this);
+    prefix_ = saved;
+  }
+  void Check(const std::string& field, const Limits& limits) const {
+    if (!limits.Admits(value_))
+      throw std::invalid_argument(field + " = " + FormatNumber(value_) + ", must be " + limits.Describe());
+  }
+
+  std::string path_;
+  double value_;
+  std::string prefix_, names_;
+  bool found_ = false;
+};
+
+/// NumberSetter over `params`.
+template <class P>
+void SetNumberField(P& params, const std::string& path, double value) {
+  NumberSetter setter(path, value);
+  params.Serialize(&setter);
+  setter.CheckFound();
+}
+
 }  // namespace blocksim

@@ -29,14 +29,14 @@ const OutputPort& LeafSystem::AddOutput(std::string name, int size, OutputCalcs 
 
 namespace {
 std::string StateName(const std::vector<std::string>& names, int i, const char* stem) {
-  return i < static_cast<int>(names.size()) ? names[i] : stem + ("[" + std::to_string(i + 1) + "]");
+  return i < static_cast<int>(names.size()) ? names[i] : stem + ("[" + std::to_string(i) + "]");
 }
 }  // namespace
 
 std::vector<std::string> IndexedNames(const std::vector<std::string>& stems, int n) {
   std::vector<std::string> names;
   for (const std::string& stem : stems)
-    for (int j = 1; j <= n; ++j) names.push_back(stem + "[" + std::to_string(j) + "]");
+    for (int j = 0; j < n; ++j) names.push_back(stem + "[" + std::to_string(j) + "]");
   return names;
 }
 

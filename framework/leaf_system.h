@@ -72,7 +72,7 @@ class LeafSystem : public System {
   int num_discrete_states() const { return static_cast<int>(default_xd_.size()); }
   const Vector& default_continuous_state() const { return default_xc_; }
   const Vector& default_discrete_state() const { return default_xd_; }
-  /// The name of continuous (discrete) state `i`, as declared ("q[1]"), else "xc[i+1]" ("xd[…]"):
+  /// The name of continuous (discrete) state `i`, as declared ("q[0]"), else "xc[i]" ("xd[i]"):
   /// what analyses call a state (framework/analysis/linearize.h).
   std::string continuous_state_name(int i) const;
   std::string discrete_state_name(int i) const;
@@ -220,7 +220,8 @@ class LeafSystem : public System {
   UpdateMethod initialization_update_ = nullptr;
 };
 
-/// {"q[1]", …, "q[n]", "qdot[1]", …}: `n` names per stem, numbered from 1 as the joints are.
+/// {"q[0]", …, "q[n-1]", "qdot[0]", …}: `n` names per stem, indexed from 0 as fields and
+/// messages index entries everywhere (q[0] is joint 1's, the log's column q1).
 std::vector<std::string> IndexedNames(const std::vector<std::string>& stems, int n);
 
 ConstVectorRef LeafContext::cache(int entry) const {

@@ -17,7 +17,10 @@ namespace blocksim {
 namespace {
 
 // The Jacobian of f at z by central differences, with h and h/2 combined by Richardson
-// extrapolation; `error` gets |D(h) − D(h/2)| per entry, the estimate of the error left.
+// extrapolation; `error` gets |D(h) − D(h/2)| per entry, the estimate of the error left. Each
+// coordinate tries steps relative_step · max(1, |z_i|) · {1, 1e-2, 1e-4} and keeps the one whose
+// column has the smallest relative error: a state whose scale is far below 1 (a bristle's
+// deflection, 1e-6) needs a step far below the unit one.
 Matrix CentralDifferences(const std::function<Vector(const Vector&)>& f, const Vector& z,
                           int rows, double relative_step, Matrix* error) {
   Matrix J(rows, z.size());
@@ -32,10 +35,20 @@ Matrix CentralDifferences(const std::function<Vector(const Vector&)>& f, const V
     return Vector((plus - minus) / (2 * h));
   };
   for (Eigen::Index i = 0; i < z.size(); ++i) {
-    const double h = relative_step * std::max(1.0, std::abs(z[i]));
-    const Vector coarse = difference(i, h), fine = difference(i, h / 2);
-    J.col(i) = (4 * fine - coarse) / 3;
-    error->col(i) = (coarse - fine).cwiseAbs();
+    double best = std::numeric_limits<double>::infinity();
+    for (double shrink : {1.0, 1e-2, 1e-4}) {
+      const double h = relative_step * std::max(1.0, std::abs(z[i])) * shrink;
+      const Vector coarse = difference(i, h), fine = difference(i, h / 2);
+      const Vector column = (4 * fine - coarse) / 3, err = (coarse - fine).cwiseAbs();
+      const double scale = column.size() ? column.cwiseAbs().maxCoeff() : 0;
+      const double relative = err.size() ? err.maxCoeff() / (scale > 0 ? scale : 1.0) : 0;
+      if (relative < best) {
+        best = relative;
+        J.col(i) = column;
+        error->col(i) = err;
+      }
+      if (relative <= 1e-10) break;  // as good as differences get
+    }
   }
   return J;
 }
@@ -80,7 +93,7 @@ template <class Port>
 std::vector<std::string> EntryNames(const std::vector<const Port*>& ports) {
   std::vector<std::string> names;
   for (const Port* p : ports)
-    for (int k = 1; k <= p->size(); ++k) names.push_back(p->name() + "[" + std::to_string(k) + "]");
+    for (int k = 0; k < p->size(); ++k) names.push_back(p->name() + "[" + std::to_string(k) + "]");
   return names;
 }
 
@@ -335,6 +348,7 @@ std::vector<Mode> Modes(const LinearModel& model, double min_share) {
       mode.magnitude = lambda.real();
     }
     mode.frequency_hz = std::abs(mode.s.imag()) / (2 * M_PI);
+    mode.neutral = std::abs(lambda - (model.discrete() ? 1.0 : 0.0)) <= kNeutralTolerance;
     Vector share(n);
     for (Eigen::Index i = 0; i < n; ++i) share[i] = std::abs(V(i, k) * W(k, i));
     const double total = share.sum();
@@ -346,25 +360,41 @@ std::vector<Mode> Modes(const LinearModel& model, double min_share) {
       if (share[i] < min_share) break;
       const std::string name = i < static_cast<Eigen::Index>(model.state_names.size())
                                    ? model.state_names[i]
-                                   : "x[" + std::to_string(i + 1) + "]";
+                                   : "x[" + std::to_string(i) + "]";
       mode.states.emplace_back(name, share[i]);
     }
     modes.push_back(std::move(mode));
   }
-  std::stable_sort(modes.begin(), modes.end(),
-                   [](const Mode& a, const Mode& b) { return a.magnitude > b.magnitude; });
+  std::stable_sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) {
+    return a.neutral != b.neutral ? b.neutral : a.magnitude > b.magnitude;
+  });
   return modes;
 }
 
-double StabilityMeasure(const LinearModel& model) {
-  if (model.A.rows() == 0) return model.discrete() ? 0 : -std::numeric_limits<double>::infinity();
-  const Eigen::VectorXcd lambda = model.A.eigenvalues();
-  return model.discrete() ? lambda.cwiseAbs().maxCoeff() : lambda.real().maxCoeff();
+Stability AssessStability(const Eigen::VectorXcd& lambda, bool discrete) {
+  Stability s;
+  const double none = discrete ? 0 : -std::numeric_limits<double>::infinity();
+  s.spectral_radius = s.loop_radius = none;
+  for (const std::complex<double>& l : lambda) {
+    const double measure = discrete ? std::abs(l) : l.real();
+    s.spectral_radius = std::max(s.spectral_radius, measure);
+    if (std::abs(l - (discrete ? 1.0 : 0.0)) <= kNeutralTolerance) {
+      ++s.num_neutral;
+    } else {
+      s.loop_radius = std::max(s.loop_radius, measure);
+    }
+  }
+  const double limit = discrete ? 1 : 0;
+  s.stable = s.loop_radius < limit && s.spectral_radius <= limit + kNeutralTolerance;
+  return s;
 }
 
-bool IsStable(const LinearModel& model) {
-  const double measure = StabilityMeasure(model);
-  return model.discrete() ? measure < 1 : measure < 0;
+Stability AssessStability(const LinearModel& model) {
+  return AssessStability(model.A.rows() ? Eigen::VectorXcd(model.A.eigenvalues()) : Eigen::VectorXcd(), model.discrete());
 }
+
+double StabilityMeasure(const LinearModel& model) { return AssessStability(model).spectral_radius; }
+
+bool IsStable(const LinearModel& model) { return AssessStability(model).stable; }
 
 }  // namespace blocksim

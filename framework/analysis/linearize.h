@@ -43,10 +43,10 @@ struct LinearModel {
   Matrix A, B, C, D;
   double period_s = 0;
   Vector x0, u0, y0, f0;
-  /// "plant/arm.q[1]", "controller/dsc_filter_2.xd[3]": the leaf's path in the system and the
-  /// state's name (LeafSystem::continuous_state_name).
+  /// "plant/arm.q[0]", "controller/xi2_filter.xi[1]": the leaf's path in the system and the
+  /// state's name (LeafSystem::continuous_state_name), entries indexed from 0.
   std::vector<std::string> state_names;
-  std::vector<std::string> input_names, output_names;  // "port[1]"
+  std::vector<std::string> input_names, output_names;  // "port[0]"
   /// The Richardson estimate of the largest error, relative to the largest entry of its matrix;
   /// where it is; and whether it is within LinearizeOptions::tolerance.
   double error_estimate = 0;
@@ -91,6 +91,11 @@ LinearModel LinearizePeriodicMap(const System& system, const Context& context, d
 /// The names of z's entries, continuous then discrete, as LinearModel::state_names.
 std::vector<std::string> StateNames(const System& system);
 
+/// Multipliers within this of 1 (poles within it of 0) are neutral: states that integrate and
+/// that nothing at the point drives back, such as an adaptive law's weights for fuzzy rules not
+/// active there. Differences put them within about 1e-11 of 1.
+constexpr double kNeutralTolerance = 1e-8;
+
 /// One eigenvalue of a model, with what it means.
 struct Mode {
   std::complex<double> eigenvalue;  // of A: a multiplier λ (discrete) or a pole s (continuous)
@@ -99,18 +104,32 @@ struct Mode {
   double magnitude = 0;        // |λ| (discrete) or Re s (continuous): the stability measure
   double frequency_hz = 0;     // |Im s| / 2π
   bool conjugate_pair = false;  // listed once, with Im ≥ 0
+  bool neutral = false;         // within kNeutralTolerance of 1 (of 0)
   /// The states the mode lives in: participation factors |v_i w_i| (v the right and w the left
   /// eigenvector, so the units of the states cancel), normalised to sum to 1, largest first,
   /// those above the share asked for.
   std::vector<std::pair<std::string, double>> states;
 };
 
-/// The model's modes, least stable first (largest |λ|, or largest Re s), each conjugate pair once;
-/// the states listed are those with at least `min_share` of a mode.
+/// The model's modes, the neutral ones last, the others least stable first (largest |λ|, or
+/// largest Re s), each conjugate pair once; the states listed are those with at least `min_share`
+/// of a mode.
 std::vector<Mode> Modes(const LinearModel& model, double min_share = 0.05);
+
+struct Stability {
+  double spectral_radius = 0;  // max |λ| (discrete) or max Re s (continuous), over all
+  double loop_radius = 0;      // the same over the modes that are not neutral
+  int num_neutral = 0;
+  /// Every mode that is not neutral decays (loop_radius < 1, or < 0), and none grows by more
+  /// than the tolerance: stable, with the neutral states staying where they are.
+  bool stable = false;
+};
+/// The stability of eigenvalues `lambda`: multipliers (discrete) or poles (continuous).
+Stability AssessStability(const Eigen::VectorXcd& lambda, bool discrete);
+Stability AssessStability(const LinearModel& model);
 /// max |λ| of A (discrete) or max Re λ (continuous).
 double StabilityMeasure(const LinearModel& model);
-/// |λ| < 1 for every multiplier (discrete) or Re s < 0 for every pole (continuous).
+/// AssessStability(model).stable.
 bool IsStable(const LinearModel& model);
 
 }  // namespace blocksim

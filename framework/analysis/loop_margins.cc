@@ -260,7 +260,7 @@ LoopMargins Margins(const LoopTransfer& loop, const MarginOptions& options) {
   for (Eigen::Index k = 0; k < omega.size(); ++k) values[k] = L(omega[k]);
 
   LoopMargins m;
-  m.closed_loop_stable = loop.ClosedLoopMap().eigenvalues().cwiseAbs().maxCoeff() < 1;
+  m.closed_loop_stable = AssessStability(loop.ClosedLoopMap().eigenvalues(), true).stable;
   // Gain crossovers |L| = 1: phase and delay margins.
   m.phase_margin_deg = m.delay_margin_s = kInf;
   m.gain_crossover_rad_s = kNaN;
@@ -322,7 +322,7 @@ DiskMargin MimoDiskMargin(const LoopTransfer& loop, const MarginOptions& options
       disk.worst_rad_s = omega[k];
     }
   }
-  const bool stable = loop.ClosedLoopMap().eigenvalues().cwiseAbs().maxCoeff() < 1;
+  const bool stable = AssessStability(loop.ClosedLoopMap().eigenvalues(), true).stable;
   disk.alpha = stable ? 2 / worst : 0;
   FillDisk(disk.alpha, &disk.gain_low, &disk.gain_high, &disk.phase_deg);
   return disk;

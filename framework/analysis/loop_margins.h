@@ -32,7 +32,7 @@ std::vector<int> HeldStates(const System& system, const Context& context, const 
 struct LoopTransfer {
   Matrix A, B, C, D;  // as above: w(k+1) = A w + B h, h(k+1) = C w + D h
   double period_s = 0;
-  std::vector<std::string> channel_names;  // the held values: "zoh.xd[1]"
+  std::vector<std::string> channel_names;  // the held values: "zoh.held[0]"
   std::vector<std::string> state_names;    // of w
 
   int num_channels() const { return static_cast<int>(D.rows()); }
@@ -95,7 +95,9 @@ struct LoopMargins {
   /// changes inside the disk keep the loop stable; its gain range and phase below.
   double disk_margin = 0;
   double disk_gain_low = 0, disk_gain_high = 0, disk_phase_deg = 0;
-  bool closed_loop_stable = false;  // every multiplier of the closed loop inside the unit circle
+  /// Every multiplier of the closed loop inside the unit circle, but neutral ones
+  /// (AssessStability); the disk margin is 0 otherwise.
+  bool closed_loop_stable = false;
 };
 LoopMargins Margins(const LoopTransfer& loop, const MarginOptions& options = {});
 

@@ -45,5 +45,6 @@ void BindMultibody(py::module_& m);
 void BindControl(py::module_& m);
 void BindTrajectories(py::module_& m);
 void BindDiagrams(py::module_& m);
+void BindAnalysis(py::module_& m);
 
 }  // namespace blocksim::python

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_blocksim, m) {
   BindControl(m);
   BindTrajectories(m);
   BindDiagrams(m);
+  BindAnalysis(m);
 }

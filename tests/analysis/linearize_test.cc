@@ -63,9 +63,9 @@ TEST(Linearize, ALinearSystemGivesItsOwnMatrices) {
   EXPECT_LT((m.C - ss.C).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_LT((m.D - ss.D).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_TRUE(m.trusted) << m.error_estimate << " at " << m.worst_entry;
-  EXPECT_EQ(m.state_names, (std::vector<std::string>{"linear_system.xc[1]", "linear_system.xc[2]",
-                                                     "linear_system.xc[3]"}));
-  EXPECT_EQ(m.input_names, (std::vector<std::string>{"u[1]", "u[2]"}));
+  EXPECT_EQ(m.state_names, (std::vector<std::string>{"linear_system.xc[0]", "linear_system.xc[1]",
+                                                     "linear_system.xc[2]"}));
+  EXPECT_EQ(m.input_names, (std::vector<std::string>{"u[0]", "u[1]"}));
 }
 
 TEST(Linearize, ADiscreteLinearSystemGivesItsOwnMatrices) {
@@ -137,7 +137,7 @@ TEST(Linearize, AQuantizerAtARoundingEdgeIsNotTrusted) {
   context->FixInputPort(0, Vector::Constant(1, 0.05));  // exactly between two levels
   const LinearModel m = Linearize(*d, *context);
   EXPECT_FALSE(m.trusted);
-  EXPECT_THAT(m.worst_entry, HasSubstr("'u[1]'"));
+  EXPECT_THAT(m.worst_entry, HasSubstr("'u[0]'"));
 }
 
 TEST(Linearize, RefusesASampledDataSystemAndNamesTheTool) {
@@ -189,7 +189,7 @@ TEST(PeriodicMap, OfAPlantUnderAZohIsTheExactDiscretisation) {
   EXPECT_NEAR(m.B(2, 0), 1, 1e-9);                           // ... by u at t_k+1
   EXPECT_LT(m.B.topRows(2).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_TRUE(m.trusted);
-  EXPECT_EQ(m.state_names[2], "zoh.held[1]");
+  EXPECT_EQ(m.state_names[2], "zoh.held[0]");
   // The start is just after the events at t_k: the hold holds u.
   EXPECT_DOUBLE_EQ(m.x0[2], 0.7);
 }
@@ -268,7 +268,7 @@ TEST(PeriodicMap, ModesNameTheStatesTheyLiveIn) {
   // a mode sum to 1.
   double total = 0;
   for (const auto& [name, share] : modes[0].states) {
-    EXPECT_THAT(name, ::testing::AnyOf(HasSubstr("plant.xc["), HasSubstr("hold.held[1]")));
+    EXPECT_THAT(name, ::testing::AnyOf(HasSubstr("plant.xc["), HasSubstr("hold.held[0]")));
     total += share;
   }
   EXPECT_NEAR(total, 1, 1e-9);

@@ -1,0 +1,48 @@
+#include "diagrams/loop_analysis.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "framework/format.h"
+
+namespace blocksim {
+
+LoopAnalysis AnalyzeExperimentLoop(const Scenario& scenario, Variant variant,
+                                   ExperimentOptions options, const LoopAnalysisOptions& analysis) {
+  if (!std::isfinite(analysis.at_s) || analysis.at_s < -options.preroll_s)
+    throw std::invalid_argument("LoopAnalysisOptions.at_s = " + FormatNumber(analysis.at_s) +
+                                ", must be finite and >= the start, -preroll_s = " + FormatNumber(-options.preroll_s));
+  LoopAnalysis a;
+  a.at_s = analysis.at_s;
+  options.record_logs = false;
+  if (options.sensors.quantize &&
+      (options.sensors.encoders || options.sensors.current_measurement || options.sensors.output_stage)) {
+    a.notes.push_back(
+        "quantizers passed through (SensorOptions.quantize = false): a quantizer is flat between "
+        "its levels and has no derivative; its error enters as a bounded noise of +-step/2");
+  }
+  options.sensors.quantize = false;
+  const ExperimentDiagram e = BuildExperiment(scenario, variant, options);
+  Simulator sim(*e.loop.diagram, StartContext(e.loop, ExperimentStart(e, options)), options.simulator);
+  try {
+    sim.AdvanceTo(analysis.at_s);
+  } catch (const SimulationError& error) {
+    throw std::runtime_error("the run to t = " + FormatNumber(analysis.at_s) +
+                             " s, where the loop was to be linearized, stopped: " + error.what());
+  }
+  const Context& context = sim.get_context();
+  PeriodicMapOptions map_options;
+  map_options.differences = analysis.differences;
+  map_options.simulator = options.simulator;
+  const double period = options.controller.period_s;
+  a.map = LinearizePeriodicMap(*e.loop.diagram, context, period, map_options);
+  a.modes = Modes(a.map, analysis.min_share);
+  a.stability = AssessStability(a.map);
+  a.loop = BreakLoop(a.map, HeldStates(*e.loop.diagram, context, *e.loop.held_voltage));
+  for (int j = 0; j < a.loop.num_channels(); ++j)
+    a.joints.push_back(Margins(a.loop.Channel(j), analysis.margins));
+  a.mimo = MimoDiskMargin(a.loop, analysis.margins);
+  return a;
+}
+
+}  // namespace blocksim

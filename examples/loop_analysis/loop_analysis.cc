@@ -1,0 +1,106 @@
+// loop_analysis: why the paper's loop is stable or not. Runs the experiment to a time, takes the
+// map over one controller sample there and prints its multipliers, the dominant modes and the
+// states they live in, and each joint's margins with the loop broken at the held voltage; draws
+// the Bode and Nyquist plots of L. --sweep repeats it over one parameter: a stability map.
+//
+//   build/examples/loop_analysis --variant AF_DSMC --scenario sine --sensors delay
+//   build/examples/loop_analysis --variant AF_DSC --sweep controller.k1=10:1000:log:12
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "diagrams/loop_analysis.h"
+#include "diagrams/params_files.h"
+#include "examples/common/command_line.h"
+#include "examples/loop_analysis/loop_report.h"
+
+namespace fs = std::filesystem;
+using namespace blocksim;
+
+namespace {
+
+struct Settings {
+  std::string variant = "AF_DSMC", scenario = "sine", sensors = "ideal", params, plant = "simbody",
+              sweep, out = "out/loop_analysis";
+  double at = 0;
+  int modes = 6;
+  bool table2_literal = false;
+};
+
+ExperimentOptions OptionsInForce(Settings& s, const CLI::App& app) {
+  ExperimentOptions options;
+  const bool file = !s.params.empty();
+  if (file) ReadExperimentParams(s.params, &options);
+  auto given = [&](const char* flag) { return !file || app.get_option(flag)->count() > 0; };
+  if (given("--plant")) options.backend = ParseArmBackend(s.plant);
+  if (s.table2_literal) options.controller = ControllerParams::Table2Literal();
+  if (!given("--sensors")) s.sensors = options.sensors.EffectsName();
+  options.sensors = options.sensors.SwitchedTo(s.sensors);
+  return options;
+}
+
+void AddOptions(CLI::App& app, Settings& s) {
+  app.add_option("--variant", s.variant, JoinNames(VariantNames()))->capture_default_str();
+  std::string scenarios;
+  for (const Scenario& sc : AllScenarios()) scenarios += (scenarios.empty() ? "" : ", ") + sc.name;
+  app.add_option("--scenario", s.scenario, scenarios)->capture_default_str();
+  app.add_option("--sensors", s.sensors,
+                 "ideal | realistic | a comma-separated list of effects (quantizers are passed "
+                 "through: they have no derivative)")
+      ->capture_default_str();
+  app.add_option("--params", s.params, "a params file (YAML, as reproduce_paper --print-params writes)");
+  app.add_option("--plant", s.plant, JoinNames(ArmBackendNames()))->capture_default_str();
+  app.add_option("--at", s.at, "the time on the run where the loop is linearized (s)")
+      ->check(cli::kFinite)
+      ->capture_default_str();
+  app.add_flag("--table2-literal", s.table2_literal,
+               "the paper's Table 2 read literally (CONTROL.md I1-I2) in place of CONTROL.md's gains");
+  app.add_option("--modes", s.modes, "how many modes to print")->capture_default_str();
+  app.add_option("--sweep", s.sweep,
+                 "NAME=LOW:HIGH[:log]:N over one number field of the params (controller.k1, "
+                 "controller.k1[0], sensors.velocity_cutoff_hz, ...): a stability map");
+  app.add_option("--out", s.out, "output folder")->capture_default_str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Linearize the paper's loop over one sample: multipliers, modes, margins"};
+  Settings s;
+  AddOptions(app, s);
+  if (auto code = ParseCommandLine(app, argc, argv)) return *code;
+  ExperimentOptions options;
+  Variant variant{};
+  const Scenario* scenario = nullptr;
+  std::optional<Sweep> sweep;
+  LoopAnalysisOptions analysis;
+  try {  // every argument is checked before anything runs or is written
+    options = OptionsInForce(s, app);
+    variant = ParseVariant(s.variant);
+    scenario = &ScenarioByName(s.scenario);
+    if (s.modes < 0) throw std::invalid_argument("--modes " + std::to_string(s.modes) + ": must be >= 0");
+    if (!s.sweep.empty()) sweep = ParseSweep(s.sweep, options);
+    analysis.at_s = s.at;
+    fs::create_directories(s.out);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  const std::string title = VariantName(variant) + " on " + scenario->name + ", sensors " + s.sensors;
+  try {
+    if (sweep) {
+      WriteSweep(RunSweep(*sweep, *scenario, variant, options, analysis), title, s.out, std::cout);
+      return 0;
+    }
+    const LoopAnalysis a = AnalyzeExperimentLoop(*scenario, variant, options, analysis);
+    PrintAnalysis(a, title, s.modes, std::cout);
+    WriteLoopFigures(a, title, s.out, std::cout);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
