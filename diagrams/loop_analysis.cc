@@ -42,6 +42,7 @@ LoopAnalysis AnalyzeExperimentLoop(const Scenario& scenario, Variant variant,
   for (int j = 0; j < a.loop.num_channels(); ++j)
     a.joints.push_back(Margins(a.loop.Channel(j), analysis.margins));
   a.mimo = MimoDiskMargin(a.loop, analysis.margins);
+  a.with_one_more_sample = AssessStability(a.loop.WithDelay(1).ClosedLoopMap().eigenvalues(), true);
   return a;
 }
 

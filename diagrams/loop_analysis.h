@@ -28,6 +28,9 @@ struct LoopAnalysis {
   LoopTransfer loop;                // broken at the held voltage (ClosedLoop::held_voltage)
   std::vector<LoopMargins> joints;  // loop-at-a-time, joint j with the others closed
   DiskMargin mimo;                  // all joints at once
+  /// This loop with one more sample of delay in every joint (LoopTransfer::WithDelay(1)): what
+  /// the chain's computation delay does to it, from this linearization alone.
+  Stability with_one_more_sample;
   std::vector<std::string> notes;   // what was changed to linearize (the quantizers)
 };
 

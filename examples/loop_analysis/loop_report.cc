@@ -77,6 +77,9 @@ void PrintMarginsTable(const LoopAnalysis& a, std::ostream& out) {
   out << "  all joints at once (MIMO disk, a lower bound): a = " << Fixed(a.mimo.alpha, 3) << ", gain "
       << Db(a.mimo.gain_low) << " .. " << Db(a.mimo.gain_high) << " dB, phase +-" << Fixed(a.mimo.phase_deg, 1)
       << " deg (worst at " << Fixed(a.mimo.worst_rad_s, 1) << " rad/s)\n";
+  const Stability& d = a.with_one_more_sample;
+  out << "  with one more sample of delay in every joint (L z^-1): spectral radius " << Fixed(d.loop_radius, 6)
+      << ": " << (d.stable ? "stable" : "UNSTABLE") << "\n";
 }
 
 }  // namespace
@@ -102,7 +105,7 @@ void PrintAnalysis(const LoopAnalysis& a, const std::string& title, int num_mode
   for (int k = 0; k < num_modes && k < static_cast<int>(a.modes.size()) && !a.modes[k].neutral; ++k) {
     const Mode& m = a.modes[k];
     char line[160];
-    std::snprintf(line, sizeof line, "    |l| = %.6f%s  s = %9.3f %s %8.3fj rad/s  (%6.2f Hz)  ", m.magnitude,
+    std::snprintf(line, sizeof line, "    |l| = %.8f%s  s = %9.3f %s %8.3fj rad/s  (%6.2f Hz)  ", m.magnitude,
                   m.conjugate_pair ? " (pair)" : "       ", m.s.real(), m.s.imag() < 0 ? "-" : "+",
                   std::abs(m.s.imag()), m.frequency_hz);
     out << line << StatesOf(m) << "\n";

@@ -138,7 +138,57 @@ double SnapToEvent(const Program& p, double t, double period_s) {
   return t;
 }
 
+// The start of a periodic map: z(t_k⁺), the events at t_k handled as the run would (unless the
+// context is already past them), and the map itself applied through the simulator.
+struct PeriodicStart {
+  PeriodicStart(const System& system, const Context& context, double period_s, const SimulatorConfig& config)
+      : system(system), period_s(period_s), config(config), context(context.Clone()) {
+    const Program& p = system.program();
+    t0 = std::max(context.time(), SnapToEvent(p, context.time(), period_s));
+    Simulator sim(system, context.Clone(), config);
+    sim.AdvanceToAfterEvents(t0);
+    this->context->set_time(t0);
+    this->context->upd_continuous_state() = sim.get_context().continuous_state();
+    this->context->upd_discrete_state() = sim.get_context().discrete_state();
+  }
+  Vector z0() const {
+    Vector z(context->continuous_state().size() + context->discrete_state().size());
+    z << context->continuous_state(), context->discrete_state();
+    return z;
+  }
+  // z after `periods` periods from z(t_k⁺) = z; `prepare` may fix inputs of the context first.
+  Vector Advance(const Vector& z, int periods, const std::function<void(Context&)>& prepare = {}) const {
+    const Program& p = system.program();
+    const int nc = p.num_continuous;
+    auto c = context->Clone();
+    c->upd_continuous_state() = z.head(nc);
+    c->upd_discrete_state() = z.tail(z.size() - nc);
+    if (prepare) prepare(*c);
+    Simulator sim(system, std::move(c), config);
+    sim.SkipEventsAtStart();
+    sim.AdvanceToAfterEvents(SnapToEvent(p, t0 + periods * period_s, period_s));
+    Vector out(z.size());
+    out << sim.get_context().continuous_state(), sim.get_context().discrete_state();
+    return out;
+  }
+
+  const System& system;
+  double period_s;
+  SimulatorConfig config;
+  std::unique_ptr<Context> context;
+  double t0 = 0;
+};
+
 }  // namespace
+
+Vector AdvancePeriodicMap(const System& system, const Context& context, double period_s, const Vector& z0,
+                          int periods, const SimulatorConfig& simulator) {
+  const PeriodicStart start(system, context, period_s, simulator);
+  if (z0.size() != start.z0().size())
+    throw std::invalid_argument("AdvancePeriodicMap: z0 has " + std::to_string(z0.size()) + " entries, the state " +
+                                std::to_string(start.z0().size()));
+  return start.Advance(z0, periods);
+}
 
 std::vector<std::string> StateNames(const System& system) {
   const Program& p = system.program();
@@ -273,39 +323,19 @@ LinearModel LinearizePeriodicMap(const System& system, const Context& context, d
                                 context.system().path() + ", not to " + system.path());
   context.CheckInputsFixed();
   const Program& p = system.program();
-  const int nc = p.num_continuous, nz = p.num_continuous + p.num_discrete;
+  const int nz = p.num_continuous + p.num_discrete;
   HeldInputs u_ports;
   for (const std::string& n : options.inputs) u_ports.ports.push_back(&system.get_input_port(n));
 
-  // z(t_k⁺): the events at t_k handled, as the run would (unless the context is already past them).
-  const double t0 = std::max(context.time(), SnapToEvent(p, context.time(), period_s));
-  const double t1 = SnapToEvent(p, t0 + period_s, period_s);
-  auto start = context.Clone();
-  {
-    Simulator sim(system, context.Clone(), options.simulator);
-    sim.AdvanceToAfterEvents(t0);
-    start->set_time(t0);
-    start->upd_continuous_state() = sim.get_context().continuous_state();
-    start->upd_discrete_state() = sim.get_context().discrete_state();
-  }
+  const PeriodicStart start(system, context, period_s, options.simulator);
   LinearModel m;
   m.period_s = period_s;
   m.state_names = StateNames(system);
   m.input_names = EntryNames(u_ports.ports);
-  m.x0.resize(nz);
-  m.x0 << start->continuous_state(), start->discrete_state();
-  m.u0 = u_ports.Values(*start);
+  m.x0 = start.z0();
+  m.u0 = u_ports.Values(*start.context);
   auto map = [&](const Vector& w) {
-    auto c = start->Clone();
-    c->upd_continuous_state() = w.head(nc);
-    c->upd_discrete_state() = w.segment(nc, nz - nc);
-    u_ports.Set(*c, w.tail(w.size() - nz));
-    Simulator sim(system, std::move(c), options.simulator);
-    sim.SkipEventsAtStart();
-    sim.AdvanceToAfterEvents(t1);
-    Vector z(nz);
-    z << sim.get_context().continuous_state(), sim.get_context().discrete_state();
-    return z;
+    return start.Advance(w.head(nz), 1, [&](Context& c) { u_ports.Set(c, w.tail(w.size() - nz)); });
   };
   Vector w0(nz + m.u0.size());
   w0 << m.x0, m.u0;

@@ -88,6 +88,12 @@ struct PeriodicMapOptions {
 LinearModel LinearizePeriodicMap(const System& system, const Context& context, double period_s,
                                  const PeriodicMapOptions& options = {});
 
+/// The nonlinear map itself: z after `periods` periods of T from z(t_k⁺) = z0, with t_k and the
+/// start as LinearizePeriodicMap takes them from `context`. What a linearization is checked
+/// against: a small deviation from x0 should evolve as A^periods says.
+Vector AdvancePeriodicMap(const System& system, const Context& context, double period_s, const Vector& z0,
+                          int periods, const SimulatorConfig& simulator = {});
+
 /// The names of z's entries, continuous then discrete, as LinearModel::state_names.
 std::vector<std::string> StateNames(const System& system);
 

@@ -167,6 +167,28 @@ Matrix LoopTransfer::ClosedLoopMap() const {
   return full;
 }
 
+LoopTransfer LoopTransfer::WithDelay(int samples) const {
+  if (samples < 0) throw std::invalid_argument("LoopTransfer::WithDelay(" + std::to_string(samples) + "): must be >= 0");
+  if (samples == 0) return *this;
+  // States (w, r_1 … r_d): r_1 ← C w + D h, r_k ← r_k−1, and the next held value is r_d.
+  const Eigen::Index n = A.rows(), m = D.rows(), size = n + samples * m;
+  LoopTransfer delayed = *this;
+  delayed.A = Matrix::Zero(size, size);
+  delayed.A.topLeftCorner(n, n) = A;
+  delayed.A.block(n, 0, m, n) = C;
+  for (int k = 1; k < samples; ++k) delayed.A.block(n + k * m, n + (k - 1) * m, m, m).setIdentity();
+  delayed.B = Matrix::Zero(size, m);
+  delayed.B.topRows(n) = B;
+  delayed.B.middleRows(n, m) = D;
+  delayed.C = Matrix::Zero(m, size);
+  delayed.C.rightCols(m).setIdentity();
+  delayed.D = Matrix::Zero(m, m);
+  for (int k = 1; k <= samples; ++k)
+    for (Eigen::Index j = 0; j < m; ++j)
+      delayed.state_names.push_back("delay_" + std::to_string(k) + "[" + std::to_string(j) + "]");
+  return delayed;
+}
+
 LoopTransfer BreakLoop(const LinearModel& map, const std::vector<int>& held) {
   if (!map.discrete()) throw std::invalid_argument("BreakLoop: the model is not a periodic map");
   const int nz = static_cast<int>(map.A.rows());

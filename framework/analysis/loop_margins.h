@@ -44,6 +44,9 @@ struct LoopTransfer {
   LoopTransfer Channel(int j) const;
   /// The closed loop's map [A B; C D]: its multipliers are the loop's.
   Matrix ClosedLoopMap() const;
+  /// The same loop with `samples` more samples of delay in every channel: L(z) z^−samples (a
+  /// register per sample and channel, named "delay_k[j]").
+  LoopTransfer WithDelay(int samples) const;
 };
 
 /// Splits a periodic map (LinearizePeriodicMap) at the held states `held` (HeldStates).

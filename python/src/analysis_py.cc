@@ -68,6 +68,8 @@ void BindLinearize(py::module_& m) {
   m.def("LinearizePeriodicMap", &LinearizePeriodicMap, "system"_a, "context"_a, "period_s"_a,
         "options"_a = PeriodicMapOptions{}, py::call_guard<py::gil_scoped_release>());
   m.def("StateNames", &StateNames, "system"_a);
+  m.def("AdvancePeriodicMap", &AdvancePeriodicMap, "system"_a, "context"_a, "period_s"_a, "z0"_a, "periods"_a,
+        "simulator"_a = SimulatorConfig{}, py::call_guard<py::gil_scoped_release>());
 
   py::class_<Mode>(m, "Mode")
       .def_readonly("eigenvalue", &Mode::eigenvalue)
@@ -101,7 +103,8 @@ void BindLoops(py::module_& m) {
           "At", [](const LoopTransfer& l, const Vector& omega) { return Stack(l.At(omega)); }, "omega_rad_s"_a,
           "L(e^{jwT}) at every w: an array (len(w), channels, channels)")
       .def("Channel", &LoopTransfer::Channel, "j"_a)
-      .def("ClosedLoopMap", &LoopTransfer::ClosedLoopMap);
+      .def("ClosedLoopMap", &LoopTransfer::ClosedLoopMap)
+      .def("WithDelay", &LoopTransfer::WithDelay, "samples"_a);
   m.def("HeldStates", &HeldStates, "system"_a, "context"_a, "port"_a);
   m.def("BreakLoop", &BreakLoop, "periodic_map"_a, "held"_a);
   m.def("BreakLoopAt", &BreakLoopAt, "system"_a, "context"_a, "port"_a, "period_s"_a,
@@ -170,6 +173,7 @@ void BindExperimentLoop(py::module_& m) {
       .def_readonly("loop", &LoopAnalysis::loop)
       .def_readonly("joints", &LoopAnalysis::joints)
       .def_readonly("mimo", &LoopAnalysis::mimo)
+      .def_readonly("with_one_more_sample", &LoopAnalysis::with_one_more_sample)
       .def_readonly("notes", &LoopAnalysis::notes);
   m.def("AnalyzeExperimentLoop", &AnalyzeExperimentLoop, "scenario"_a, "variant"_a,
         "options"_a = ExperimentOptions{}, "analysis"_a = LoopAnalysisOptions{},

@@ -90,6 +90,17 @@ TEST(LoopMargins, DSamplesOfDelayLowerTheDelayMarginByDT) {
   EXPECT_EQ(beyond.disk_margin, 0);
 }
 
+TEST(LoopMargins, ADelayAddedToTheLinearLoopIsTheDelayInTheDiagram) {
+  const LoopTransfer ideal = BreakAtHold(*ProportionalLoop(2, 0));
+  for (int d = 1; d <= 3; ++d) {
+    const LoopTransfer in_diagram = BreakAtHold(*ProportionalLoop(2, d));
+    const LoopTransfer added = ideal.WithDelay(d);
+    for (double w : {0.3, 3.0, 30.0})
+      EXPECT_LT(std::abs(added.At(w)(0, 0) - in_diagram.At(w)(0, 0)), 1e-9) << d << " samples at " << w;
+    EXPECT_NEAR(Margins(added).delay_margin_s, Margins(in_diagram).delay_margin_s, 1e-9);
+  }
+}
+
 TEST(LoopMargins, AGainBeyondTheGainMarginIsUnstable) {
   const double K = 2, gm = ClosedForm().gain_margin(K);
   EXPECT_TRUE(Margins(BreakAtHold(*ProportionalLoop(K * gm * 0.99, 0))).closed_loop_stable);
