@@ -13,7 +13,9 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 packages=(build-essential cmake ninja-build libeigen3-dev libsimbody-dev libboost-graph-dev libcli11-dev
           liburdfdom-dev libyaml-cpp-dev libsqlite3-dev graphviz gnuplot-nox)
 # The Python package: pybind11 and Debian's python3 with numpy (matplotlib for the examples).
-python_packages=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest)
+# The notebooks (examples/notebooks/) run under Jupyter's kernel: the suite executes them.
+python_packages=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest
+                 python3-nbclient jupyter-nbconvert python3-ipykernel)
 if [ -n "${BLOCKSIM_PYTHON_JOB:-}" ]; then
   packages+=("${python_packages[@]}")
 elif [ -z "${BLOCKSIM_MAIN_JOB:-}" ]; then
