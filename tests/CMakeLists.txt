@@ -63,8 +63,12 @@ set_tests_properties(urdf_cli PROPERTIES LABELS "examples" TIMEOUT 300)
 add_test(NAME robustness_study_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/robustness_study_cli.sh
                                                $<TARGET_FILE:robustness_study>)
 set_tests_properties(robustness_study_cli PROPERTIES LABELS "examples" TIMEOUT 600)
+add_test(NAME loop_analysis_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/loop_analysis_cli.sh
+                                             $<TARGET_FILE:loop_analysis>)
+set_tests_properties(loop_analysis_cli PROPERTIES LABELS "examples" TIMEOUT 300)
 add_test(NAME exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/exit_codes.sh
          $<TARGET_FILE:reproduce_paper> $<TARGET_FILE:urdf_info> $<TARGET_FILE:urdf_tracking>
          $<TARGET_FILE:robustness_study> $<TARGET_FILE:sine_tracking> $<TARGET_FILE:circle_tracking>
-         $<TARGET_FILE:disturbance_rejection> $<TARGET_FILE:custom_diagram> $<TARGET_FILE:open_loop_plant>)
+         $<TARGET_FILE:disturbance_rejection> $<TARGET_FILE:custom_diagram> $<TARGET_FILE:open_loop_plant>
+         $<TARGET_FILE:loop_analysis>)
 set_tests_properties(exit_codes PROPERTIES LABELS "examples" TIMEOUT 120)
