@@ -26,6 +26,11 @@ std::string Fixed(double v, int digits) {
   std::snprintf(text, sizeof text, "%.*f", digits, v);
   return text;
 }
+std::string Short(double v) {  // four significant digits: the table's; the CSV has them all
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", v);
+  return text;
+}
 std::string Db(double factor) { return factor > 0 ? Fixed(20 * std::log10(factor), 1) : "-inf"; }
 std::string Ms(double s) { return Fixed(1e3 * s, 2); }
 
@@ -277,7 +282,7 @@ void WriteSweep(const SweepResults& r, const std::string& title, const fs::path&
       csv << ",,";
       for (int j = 0; j < n; ++j) csv << ",,,,";
       csv << "," << CsvField(p.error) << "\n";
-      out << "  " << FormatNumber(p.value) << "  (not analysed: " << p.error << ")\n";
+      out << "  " << Short(p.value) << "  (not analysed: " << p.error << ")\n";
       continue;
     }
     csv << "," << FormatNumber(p.spectral_radius) << "," << (p.spectral_radius < 1 ? 1 : 0);
@@ -289,7 +294,7 @@ void WriteSweep(const SweepResults& r, const std::string& title, const fs::path&
       pms += " " + Fixed(m.phase_margin_deg, 1);
     }
     csv << "," << FormatNumber(p.mimo.alpha) << ",\n";
-    out << "  " << FormatNumber(p.value) << "  " << Fixed(p.spectral_radius, 6) << (p.spectral_radius < 1 ? "" : " UNSTABLE")
+    out << "  " << Short(p.value) << "  " << Fixed(p.spectral_radius, 6) << (p.spectral_radius < 1 ? "" : " UNSTABLE")
         << "  " << dms << "  " << pms << "\n";
   }
   WriteFileAtomically(dir / "sweep.csv", csv.str());

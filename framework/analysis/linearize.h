@@ -99,8 +99,10 @@ std::vector<std::string> StateNames(const System& system);
 
 /// Multipliers within this of 1 (poles within it of 0) are neutral: states that integrate and
 /// that nothing at the point drives back, such as an adaptive law's weights for fuzzy rules not
-/// active there. Differences put them within about 1e-11 of 1.
-constexpr double kNeutralTolerance = 1e-8;
+/// active there (differences put those within 1e-11 of 1), or estimates so weakly coupled that
+/// their time constant exceeds 1000 samples × 1000 (|ln λ| < 1e-6): over any run they neither
+/// decay nor grow, and differences resolve the multipliers only to about 1e-8.
+constexpr double kNeutralTolerance = 1e-6;
 
 /// One eigenvalue of a model, with what it means.
 struct Mode {
