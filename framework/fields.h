@@ -89,16 +89,46 @@ E ParseName(const NameTable<E>& table, const std::string& name, const std::strin
                               ")");
 }
 
+/// What every field visitor below shares: the path of the field being visited
+/// ("controller.c1", "arm.links[0].length_m") and the walk into nested structs.
+template <class Derived>
+class FieldWalker {
+ protected:
+  std::string Path(const char* name) const { return prefix_ + name; }
+  /// Visits a nested struct's fields, or those of each struct of a std::vector of them.
+  template <class T>
+  void Descend(const std::string& field, T& value) {
+    if constexpr (requires {
+                    value.size();
+                    value[0].Serialize(static_cast<Derived*>(this));
+                  }) {
+      for (std::size_t i = 0; i < value.size(); ++i) Nested(field + "[" + std::to_string(i) + "].", value[i]);
+    } else {
+      Nested(field + ".", value);
+    }
+  }
+
+ private:
+  template <class S>
+  void Nested(const std::string& prefix, S& s) {
+    const std::string saved = prefix_;
+    prefix_ = prefix;
+    s.Serialize(static_cast<Derived*>(this));
+    prefix_ = saved;
+  }
+  std::string prefix_;
+};
+
 /// Throws std::invalid_argument "<who>: <field> = v, must be <limits>" (per joint:
 /// "<field>[j] = v", or "<field> has k entries, expected one per joint (n)") for the first field
 /// outside its limits. `joints` < 0: Vector fields may have any length (not empty).
-class FieldChecker {
+class FieldChecker : public FieldWalker<FieldChecker> {
  public:
   FieldChecker(std::string who, int joints) : who_(std::move(who)), joints_(joints) {}
 
   template <class T>
   void Visit(const char* name, T& value, const char* /*unit*/ = "", Limits limits = {}) {
-    const std::string field = prefix_ + name;
+    const std::string field = Path(name);
     if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> ||
                   std::is_same_v<T, std::uint64_t>) {
       if (!limits.Admits(static_cast<double>(value)))
@@ -116,14 +146,8 @@ class FieldChecker {
       }
     } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
       // Any value will do.
-    } else if constexpr (requires {
-                           value.size();
-                           value[0].Serialize(this);
-                         }) {
-      for (std::size_t i = 0; i < value.size(); ++i)
-        Nested(field + "[" + std::to_string(i) + "].", value[i]);
     } else {
-      Nested(field + ".", value);
+      Descend(field, value);
     }
   }
 
@@ -131,20 +155,12 @@ class FieldChecker {
   void Visit(const char*, E&, const NameTable<E>&) {}  // an enum is always one of its names
 
  private:
-  template <class S>
-  void Nested(const std::string& prefix, S& s) {
-    const std::string saved = prefix_;
-    prefix_ = prefix;
-    s.Serialize(this);
-    prefix_ = saved;
-  }
   [[noreturn]] void Fail(const std::string& what, const Limits& limits) const {
     throw std::invalid_argument(who_ + ": " + what + ", must be " + limits.Describe());
   }
 
   std::string who_;
   int joints_;
-  std::string prefix_;
 };
 
 /// Checks every field of `params` against its limits (FieldChecker). Serialize does not change
@@ -159,13 +175,13 @@ void CheckFields(const P& params, const std::string& who, int joints) {
 /// field: every entry), "controller.k1[1]" (one entry), "sensors.velocity_cutoff_hz". The value
 /// must be within the field's limits (and whole for an integer field); anything else throws
 /// std::invalid_argument naming the field, or listing the number fields there are.
-class NumberSetter {
+class NumberSetter : public FieldWalker<NumberSetter> {
  public:
   NumberSetter(std::string path, double value) : path_(std::move(path)), value_(value) {}
 
   template <class T>
   void Visit(const char* name, T& field, const char* /*unit*/ = "", Limits limits = {}) {
-    const std::string full = prefix_ + name;
+    const std::string full = Path(name);
     if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> ||
                   std::is_same_v<T, std::uint64_t>) {
       names_ += (names_.empty() ? "" : ", ") + full;
@@ -192,14 +208,8 @@ class NumberSetter {
       }
     } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
       // Not a number.
-    } else if constexpr (requires {
-                           field.size();
-                           field[0].Serialize(this);
-                         }) {
-      for (std::size_t i = 0; i < field.size(); ++i)
-        Nested(full + "[" + std::to_string(i) + "].", field[i]);
     } else {
-      Nested(full + ".", field);
+      Descend(full, field);
     }
   }
   template <class E>
@@ -213,13 +223,6 @@ class NumberSetter {
   }
 
  private:
-  template <class S>
-  void Nested(const std::string& prefix, S& s) {
-    const std::string saved = prefix_;
-    prefix_ = prefix;
-    s.Serialize(this);
-    prefix_ = saved;
-  }
   void Check(const std::string& field, const Limits& limits) const {
     if (!limits.Admits(value_))
       throw std::invalid_argument(field + " = " + FormatNumber(value_) + ", must be " + limits.Describe());
@@ -227,7 +230,7 @@ class NumberSetter {
 
   std::string path_;
   double value_;
-  std::string prefix_, names_;
+  std::string names_;
   bool found_ = false;
 };
 
