@@ -315,9 +315,10 @@ LoopMargins Margins(const LoopTransfer& loop, const MarginOptions& options) {
     }
   };
   auto imag = [&](double w) { return L(w).imag(); };
-  for (Eigen::Index k = 0; k + 1 < omega.size(); ++k) {
-    if ((values[k].imag() < 0) != (values[k + 1].imag() < 0) && k + 2 < omega.size())
-      take(Bisect(imag, omega[k], omega[k + 1]));
+  // The last interval ends at π/T, where Im L is 0 up to rounding: that crossing is taken once,
+  // exactly, after the loop.
+  for (Eigen::Index k = 0; k + 2 < omega.size(); ++k) {
+    if ((values[k].imag() < 0) != (values[k + 1].imag() < 0)) take(Bisect(imag, omega[k], omega[k + 1]));
   }
   take(nyquist);
   // The balanced disk margin.

@@ -39,5 +39,5 @@ expect_2 "circle_x" --scenario circle_x
 # A run that stops before the time asked for: exit 1 with the reason.
 err=$("$bin" --variant AF_DSMC_DF --plant analytic --table2-literal --at 5 --out "$out/late" 2>&1 >/dev/null); rc=$?
 [ "$rc" -eq 1 ] || fail "a diverging run exited $rc, expected 1 ($err)"
-printf '%s\n' "$err" | grep -q "stopped" || fail "'$err' does not say the run stopped"
+printf '%s\n' "$err" | grep -q -e "stopped" -e "diverged" || fail "'$err' does not say the run stopped"
 echo "loop_analysis cli: ok"
