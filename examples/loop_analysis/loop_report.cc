@@ -234,9 +234,8 @@ Sweep ParseSweep(const std::string& text, const ExperimentOptions& options) {
   s.count = static_cast<int>(count);
   if (!(s.low < s.high)) fail("LOW must be below HIGH");
   if (s.log && !(s.low > 0)) fail("a log sweep needs LOW > 0");
-  ExperimentOptions probe = options;  // the name, and both ends within the field's limits
-  SetNumberField(probe, s.name, s.low);
-  SetNumberField(probe, s.name, s.high);
+  ExperimentOptions probe = options;  // the name, and every value within the field's limits
+  for (double v : s.Values()) SetNumberField(probe, s.name, v);
   return s;
 }
 

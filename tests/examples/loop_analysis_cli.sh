@@ -32,6 +32,7 @@ expect_2 "controller.kk" --sweep controller.kk=1:2:3
 expect_2 "N must be" --sweep controller.k1=1:2:1
 expect_2 "LOW > 0" --sweep controller.k1=0:2:log:3
 expect_2 "must be > 0" --sweep controller.k1=-1:2:3
+expect_2 "whole number" --sweep sensors.adc_bits=10:11:3
 expect_2 "AF_XYZ" --variant AF_XYZ
 expect_2 "circle_x" --scenario circle_x
 [ ! -e "$out/bad" ] || fail "a refused command wrote $out/bad"
