@@ -10,20 +10,23 @@ namespace blocksim {
 LoopAnalysis AnalyzeExperimentLoop(const Scenario& scenario, Variant variant,
                                    ExperimentOptions options, const LoopAnalysisOptions& analysis) {
   if (!std::isfinite(analysis.at_s) || analysis.at_s < -options.preroll_s)
-    throw std::invalid_argument("LoopAnalysisOptions.at_s = " + FormatNumber(analysis.at_s) +
-                                ", must be finite and >= the start, -preroll_s = " + FormatNumber(-options.preroll_s));
+    throw std::invalid_argument(
+        "LoopAnalysisOptions.at_s = " + FormatNumber(analysis.at_s) +
+        ", must be finite and >= the start, -preroll_s = " + FormatNumber(-options.preroll_s));
   LoopAnalysis a;
   a.at_s = analysis.at_s;
   options.record_logs = false;
   if (options.sensors.quantize &&
-      (options.sensors.encoders || options.sensors.current_measurement || options.sensors.output_stage)) {
+      (options.sensors.encoders || options.sensors.current_measurement ||
+       options.sensors.output_stage)) {
     a.notes.push_back(
         "quantizers passed through (SensorOptions.quantize = false): a quantizer is flat between "
         "its levels and has no derivative; its error enters as a bounded noise of +-step/2");
   }
   options.sensors.quantize = false;
   const ExperimentDiagram e = BuildExperiment(scenario, variant, options);
-  Simulator sim(*e.loop.diagram, StartContext(e.loop, ExperimentStart(e, options)), options.simulator);
+  Simulator sim(*e.loop.diagram, StartContext(e.loop, ExperimentStart(e, options)),
+                options.simulator);
   try {
     sim.AdvanceTo(analysis.at_s);
   } catch (const SimulationError& error) {
@@ -37,10 +40,12 @@ LoopAnalysis AnalyzeExperimentLoop(const Scenario& scenario, Variant variant,
   const Vector qd = e.loop.reference->Eval(analysis.at_s).qd;
   for (int j = 0; j < n; ++j) {
     const double error = std::abs(x[j] - qd[j]), speed = std::abs(x[n + j]);
-    if ((analysis.at_s >= 0 && error > options.divergence_error_rad) || speed > options.divergence_speed_rad_s)
-      throw std::runtime_error("the run to t = " + FormatNumber(analysis.at_s) + " s, where the loop was to be linearized, diverged: joint " +
-                               std::to_string(j + 1) + " is " + FormatNumber(error) + " rad from the reference at " +
-                               FormatNumber(speed) + " rad/s");
+    if ((analysis.at_s >= 0 && error > options.divergence_error_rad) ||
+        speed > options.divergence_speed_rad_s)
+      throw std::runtime_error("the run to t = " + FormatNumber(analysis.at_s) +
+                               " s, where the loop was to be linearized, diverged: joint " +
+                               std::to_string(j + 1) + " is " + FormatNumber(error) +
+                               " rad from the reference at " + FormatNumber(speed) + " rad/s");
   }
   PeriodicMapOptions map_options;
   map_options.differences = analysis.differences;

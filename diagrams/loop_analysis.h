@@ -31,13 +31,14 @@ struct LoopAnalysis {
   /// This loop with one more sample of delay in every joint (LoopTransfer::WithDelay(1)): what
   /// the chain's computation delay does to it, from this linearization alone.
   Stability with_one_more_sample;
-  std::vector<std::string> notes;   // what was changed to linearize (the quantizers)
+  std::vector<std::string> notes;  // what was changed to linearize (the quantizers)
 };
 
 /// Builds the experiment with these options (no loggers; quantizers passed through, said in
 /// `notes`), runs it from ExperimentStart to at_s and analyses the loop there. A run that stops
 /// before at_s throws std::runtime_error with the reason.
 LoopAnalysis AnalyzeExperimentLoop(const Scenario& scenario, Variant variant,
-                                   ExperimentOptions options, const LoopAnalysisOptions& analysis = {});
+                                   ExperimentOptions options,
+                                   const LoopAnalysisOptions& analysis = {});
 
 }  // namespace blocksim

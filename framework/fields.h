@@ -102,7 +102,8 @@ class FieldWalker {
                     value.size();
                     value[0].Serialize(static_cast<Derived*>(this));
                   }) {
-      for (std::size_t i = 0; i < value.size(); ++i) Nested(field + "[" + std::to_string(i) + "].", value[i]);
+      for (std::size_t i = 0; i < value.size(); ++i)
+        Nested(field + "[" + std::to_string(i) + "].", value[i]);
     } else {
       Nested(field + ".", value);
     }
@@ -189,7 +190,8 @@ class NumberSetter : public FieldWalker<NumberSetter> {
       Check(full, limits);
       if constexpr (!std::is_same_v<T, double>) {
         if (value_ != std::floor(value_))
-          throw std::invalid_argument(full + " = " + FormatNumber(value_) + ", must be a whole number");
+          throw std::invalid_argument(full + " = " + FormatNumber(value_) +
+                                      ", must be a whole number");
       }
       field = static_cast<T>(value_);
       found_ = true;
@@ -225,7 +227,8 @@ class NumberSetter : public FieldWalker<NumberSetter> {
  private:
   void Check(const std::string& field, const Limits& limits) const {
     if (!limits.Admits(value_))
-      throw std::invalid_argument(field + " = " + FormatNumber(value_) + ", must be " + limits.Describe());
+      throw std::invalid_argument(field + " = " + FormatNumber(value_) + ", must be " +
+                                  limits.Describe());
   }
 
   std::string path_;

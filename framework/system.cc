@@ -113,7 +113,8 @@ std::unique_ptr<Context> System::CreateDefaultContext() const {
 }
 
 ConstVectorRef System::EvalOutput(Context& context, const OutputPort& port) const {
-  if (&context.system() != this) ThrowInvalid("EvalOutput: the context belongs to " + context.system().path());
+  if (&context.system() != this)
+    ThrowInvalid("EvalOutput: the context belongs to " + context.system().path());
   const Program& p = program();
   // The segment of the port: one of this system's outputs, or one of a system inside it (a
   // subdiagram's output is its leaf's).
@@ -123,11 +124,13 @@ ConstVectorRef System::EvalOutput(Context& context, const OutputPort& port) cons
   } else {
     const OutputPort* leaf_port = &port;
     while (leaf_port->system().is_diagram()) {
-      leaf_port = &static_cast<const Diagram&>(leaf_port->system()).GetExportedOutput(leaf_port->index());
+      leaf_port =
+          &static_cast<const Diagram&>(leaf_port->system()).GetExportedOutput(leaf_port->index());
     }
     const auto slot = p.slot_of.find(&leaf_port->system());
     if (slot == p.slot_of.end()) {
-      ThrowInvalid("EvalOutput: port " + port.FullName() + " is not an output of this system or of one inside it");
+      ThrowInvalid("EvalOutput: port " + port.FullName() +
+                   " is not an output of this system or of one inside it");
     }
     s = &p.slots[slot->second].outputs[leaf_port->index()];
   }

@@ -5,6 +5,8 @@
 //
 //   build/examples/loop_analysis --variant AF_DSMC --scenario sine --sensors delay
 //   build/examples/loop_analysis --variant AF_DSC --sweep controller.k1=10:1000:log:12
+#include "diagrams/loop_analysis.h"
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -12,7 +14,6 @@
 #include <optional>
 #include <sstream>
 
-#include "diagrams/loop_analysis.h"
 #include "diagrams/params_files.h"
 #include "examples/common/command_line.h"
 #include "examples/loop_analysis/loop_report.h"
@@ -51,13 +52,15 @@ void AddOptions(CLI::App& app, Settings& s) {
                  "ideal | realistic | a comma-separated list of effects (quantizers are passed "
                  "through: they have no derivative)")
       ->capture_default_str();
-  app.add_option("--params", s.params, "a params file (YAML, as reproduce_paper --print-params writes)");
+  app.add_option("--params", s.params,
+                 "a params file (YAML, as reproduce_paper --print-params writes)");
   app.add_option("--plant", s.plant, JoinNames(ArmBackendNames()))->capture_default_str();
   app.add_option("--at", s.at, "the time on the run where the loop is linearized (s)")
       ->check(cli::kFinite)
       ->capture_default_str();
-  app.add_flag("--table2-literal", s.table2_literal,
-               "the paper's Table 2 read literally (CONTROL.md I1-I2) in place of CONTROL.md's gains");
+  app.add_flag(
+      "--table2-literal", s.table2_literal,
+      "the paper's Table 2 read literally (CONTROL.md I1-I2) in place of CONTROL.md's gains");
   app.add_option("--modes", s.modes, "how many modes to print")->capture_default_str();
   app.add_option("--sweep", s.sweep,
                  "NAME=LOW:HIGH[:log]:N over one number field of the params (controller.k1, "
@@ -81,7 +84,8 @@ int main(int argc, char** argv) {
     options = OptionsInForce(s, app);
     variant = ParseVariant(s.variant);
     scenario = &ScenarioByName(s.scenario);
-    if (s.modes < 0) throw std::invalid_argument("--modes " + std::to_string(s.modes) + ": must be >= 0");
+    if (s.modes < 0)
+      throw std::invalid_argument("--modes " + std::to_string(s.modes) + ": must be >= 0");
     if (!s.sweep.empty()) sweep = ParseSweep(s.sweep, options);
     analysis.at_s = s.at;
     fs::create_directories(s.out);
@@ -89,7 +93,8 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  const std::string title = VariantName(variant) + " on " + scenario->name + ", sensors " + s.sensors;
+  const std::string title =
+      VariantName(variant) + " on " + scenario->name + ", sensors " + s.sensors;
   try {
     if (sweep) {
       WriteSweep(RunSweep(*sweep, *scenario, variant, options, analysis), title, s.out, std::cout);

@@ -12,12 +12,13 @@ namespace blocksim {
 
 /// The spectral radius, the `num_modes` least stable modes with their states, the margins per
 /// joint and the MIMO disk margin.
-void PrintAnalysis(const LoopAnalysis& a, const std::string& title, int num_modes, std::ostream& out);
+void PrintAnalysis(const LoopAnalysis& a, const std::string& title, int num_modes,
+                   std::ostream& out);
 
 /// multipliers.csv, loop_bode.csv (|L| and phase per joint), loop_nyquist.csv, and the figures
 /// bode.png and nyquist.png (gnuplot, where installed); says on `out` what it wrote.
-void WriteLoopFigures(const LoopAnalysis& a, const std::string& title, const std::filesystem::path& dir,
-                      std::ostream& out);
+void WriteLoopFigures(const LoopAnalysis& a, const std::string& title,
+                      const std::filesystem::path& dir, std::ostream& out);
 
 /// --sweep NAME=LOW:HIGH[:log]:N
 struct Sweep {
@@ -46,7 +47,7 @@ struct SweepResults {
 SweepResults RunSweep(const Sweep& sweep, const Scenario& scenario, Variant variant,
                       const ExperimentOptions& options, const LoopAnalysisOptions& analysis);
 /// Prints the table, writes sweep.csv and draws stability_map.png.
-void WriteSweep(const SweepResults& results, const std::string& title, const std::filesystem::path& dir,
-                std::ostream& out);
+void WriteSweep(const SweepResults& results, const std::string& title,
+                const std::filesystem::path& dir, std::ostream& out);
 
 }  // namespace blocksim

@@ -20,8 +20,8 @@ namespace {
 // coordinate tries steps relative_step · max(1, |z_i|) · {1, 1e-2, 1e-4} and keeps the one whose
 // column has the smallest relative error: a state whose scale is far below 1 (a bristle's
 // deflection, 1e-6) needs a step far below the unit one.
-Matrix CentralDifferences(const std::function<Vector(const Vector&)>& f, const Vector& z,
-                          int rows, double relative_step, Matrix* error) {
+Matrix CentralDifferences(const std::function<Vector(const Vector&)>& f, const Vector& z, int rows,
+                          double relative_step, Matrix* error) {
   Matrix J(rows, z.size());
   error->resize(rows, z.size());
   Vector zp = z;
@@ -71,8 +71,8 @@ void Judge(LinearModel& m, const std::vector<Block>& blocks, const LinearizeOpti
     const double worst = b.error->maxCoeff(&r, &c) / (scale > 0 ? scale : 1.0);
     if (worst > m.error_estimate || m.worst_entry.empty()) {
       m.error_estimate = worst;
-      m.worst_entry = std::string("d ") + b.row_what + " '" + (*b.rows)[r] + "' / d " +
-                      b.col_what + " '" + (*b.cols)[c] + "'";
+      m.worst_entry = std::string("d ") + b.row_what + " '" + (*b.rows)[r] + "' / d " + b.col_what +
+                      " '" + (*b.cols)[c] + "'";
     }
   }
   m.trusted = m.error_estimate <= options.tolerance;
@@ -98,9 +98,11 @@ std::vector<std::string> EntryNames(const std::vector<const Port*>& ports) {
 
 void CheckOptions(const LinearizeOptions& o) {
   if (!(o.relative_step > 0) || !std::isfinite(o.relative_step))
-    throw std::invalid_argument("LinearizeOptions.relative_step = " + FormatNumber(o.relative_step) + ", must be > 0");
+    throw std::invalid_argument(
+        "LinearizeOptions.relative_step = " + FormatNumber(o.relative_step) + ", must be > 0");
   if (!(o.tolerance > 0))
-    throw std::invalid_argument("LinearizeOptions.tolerance = " + FormatNumber(o.tolerance) + ", must be > 0");
+    throw std::invalid_argument("LinearizeOptions.tolerance = " + FormatNumber(o.tolerance) +
+                                ", must be > 0");
 }
 
 // The input values of `ports` in the context, concatenated, and a setter for them.
@@ -140,7 +142,8 @@ double SnapToEvent(const Program& p, double t, double period_s) {
 // The start of a periodic map: z(t_k⁺), the events at t_k handled as the run would (unless the
 // context is already past them), and the map itself applied through the simulator.
 struct PeriodicStart {
-  PeriodicStart(const System& system, const Context& context, double period_s, const SimulatorConfig& config)
+  PeriodicStart(const System& system, const Context& context, double period_s,
+                const SimulatorConfig& config)
       : system(system), period_s(period_s), config(config), context(context.Clone()) {
     const Program& p = system.program();
     t0 = std::max(context.time(), SnapToEvent(p, context.time(), period_s));
@@ -156,7 +159,8 @@ struct PeriodicStart {
     return z;
   }
   // z after `periods` periods from z(t_k⁺) = z; `prepare` may fix inputs of the context first.
-  Vector Advance(const Vector& z, int periods, const std::function<void(Context&)>& prepare = {}) const {
+  Vector Advance(const Vector& z, int periods,
+                 const std::function<void(Context&)>& prepare = {}) const {
     const Program& p = system.program();
     const int nc = p.num_continuous;
     auto c = context->Clone();
@@ -180,12 +184,12 @@ struct PeriodicStart {
 
 }  // namespace
 
-Vector AdvancePeriodicMap(const System& system, const Context& context, double period_s, const Vector& z0,
-                          int periods, const SimulatorConfig& simulator) {
+Vector AdvancePeriodicMap(const System& system, const Context& context, double period_s,
+                          const Vector& z0, int periods, const SimulatorConfig& simulator) {
   const PeriodicStart start(system, context, period_s, simulator);
   if (z0.size() != start.z0().size())
-    throw std::invalid_argument("AdvancePeriodicMap: z0 has " + std::to_string(z0.size()) + " entries, the state " +
-                                std::to_string(start.z0().size()));
+    throw std::invalid_argument("AdvancePeriodicMap: z0 has " + std::to_string(z0.size()) +
+                                " entries, the state " + std::to_string(start.z0().size()));
   return start.Advance(z0, periods);
 }
 
@@ -209,7 +213,8 @@ double LinearModel::EquilibriumMiss(std::string* state) const {
   if (miss.size() == 0) return 0;
   Eigen::Index worst = 0;
   const double m = miss.cwiseAbs().maxCoeff(&worst);
-  if (state) *state = worst < static_cast<Eigen::Index>(state_names.size()) ? state_names[worst] : "";
+  if (state)
+    *state = worst < static_cast<Eigen::Index>(state_names.size()) ? state_names[worst] : "";
   return m;
 }
 
@@ -218,9 +223,8 @@ void LinearModel::CheckEquilibrium(double tolerance) const {
   const double miss = EquilibriumMiss(&state);
   if (miss <= tolerance) return;
   throw std::runtime_error("not an equilibrium: state '" + state + "' has " +
-                           (discrete() ? "x(k+1) - x(k) = " : "dx/dt = ") +
-                           FormatNumber(miss) + " > " +
-                           FormatNumber(tolerance) + " (the affine term f0 of the model)");
+                           (discrete() ? "x(k+1) - x(k) = " : "dx/dt = ") + FormatNumber(miss) +
+                           " > " + FormatNumber(tolerance) + " (the affine term f0 of the model)");
 }
 
 LinearModel Linearize(const System& system, const Context& context,
@@ -235,13 +239,15 @@ LinearModel Linearize(const System& system, const Context& context,
   const bool continuous = p.num_continuous > 0;
   double period = 0, offset = 0;
   for (const ScheduledEvent& ev : p.events) {
-    if (!p.slots[ev.slot].leaf->periodic_events()[ev.event].update) continue;  // publishes: no state
+    if (!p.slots[ev.slot].leaf->periodic_events()[ev.event].update)
+      continue;  // publishes: no state
     if (continuous)
-      throw std::invalid_argument("Linearize: " + system.path() + " has continuous state and a periodic update (of '" +
-                                  p.slots[ev.slot].leaf->path() +
-                                  "'): a sampled-data system; use LinearizePeriodicMap");
+      throw std::invalid_argument(
+          "Linearize: " + system.path() + " has continuous state and a periodic update (of '" +
+          p.slots[ev.slot].leaf->path() + "'): a sampled-data system; use LinearizePeriodicMap");
     if (period > 0 && (ev.period_s != period || ev.offset_s != offset))
-      throw std::invalid_argument("Linearize: " + system.path() + " has updates of more than one period or offset (" +
+      throw std::invalid_argument("Linearize: " + system.path() +
+                                  " has updates of more than one period or offset (" +
                                   FormatNumber(period) + " s and " + FormatNumber(ev.period_s) +
                                   " s): use LinearizePeriodicMap over their common period");
     period = ev.period_s;
@@ -316,7 +322,8 @@ LinearModel LinearizePeriodicMap(const System& system, const Context& context, d
                                  const PeriodicMapOptions& options) {
   CheckOptions(options.differences);
   if (!(period_s > 0) || !std::isfinite(period_s))
-    throw std::invalid_argument("LinearizePeriodicMap: period_s = " + FormatNumber(period_s) + ", must be > 0");
+    throw std::invalid_argument("LinearizePeriodicMap: period_s = " + FormatNumber(period_s) +
+                                ", must be > 0");
   if (&context.system() != &system)
     throw std::invalid_argument("LinearizePeriodicMap: the context belongs to " +
                                 context.system().path() + ", not to " + system.path());
@@ -359,7 +366,8 @@ std::vector<Mode> Modes(const LinearModel& model, double min_share) {
   std::vector<Mode> modes;
   if (n == 0) return modes;
   Eigen::EigenSolver<Matrix> eig(model.A, true);
-  if (eig.info() != Eigen::Success) throw std::runtime_error("Modes: the eigenvalue solver did not converge");
+  if (eig.info() != Eigen::Success)
+    throw std::runtime_error("Modes: the eigenvalue solver did not converge");
   const Eigen::MatrixXcd V = eig.eigenvectors();
   const Eigen::MatrixXcd W = V.fullPivLu().inverse();  // rows: left eigenvectors, wᵢ vⱼ = δᵢⱼ
   for (Eigen::Index k = 0; k < n; ++k) {
@@ -369,8 +377,9 @@ std::vector<Mode> Modes(const LinearModel& model, double min_share) {
     mode.eigenvalue = lambda;
     mode.conjugate_pair = lambda.imag() > 0;
     if (model.discrete()) {
-      mode.s = std::abs(lambda) > 0 ? std::log(lambda) / model.period_s
-                                    : std::complex<double>(-std::numeric_limits<double>::infinity(), 0);
+      mode.s = std::abs(lambda) > 0
+                   ? std::log(lambda) / model.period_s
+                   : std::complex<double>(-std::numeric_limits<double>::infinity(), 0);
       mode.magnitude = std::abs(lambda);
     } else {
       mode.s = lambda;
@@ -419,7 +428,9 @@ Stability AssessStability(const Eigen::VectorXcd& lambda, bool discrete) {
 }
 
 Stability AssessStability(const LinearModel& model) {
-  return AssessStability(model.A.rows() ? Eigen::VectorXcd(model.A.eigenvalues()) : Eigen::VectorXcd(), model.discrete());
+  return AssessStability(
+      model.A.rows() ? Eigen::VectorXcd(model.A.eigenvalues()) : Eigen::VectorXcd(),
+      model.discrete());
 }
 
 double StabilityMeasure(const LinearModel& model) { return AssessStability(model).spectral_radius; }

@@ -3,7 +3,8 @@
 // one sample period, by central differences (no derivative code in any block):
 //
 //   Linearize(system, context)             ẋ = f(x, u), y = g(x, u)     → A, B, C, D (continuous)
-//                                          x⁺ = f(x, u) (one periodic update) → A, B, C, D (discrete)
+//                                          x⁺ = f(x, u) (one periodic update) → A, B, C, D
+//                                          (discrete)
 //   LinearizePeriodicMap(diagram, context, T)   z(t_k + T) = F(z(t_k), u)  → Φ = ∂F/∂z, ∂F/∂u
 //
 // z is the whole state, continuous then discrete (delays, held values, filters, estimates), and F
@@ -38,7 +39,8 @@ struct LinearizeOptions {
 ///   discrete (period_s > 0):    x(k+1) ≈ f0 + A (x(k) − x0) + B (u(k) − u0)
 ///                               y ≈ y0 + C (x − x0) + D (u − u0)
 /// f0 is ẋ, or the next state, at the point: the affine form (Drake's
-/// FirstOrderTaylorApproximation). At an equilibrium (f0 = 0, or f0 = x0) it is the usual A, B, C, D.
+/// FirstOrderTaylorApproximation). At an equilibrium (f0 = 0, or f0 = x0) it is the usual A, B, C,
+/// D.
 struct LinearModel {
   Matrix A, B, C, D;
   double period_s = 0;
@@ -54,8 +56,8 @@ struct LinearModel {
   bool trusted = true;
 
   bool discrete() const { return period_s > 0; }
-  /// How far the point is from an equilibrium: the largest |ẋ_i| (continuous) or |x_i(k+1) − x_i(k)|
-  /// (discrete), and the name of that state.
+  /// How far the point is from an equilibrium: the largest |ẋ_i| (continuous) or |x_i(k+1) −
+  /// x_i(k)| (discrete), and the name of that state.
   double EquilibriumMiss(std::string* state = nullptr) const;
   /// Throws std::runtime_error naming the state that misses most, and by how much, when the miss
   /// exceeds `tolerance`.
@@ -91,8 +93,8 @@ LinearModel LinearizePeriodicMap(const System& system, const Context& context, d
 /// The nonlinear map itself: z after `periods` periods of T from z(t_k⁺) = z0, with t_k and the
 /// start as LinearizePeriodicMap takes them from `context`. What a linearization is checked
 /// against: a small deviation from x0 should evolve as A^periods says.
-Vector AdvancePeriodicMap(const System& system, const Context& context, double period_s, const Vector& z0,
-                          int periods, const SimulatorConfig& simulator = {});
+Vector AdvancePeriodicMap(const System& system, const Context& context, double period_s,
+                          const Vector& z0, int periods, const SimulatorConfig& simulator = {});
 
 /// The names of z's entries, continuous then discrete, as LinearModel::state_names.
 std::vector<std::string> StateNames(const System& system);
@@ -109,8 +111,8 @@ struct Mode {
   std::complex<double> eigenvalue;  // of A: a multiplier λ (discrete) or a pole s (continuous)
   /// The continuous equivalent: ln(λ)/T (discrete; real part −inf for λ = 0), or the pole itself.
   std::complex<double> s;
-  double magnitude = 0;        // |λ| (discrete) or Re s (continuous): the stability measure
-  double frequency_hz = 0;     // |Im s| / 2π
+  double magnitude = 0;         // |λ| (discrete) or Re s (continuous): the stability measure
+  double frequency_hz = 0;      // |Im s| / 2π
   bool conjugate_pair = false;  // listed once, with Im ≥ 0
   bool neutral = false;         // within kNeutralTolerance of 1 (of 0)
   /// The states the mode lives in: participation factors |v_i w_i| (v the right and w the left

@@ -28,7 +28,8 @@ class Resolvent {
       return;
     }
     Eigen::ComplexSchur<Eigen::MatrixXcd> schur(A.cast<std::complex<double>>());
-    if (schur.info() != Eigen::Success) throw std::runtime_error("frequency response: the Schur decomposition did not converge");
+    if (schur.info() != Eigen::Success)
+      throw std::runtime_error("frequency response: the Schur decomposition did not converge");
     T_ = schur.matrixT();
     UB_ = schur.matrixU().adjoint() * B.cast<std::complex<double>>();
     CU_ = C.cast<std::complex<double>>() * schur.matrixU();
@@ -79,7 +80,8 @@ void CheckGrid(const LoopTransfer& loop, const MarginOptions& o) {
     throw std::invalid_argument("MarginOptions.lowest_rad_s = " + FormatNumber(o.lowest_rad_s) +
                                 ", must be in (0, pi/T)");
   if (o.num_frequencies < 2)
-    throw std::invalid_argument("MarginOptions.num_frequencies = " + std::to_string(o.num_frequencies) + ", must be >= 2");
+    throw std::invalid_argument(
+        "MarginOptions.num_frequencies = " + std::to_string(o.num_frequencies) + ", must be >= 2");
 }
 
 void FillDisk(double alpha, double* low, double* high, double* phase_deg) {
@@ -93,12 +95,14 @@ void FillDisk(double alpha, double* low, double* high, double* phase_deg) {
 std::vector<int> HeldStates(const System& system, const Context& context, const OutputPort& port) {
   const OutputPort* leaf_port = &port;
   while (leaf_port->system().is_diagram())
-    leaf_port = &static_cast<const Diagram&>(leaf_port->system()).GetExportedOutput(leaf_port->index());
+    leaf_port =
+        &static_cast<const Diagram&>(leaf_port->system()).GetExportedOutput(leaf_port->index());
   const auto& leaf = static_cast<const LeafSystem&>(leaf_port->system());
   const Program& p = system.program();
   const auto found = p.slot_of.find(&leaf);
   if (found == p.slot_of.end())
-    throw std::invalid_argument("HeldStates: port " + port.FullName() + " is not inside " + system.path());
+    throw std::invalid_argument("HeldStates: port " + port.FullName() + " is not inside " +
+                                system.path());
   auto refuse = [&](const std::string& why) {
     throw std::invalid_argument("cannot break the loop at " + port.FullName() + ": " + why +
                                 " (break it where a hold keeps the signal: a ZeroOrderHold's or a "
@@ -117,7 +121,8 @@ std::vector<int> HeldStates(const System& system, const Context& context, const 
     probe->upd_discrete_state()[slot.xd.begin + k] -= 1;
     for (Eigen::Index j = 0; j < dy.size(); ++j) {
       if (dy[j] == 0) continue;
-      if (std::abs(dy[j] - 1) > 1e-12 || held[j] >= 0) refuse("its value is not a copy of its discrete state");
+      if (std::abs(dy[j] - 1) > 1e-12 || held[j] >= 0)
+        refuse("its value is not a copy of its discrete state");
       held[j] = p.num_continuous + slot.xd.begin + k;
     }
   }
@@ -126,7 +131,9 @@ std::vector<int> HeldStates(const System& system, const Context& context, const 
   return held;
 }
 
-Eigen::MatrixXcd LoopTransfer::At(double omega_rad_s) const { return At(Vector::Constant(1, omega_rad_s))[0]; }
+Eigen::MatrixXcd LoopTransfer::At(double omega_rad_s) const {
+  return At(Vector::Constant(1, omega_rad_s))[0];
+}
 
 std::vector<Eigen::MatrixXcd> LoopTransfer::At(const Vector& omega_rad_s) const {
   const Resolvent r(A, B, C);
@@ -168,7 +175,9 @@ Matrix LoopTransfer::ClosedLoopMap() const {
 }
 
 LoopTransfer LoopTransfer::WithDelay(int samples) const {
-  if (samples < 0) throw std::invalid_argument("LoopTransfer::WithDelay(" + std::to_string(samples) + "): must be >= 0");
+  if (samples < 0)
+    throw std::invalid_argument("LoopTransfer::WithDelay(" + std::to_string(samples) +
+                                "): must be >= 0");
   if (samples == 0) return *this;
   // States (w, r_1 … r_d): r_1 ← C w + D h, r_k ← r_k−1, and the next held value is r_d.
   const Eigen::Index n = A.rows(), m = D.rows(), size = n + samples * m;
@@ -194,7 +203,9 @@ LoopTransfer BreakLoop(const LinearModel& map, const std::vector<int>& held) {
   const int nz = static_cast<int>(map.A.rows());
   std::vector<bool> is_held(nz, false);
   for (int h : held) {
-    if (h < 0 || h >= nz) throw std::invalid_argument("BreakLoop: held state " + std::to_string(h) + " is not in the map");
+    if (h < 0 || h >= nz)
+      throw std::invalid_argument("BreakLoop: held state " + std::to_string(h) +
+                                  " is not in the map");
     is_held[h] = true;
   }
   std::vector<int> rest;
@@ -222,15 +233,17 @@ std::vector<Eigen::MatrixXcd> FrequencyResponse(const Matrix& A, const Matrix& B
                                                 double period_s) {
   if (A.rows() != A.cols() || B.rows() != A.rows() || C.cols() != A.rows() ||
       D.rows() != C.rows() || D.cols() != B.cols())
-    throw std::invalid_argument("FrequencyResponse: A " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) +
-                                ", B " + std::to_string(B.rows()) + "x" + std::to_string(B.cols()) + ", C " +
-                                std::to_string(C.rows()) + "x" + std::to_string(C.cols()) + ", D " +
-                                std::to_string(D.rows()) + "x" + std::to_string(D.cols()) + " do not fit");
+    throw std::invalid_argument("FrequencyResponse: A " + std::to_string(A.rows()) + "x" +
+                                std::to_string(A.cols()) + ", B " + std::to_string(B.rows()) + "x" +
+                                std::to_string(B.cols()) + ", C " + std::to_string(C.rows()) + "x" +
+                                std::to_string(C.cols()) + ", D " + std::to_string(D.rows()) + "x" +
+                                std::to_string(D.cols()) + " do not fit");
   const Resolvent r(A, B, C);
   std::vector<Eigen::MatrixXcd> out;
   out.reserve(omega_rad_s.size());
   for (double w : omega_rad_s) {
-    const std::complex<double> z = period_s > 0 ? std::polar(1.0, w * period_s) : std::complex<double>(0, w);
+    const std::complex<double> z =
+        period_s > 0 ? std::polar(1.0, w * period_s) : std::complex<double>(0, w);
     out.push_back(D.cast<std::complex<double>>() + r.At(z));
   }
   return out;
@@ -240,7 +253,8 @@ std::vector<Eigen::MatrixXcd> FrequencyResponse(const LinearModel& m, const Vect
   return FrequencyResponse(m.A, m.B, m.C, m.D, omega_rad_s, m.period_s);
 }
 
-Bode BodeOf(const std::vector<Eigen::MatrixXcd>& response, const Vector& omega, int output, int input) {
+Bode BodeOf(const std::vector<Eigen::MatrixXcd>& response, const Vector& omega, int output,
+            int input) {
   Bode b;
   b.omega_rad_s = omega;
   b.magnitude_db.resize(omega.size());
@@ -318,7 +332,8 @@ LoopMargins Margins(const LoopTransfer& loop, const MarginOptions& options) {
   // The last interval ends at π/T, where Im L is 0 up to rounding: that crossing is taken once,
   // exactly, after the loop.
   for (Eigen::Index k = 0; k + 2 < omega.size(); ++k) {
-    if ((values[k].imag() < 0) != (values[k + 1].imag() < 0)) take(Bisect(imag, omega[k], omega[k + 1]));
+    if ((values[k].imag() < 0) != (values[k + 1].imag() < 0))
+      take(Bisect(imag, omega[k], omega[k + 1]));
   }
   take(nyquist);
   // The balanced disk margin.
@@ -331,7 +346,8 @@ LoopMargins Margins(const LoopTransfer& loop, const MarginOptions& options) {
 
 DiskMargin MimoDiskMargin(const LoopTransfer& loop, const MarginOptions& options) {
   CheckGrid(loop, options);
-  const Vector omega = LogFrequencies(options.lowest_rad_s, M_PI / loop.period_s, options.num_frequencies);
+  const Vector omega =
+      LogFrequencies(options.lowest_rad_s, M_PI / loop.period_s, options.num_frequencies);
   const std::vector<Eigen::MatrixXcd> L = loop.At(omega);
   const Eigen::Index m = loop.num_channels();
   const Eigen::MatrixXcd I = Eigen::MatrixXcd::Identity(m, m);

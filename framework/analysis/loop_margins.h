@@ -12,7 +12,8 @@
 // so cutting the wire at the hold leaves the loop transfer, from the value held to the value
 // that would be held next, in the negative-feedback convention
 //
-//   L(z) = −z⁻¹ (D + C (zI − A)⁻¹ B),    closed loop: h = −L h,   det(I + L(z)) = 0 at its multipliers.
+//   L(z) = −z⁻¹ (D + C (zI − A)⁻¹ B),    closed loop: h = −L h,   det(I + L(z)) = 0 at its
+//   multipliers.
 //
 // At a ZOH in front of a plant this is the plant's exact ZOH discretisation times the controller.
 #include <complex>
@@ -61,15 +62,16 @@ std::vector<Eigen::MatrixXcd> FrequencyResponse(const Matrix& A, const Matrix& B
                                                 const Matrix& D, const Vector& omega_rad_s,
                                                 double period_s = 0);
 /// The same for a LinearModel (its period).
-std::vector<Eigen::MatrixXcd> FrequencyResponse(const LinearModel& model, const Vector& omega_rad_s);
+std::vector<Eigen::MatrixXcd> FrequencyResponse(const LinearModel& model,
+                                                const Vector& omega_rad_s);
 
 /// Bode data of one entry of a frequency response: magnitude in dB and phase in degrees,
 /// unwrapped along ω (continuous from the first frequency's principal value).
 struct Bode {
   Vector omega_rad_s, magnitude_db, phase_deg;
 };
-Bode BodeOf(const std::vector<Eigen::MatrixXcd>& response, const Vector& omega_rad_s, int output = 0,
-            int input = 0);
+Bode BodeOf(const std::vector<Eigen::MatrixXcd>& response, const Vector& omega_rad_s,
+            int output = 0, int input = 0);
 
 /// n frequencies spaced logarithmically from `low` to `high` rad/s.
 Vector LogFrequencies(double low_rad_s, double high_rad_s, int n);

@@ -68,8 +68,8 @@ void BindLinearize(py::module_& m) {
   m.def("LinearizePeriodicMap", &LinearizePeriodicMap, "system"_a, "context"_a, "period_s"_a,
         "options"_a = PeriodicMapOptions{}, py::call_guard<py::gil_scoped_release>());
   m.def("StateNames", &StateNames, "system"_a);
-  m.def("AdvancePeriodicMap", &AdvancePeriodicMap, "system"_a, "context"_a, "period_s"_a, "z0"_a, "periods"_a,
-        "simulator"_a = SimulatorConfig{}, py::call_guard<py::gil_scoped_release>());
+  m.def("AdvancePeriodicMap", &AdvancePeriodicMap, "system"_a, "context"_a, "period_s"_a, "z0"_a,
+        "periods"_a, "simulator"_a = SimulatorConfig{}, py::call_guard<py::gil_scoped_release>());
 
   py::class_<Mode>(m, "Mode")
       .def_readonly("eigenvalue", &Mode::eigenvalue)
@@ -100,8 +100,8 @@ void BindLoops(py::module_& m) {
       .def_readonly("state_names", &LoopTransfer::state_names)
       .def("num_channels", &LoopTransfer::num_channels)
       .def(
-          "At", [](const LoopTransfer& l, const Vector& omega) { return Stack(l.At(omega)); }, "omega_rad_s"_a,
-          "L(e^{jwT}) at every w: an array (len(w), channels, channels)")
+          "At", [](const LoopTransfer& l, const Vector& omega) { return Stack(l.At(omega)); },
+          "omega_rad_s"_a, "L(e^{jwT}) at every w: an array (len(w), channels, channels)")
       .def("Channel", &LoopTransfer::Channel, "j"_a)
       .def("ClosedLoopMap", &LoopTransfer::ClosedLoopMap)
       .def("WithDelay", &LoopTransfer::WithDelay, "samples"_a);
@@ -111,14 +111,15 @@ void BindLoops(py::module_& m) {
         "options"_a = PeriodicMapOptions{}, py::call_guard<py::gil_scoped_release>());
   m.def(
       "FrequencyResponse",
-      [](const Matrix& A, const Matrix& B, const Matrix& C, const Matrix& D, const Vector& omega, double period_s) {
-        return Stack(FrequencyResponse(A, B, C, D, omega, period_s));
-      },
+      [](const Matrix& A, const Matrix& B, const Matrix& C, const Matrix& D, const Vector& omega,
+         double period_s) { return Stack(FrequencyResponse(A, B, C, D, omega, period_s)); },
       "A"_a, "B"_a, "C"_a, "D"_a, "omega_rad_s"_a, "period_s"_a = 0.0,
       "G at every w, continuous (period_s = 0) or discrete: an array (len(w), outputs, inputs)");
   m.def(
       "FrequencyResponse",
-      [](const LinearModel& model, const Vector& omega) { return Stack(FrequencyResponse(model, omega)); },
+      [](const LinearModel& model, const Vector& omega) {
+        return Stack(FrequencyResponse(model, omega));
+      },
       "model"_a, "omega_rad_s"_a);
   py::class_<Bode>(m, "Bode")
       .def_readonly("omega_rad_s", &Bode::omega_rad_s)

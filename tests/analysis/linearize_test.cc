@@ -1,6 +1,8 @@
 // Linearize and LinearizePeriodicMap against closed forms: a linear system's own matrices, a
 // pendulum's Jacobian, the exact ZOH discretisation, the characteristic polynomials of sampled PD
 // control with and without a sample of delay.
+#include "framework/analysis/linearize.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -14,7 +16,6 @@
 #include "blocks/primitives/linear_system.h"
 #include "blocks/primitives/quantizer.h"
 #include "blocks/primitives/zero_order_hold.h"
-#include "framework/analysis/linearize.h"
 #include "framework/context.h"
 #include "framework/diagram_builder.h"
 
@@ -149,8 +150,8 @@ TEST(Linearize, RefusesASampledDataSystemAndNamesTheTool) {
   b.Connect(zoh.get_output_port("y"), plant.get_input_port("u"));
   auto d = b.Build();
   auto context = d->CreateDefaultContext();
-  EXPECT_THAT([&] { Linearize(*d, *context); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("use LinearizePeriodicMap")));
+  EXPECT_THAT([&] { Linearize(*d, *context); }, ::testing::ThrowsMessage<std::invalid_argument>(
+                                                    HasSubstr("use LinearizePeriodicMap")));
 }
 
 // A continuous plant behind a ZOH whose input is the diagram's input u.
@@ -218,7 +219,8 @@ std::unique_ptr<Diagram> SampledPd(double kp, double kd, double T, int delay) {
   Matrix A(2, 2), B(2, 1);
   A << 0, 1, 0, 0;
   B << 0, 1;
-  auto& plant = b.AddSystem<LinearSystem>(StateSpace{A, B, Matrix::Identity(2, 2), Matrix::Zero(2, 1)}, "plant");
+  auto& plant = b.AddSystem<LinearSystem>(
+      StateSpace{A, B, Matrix::Identity(2, 2), Matrix::Zero(2, 1)}, "plant");
   Matrix K(1, 2);
   K << -kp, -kd;
   auto& law = b.AddSystem<Gain>(K, "pd");
@@ -276,9 +278,9 @@ TEST(PeriodicMap, ModesNameTheStatesTheyLiveIn) {
 }
 
 TEST(Simulator, AdvanceToAfterEventsLeavesTheResultsOfTheEventsThere) {
-  auto d = PlantBehindZoh({-Matrix::Identity(1, 1), Matrix::Ones(1, 1), Matrix::Ones(1, 1),
-                           Matrix::Zero(1, 1)},
-                          0.125);  // exact in binary: t = 0.375 is the event's time
+  auto d = PlantBehindZoh(
+      {-Matrix::Identity(1, 1), Matrix::Ones(1, 1), Matrix::Ones(1, 1), Matrix::Zero(1, 1)},
+      0.125);  // exact in binary: t = 0.375 is the event's time
   auto context = d->CreateDefaultContext();
   context->FixInputPort(0, Vector::Constant(1, 2.0));
   Simulator sim(*d, std::move(context));

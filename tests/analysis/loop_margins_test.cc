@@ -1,5 +1,7 @@
 // Loop transfer and margins against closed forms: a first-order plant under sampled proportional
 // control, its delay margin with d samples of delay, frequency responses of known systems.
+#include "framework/analysis/loop_margins.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,7 +11,6 @@
 #include "blocks/primitives/discrete_time_delay.h"
 #include "blocks/primitives/gain.h"
 #include "blocks/primitives/linear_system.h"
-#include "framework/analysis/loop_margins.h"
 #include "framework/context.h"
 #include "framework/diagram_builder.h"
 
@@ -24,7 +25,8 @@ constexpr double a = 2, b = 3, T = 0.05;
 std::unique_ptr<Diagram> ProportionalLoop(double K, int delay, int channels = 1) {
   DiagramBuilder builder("p_loop");
   const Matrix I = Matrix::Identity(channels, channels);
-  auto& plant = builder.AddSystem<LinearSystem>(StateSpace{-a * I, b * I, I, Matrix::Zero(channels, channels)}, "plant");
+  auto& plant = builder.AddSystem<LinearSystem>(
+      StateSpace{-a * I, b * I, I, Matrix::Zero(channels, channels)}, "plant");
   auto& law = builder.AddSystem<Gain>(-K, channels, "p");
   auto& hold = builder.AddSystem<DiscreteTimeDelay>(T, delay, channels, "hold");
   builder.Connect(plant.get_output_port("y"), law.get_input_port("u"));
@@ -96,7 +98,8 @@ TEST(LoopMargins, ADelayAddedToTheLinearLoopIsTheDelayInTheDiagram) {
     const LoopTransfer in_diagram = BreakAtHold(*ProportionalLoop(2, d));
     const LoopTransfer added = ideal.WithDelay(d);
     for (double w : {0.3, 3.0, 30.0})
-      EXPECT_LT(std::abs(added.At(w)(0, 0) - in_diagram.At(w)(0, 0)), 1e-9) << d << " samples at " << w;
+      EXPECT_LT(std::abs(added.At(w)(0, 0) - in_diagram.At(w)(0, 0)), 1e-9)
+          << d << " samples at " << w;
     EXPECT_NEAR(Margins(added).delay_margin_s, Margins(in_diagram).delay_margin_s, 1e-9);
   }
 }
@@ -157,7 +160,8 @@ TEST(FrequencyResponse, OfAFirstOrderLagContinuousAndDiscrete) {
 
 TEST(FrequencyResponse, UnwrapsThePhaseOfAPureDelayPastMinus180) {
   // z⁻³ over a decade: the phase −3ωT goes on below −180°.
-  Matrix A = Matrix::Zero(3, 3), B = Matrix::Zero(3, 1), C = Matrix::Zero(1, 3), D = Matrix::Zero(1, 1);
+  Matrix A = Matrix::Zero(3, 3), B = Matrix::Zero(3, 1), C = Matrix::Zero(1, 3),
+         D = Matrix::Zero(1, 1);
   A(1, 0) = A(2, 1) = 1;
   B(0, 0) = 1;
   C(0, 2) = 1;

@@ -1,16 +1,17 @@
 // The paper's loop through the analysis tools, against what simulation shows: the verdicts of
 // the parameter sets we have, a perturbation decaying at the dominant multiplier's rate, and the
 // margins against the multipliers of the loop with its gain changed.
+#include "diagrams/loop_analysis.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <Eigen/Eigenvalues>
 
 #include "diagrams/experiment.h"
-#include "diagrams/loop_analysis.h"
 #include "framework/context.h"
 
 namespace blocksim {
@@ -29,7 +30,8 @@ TEST(PaperLoop, EveryVariantIsStableOnTheSineAsItsRunIs) {
   short_sine.duration_s = 2;
   for (Variant v : AllVariants()) {
     const LoopAnalysis a = AnalyzeExperimentLoop(ScenarioByName("sine"), v, AnalyticOptions(), at);
-    EXPECT_TRUE(a.map.trusted) << VariantName(v) << ": " << a.map.error_estimate << " at " << a.map.worst_entry;
+    EXPECT_TRUE(a.map.trusted) << VariantName(v) << ": " << a.map.error_estimate << " at "
+                               << a.map.worst_entry;
     EXPECT_TRUE(a.stability.stable) << VariantName(v) << ": radius " << a.stability.loop_radius;
     EXPECT_GT(a.stability.num_neutral, 0) << "the weights of rules not active at the point";
     ASSERT_EQ(a.joints.size(), 2u);
@@ -44,7 +46,8 @@ TEST(PaperLoop, Table2ReadLiterallyIsUnstableAtTheStartAsItsRunDiverges) {
   options.controller = ControllerParams::Table2Literal();
   LoopAnalysisOptions at;
   at.at_s = -options.preroll_s;  // at rest, before anything has moved
-  const LoopAnalysis a = AnalyzeExperimentLoop(ScenarioByName("sine"), Variant::kAfDscDf, options, at);
+  const LoopAnalysis a =
+      AnalyzeExperimentLoop(ScenarioByName("sine"), Variant::kAfDscDf, options, at);
   EXPECT_TRUE(a.map.trusted) << a.map.error_estimate << " at " << a.map.worst_entry;
   EXPECT_FALSE(a.stability.stable);
   EXPECT_GT(a.stability.loop_radius, 1.001);
@@ -57,7 +60,8 @@ TEST(PaperLoop, APerturbationDecaysAtTheDominantMultipliersRate) {
   ExperimentOptions no_logs = options;
   no_logs.record_logs = false;
   const ExperimentDiagram e = BuildExperiment(ScenarioByName("sine"), Variant::kAfDsc, no_logs);
-  Simulator sim(*e.loop.diagram, StartContext(e.loop, ExperimentStart(e, no_logs)), no_logs.simulator);
+  Simulator sim(*e.loop.diagram, StartContext(e.loop, ExperimentStart(e, no_logs)),
+                no_logs.simulator);
   sim.AdvanceTo(0.5);
   const Context& context = sim.get_context();
   const double T = options.controller.period_s;
@@ -76,22 +80,27 @@ TEST(PaperLoop, APerturbationDecaysAtTheDominantMultipliersRate) {
   // ± a small push along the mode (its real part), through the nonlinear loop for N samples; the
   // difference of the two, seen through the left eigenvector, shrinks as λ^N.
   const Vector push = 1e-7 * V.col(k).real() / V.col(k).real().cwiseAbs().maxCoeff();
-  const int N = 50;  // 50 ms: the frozen-time picture holds over tens of samples, not a whole period of the sine
-  const Vector plus = AdvancePeriodicMap(*e.loop.diagram, context, T, map.x0 + push, N, options.simulator);
-  const Vector minus = AdvancePeriodicMap(*e.loop.diagram, context, T, map.x0 - push, N, options.simulator);
+  const int N = 50;  // 50 ms: the frozen-time picture holds over tens of samples, not a whole
+                     // period of the sine
+  const Vector plus =
+      AdvancePeriodicMap(*e.loop.diagram, context, T, map.x0 + push, N, options.simulator);
+  const Vector minus =
+      AdvancePeriodicMap(*e.loop.diagram, context, T, map.x0 - push, N, options.simulator);
   const std::complex<double> start = W.row(k) * (2 * push).cast<std::complex<double>>();
   const std::complex<double> end = W.row(k) * (plus - minus).cast<std::complex<double>>();
   const double measured_rate = std::pow(std::abs(end / start), 1.0 / N);
   // The rate per sample; 1 − |λ| is the decay that matters, within 5 % of it.
   EXPECT_NEAR(1 - measured_rate, 1 - std::abs(lambda), 0.05 * (1 - std::abs(lambda)))
       << "|lambda| = " << std::abs(lambda) << ", measured " << measured_rate;
-  std::printf("dominant multiplier |lambda| = %.6f, measured over %d samples %.6f\n", std::abs(lambda), N, measured_rate);
+  std::printf("dominant multiplier |lambda| = %.6f, measured over %d samples %.6f\n",
+              std::abs(lambda), N, measured_rate);
 }
 
 TEST(PaperLoop, TheGainMarginsAreWhereTheMultipliersCrossTheUnitCircle) {
   LoopAnalysisOptions at;
   at.at_s = 0.5;
-  const LoopAnalysis a = AnalyzeExperimentLoop(ScenarioByName("sine"), Variant::kAfDsc, AnalyticOptions(), at);
+  const LoopAnalysis a =
+      AnalyzeExperimentLoop(ScenarioByName("sine"), Variant::kAfDsc, AnalyticOptions(), at);
   for (int j = 0; j < 2; ++j) {
     const LoopTransfer loop = a.loop.Channel(j);
     auto radius_at_gain = [&](double k) {
