@@ -403,10 +403,19 @@ std::vector<Mode> Modes(const LinearModel& model, double min_share) {
     }
     modes.push_back(std::move(mode));
   }
-  std::stable_sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) {
-    return a.neutral != b.neutral ? b.neutral : a.magnitude > b.magnitude;
+  // Neutral last, the others least stable first; ties in the solver's order. (Sorted by index, not
+  // with std::stable_sort, whose temporary buffer GCC 12's ASan reports as a new/free mismatch.)
+  std::vector<std::size_t> order(modes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (modes[a].neutral != modes[b].neutral) return modes[b].neutral;
+    if (modes[a].magnitude != modes[b].magnitude) return modes[a].magnitude > modes[b].magnitude;
+    return a < b;
   });
-  return modes;
+  std::vector<Mode> sorted;
+  sorted.reserve(modes.size());
+  for (std::size_t i : order) sorted.push_back(std::move(modes[i]));
+  return sorted;
 }
 
 Stability AssessStability(const Eigen::VectorXcd& lambda, bool discrete) {
