@@ -246,30 +246,36 @@ std::unique_ptr<Context> StartContext(const ClosedLoop& loop, const ClosedLoopSt
   return context;
 }
 
+std::string DivergenceAt(const ClosedLoop& loop, const Context& c, const Divergence& divergence,
+                         VectorRef qd, VectorRef qd_dot) {
+  const int n = loop.num_joints;
+  const auto x = c.continuous_state(*loop.plant.arm);
+  loop.reference->Eval(c.time(), qd, qd_dot);
+  for (int j = 0; j < n; ++j) {
+    const double error = std::abs(x[j] - qd[j]), speed = std::abs(x[n + j]);
+    const bool far = c.time() >= 0 && error > divergence.error_rad;
+    if (!far && !(speed > divergence.speed_rad_s)) continue;  // the every-sample path
+    std::ostringstream why;
+    why.precision(6);
+    why << "diverged at t = " << c.time() << " s: ";
+    if (far) {
+      why << "|q" << j + 1 << " - qd" << j + 1 << "| = " << error << " rad > " << divergence.error_rad;
+    } else {
+      why << "|dq" << j + 1 << "| = " << speed << " rad/s > " << divergence.speed_rad_s;
+    }
+    return why.str();
+  }
+  return {};
+}
+
 ClosedLoopRun RunClosedLoop(const ClosedLoop& loop, const ClosedLoopStart& start, double duration_s,
                             const Divergence& divergence, const SimulatorConfig& simulator) {
   const int n = loop.num_joints;
   Simulator sim(*loop.diagram, StartContext(loop, start), simulator);
-  const LeafSystem& arm = *loop.plant.arm;
   Vector qd(n), qd_dot(n);  // the reference at each event, without allocating
   sim.set_monitor([&](const Context& c) {
-    const auto x = c.continuous_state(arm);
-    loop.reference->Eval(c.time(), VectorRef(qd.data(), n), VectorRef(qd_dot.data(), n));
-    for (int j = 0; j < n; ++j) {
-      const double error = std::abs(x[j] - qd[j]), speed = std::abs(x[n + j]);
-      const bool far = c.time() >= 0 && error > divergence.error_rad;
-      if (!far && !(speed > divergence.speed_rad_s)) continue;  // the every-sample path
-      std::ostringstream why;
-      why.precision(6);
-      why << "diverged at t = " << c.time() << " s: ";
-      if (far) {
-        why << "|q" << j + 1 << " - qd" << j + 1 << "| = " << error << " rad > "
-            << divergence.error_rad;
-      } else {
-        why << "|dq" << j + 1 << "| = " << speed << " rad/s > " << divergence.speed_rad_s;
-      }
-      throw SimulationError(why.str(), c.time());
-    }
+    std::string why = DivergenceAt(loop, c, divergence, VectorRef(qd.data(), n), VectorRef(qd_dot.data(), n));
+    if (!why.empty()) throw SimulationError(std::move(why), c.time());
   });
 
   ClosedLoopRun r;

@@ -98,6 +98,13 @@ struct Divergence {
   }
 };
 
+/// Why the loop in `c` is beyond `divergence` — |q − qd| from t = 0 on, |q̇| always — as RunClosedLoop
+/// stops with it ("diverged at t = 1.2 s: |q1 - qd1| = 0.6 rad > 0.5"), or "" when it is not.
+/// `qd`, `qd_dot` (n each) are scratch for the reference, so that the every-sample path allocates
+/// nothing.
+std::string DivergenceAt(const ClosedLoop& loop, const Context& c, const Divergence& divergence, VectorRef qd,
+                         VectorRef qd_dot);
+
 struct ClosedLoopRun {
   Vector rms_rad;  // per joint, over the samples in [0, min(T, stop)); NaN without any
   std::int64_t rms_samples = 0;  // how many samples rms_rad is over (0: stopped before t = 0)

@@ -35,18 +35,13 @@ LoopAnalysis AnalyzeExperimentLoop(const Scenario& scenario, Variant variant,
   }
   const Context& context = sim.get_context();
   // A run past the experiment's divergence bounds is analysed as nothing: say so instead.
-  const auto x = context.continuous_state(*e.loop.plant.arm);
-  const int n = e.loop.num_joints;
-  const Vector qd = e.loop.reference->Eval(analysis.at_s).qd;
-  for (int j = 0; j < n; ++j) {
-    const double error = std::abs(x[j] - qd[j]), speed = std::abs(x[n + j]);
-    if ((analysis.at_s >= 0 && error > options.divergence_error_rad) ||
-        speed > options.divergence_speed_rad_s)
-      throw std::runtime_error("the run to t = " + FormatNumber(analysis.at_s) +
-                               " s, where the loop was to be linearized, diverged: joint " +
-                               std::to_string(j + 1) + " is " + FormatNumber(error) +
-                               " rad from the reference at " + FormatNumber(speed) + " rad/s");
-  }
+  Vector qd(e.loop.num_joints), qd_dot(e.loop.num_joints);
+  const std::string diverged = DivergenceAt(
+      e.loop, context, {options.divergence_error_rad, options.divergence_speed_rad_s},
+      VectorRef(qd.data(), qd.size()), VectorRef(qd_dot.data(), qd_dot.size()));
+  if (!diverged.empty())
+    throw std::runtime_error("the run to t = " + FormatNumber(analysis.at_s) +
+                             " s, where the loop was to be linearized, stopped: " + diverged);
   PeriodicMapOptions map_options;
   map_options.differences = analysis.differences;
   map_options.simulator = options.simulator;
