@@ -1,6 +1,7 @@
-// Arm derivative evaluation: the SimbodyArm block through the framework, on the paper's arm and on
-// spatial chains of 2, 3, 6 and 7 joints, the closed-form AnalyticTwoLinkArm with its libm floor,
-// and the plant diagram. The same Simbody models driven by a bare loop (no framework) are in
+// Arm derivative evaluation: the RigidBodyArm block through the framework on each engine
+// (Simbody, Featherstone), on the paper's arm and on spatial chains of 2, 3, 6, 7 and 12 joints
+// with full inertia tensors, the closed-form AnalyticTwoLinkArm with its libm floor, and the
+// plant diagram. The same Simbody models driven by a bare loop (no framework) are in
 // bare_simbody_bench.cc, in the same program:
 //   taskset -c 0 build/bench/arm_bench
 #include <benchmark/benchmark.h>
@@ -12,15 +13,13 @@
 #include "framework/context.h"
 #include "framework/program.h"
 #include "multibody/analytic_two_link_arm.h"
-#include "multibody/simbody_arm.h"
+#include "multibody/rigid_body_arm.h"
 
 using namespace blocksim;
 
 namespace {
 
-template <class Arm>
-void BM_ArmBlock(benchmark::State& state) {
-  Arm arm(ArmModel::ScorbotPaper());
+void BM_ArmBlock(benchmark::State& state, const System& arm) {
   auto ctx = arm.CreateDefaultContext();
   ctx->upd_continuous_state() << 0.1, -0.2, 0.3, -0.4;
   ctx->FixInputPort(0, (Vector(2) << 60.0, 14.0).finished());
@@ -34,12 +33,19 @@ void BM_ArmBlock(benchmark::State& state) {
   }
 }
 
-void BM_SimbodyArm(benchmark::State& state) { BM_ArmBlock<SimbodyArm>(state); }
-void BM_AnalyticTwoLinkArm(benchmark::State& state) { BM_ArmBlock<AnalyticTwoLinkArm>(state); }
+void BM_SimbodyArm(benchmark::State& state) {
+  BM_ArmBlock(state, RigidBodyArm(ArmModel::ScorbotPaper(), Engine::kSimbody));
+}
+void BM_FeatherstoneArm(benchmark::State& state) {
+  BM_ArmBlock(state, RigidBodyArm(ArmModel::ScorbotPaper(), Engine::kFeatherstone));
+}
+void BM_AnalyticTwoLinkArm(benchmark::State& state) {
+  BM_ArmBlock(state, AnalyticTwoLinkArm(ArmModel::ScorbotPaper()));
+}
 
-void BM_SimbodyArmChain(benchmark::State& state) {
+void BM_ArmChain(benchmark::State& state, Engine engine) {
   const int n = static_cast<int>(state.range(0));
-  const SimbodyArm arm(bench::SerialChain(n));
+  const RigidBodyArm arm(bench::SerialChain(n), engine);
   auto ctx = arm.CreateDefaultContext();
   ctx->FixInputPort(0, Vector::Ones(n));
   const Program& program = arm.program();
@@ -51,7 +57,11 @@ void BM_SimbodyArmChain(benchmark::State& state) {
     program.CalcDerivatives(*ctx, xdot.data());
     benchmark::DoNotOptimize(xdot.data());
   }
+  state.counters["time_per_joint"] = benchmark::Counter(
+      n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+void BM_SimbodyArmChain(benchmark::State& state) { BM_ArmChain(state, Engine::kSimbody); }
+void BM_FeatherstoneArmChain(benchmark::State& state) { BM_ArmChain(state, Engine::kFeatherstone); }
 
 // The floor of eq. 67 in glibc: the two sin/cos pairs the closed form needs, on the same
 // changing state (BM_AnalyticTwoLinkArm minus this is the arithmetic and the framework).
@@ -86,9 +96,11 @@ void BM_PlantDiagramAnalytic(benchmark::State& state) {
 
 BENCHMARK(BM_PlantDiagramAnalytic);
 BENCHMARK(BM_SimbodyArm);
+BENCHMARK(BM_FeatherstoneArm);
 BENCHMARK(BM_AnalyticTwoLinkArm);
 BENCHMARK(BM_TwoSinCos);
-BENCHMARK(BM_SimbodyArmChain)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
+BENCHMARK(BM_SimbodyArmChain)->Arg(2)->Arg(3)->Arg(6)->Arg(7)->Arg(12);
+BENCHMARK(BM_FeatherstoneArmChain)->Arg(2)->Arg(3)->Arg(6)->Arg(7)->Arg(12);
 
 }  // namespace
 

@@ -36,7 +36,7 @@ void BM_BareSimbodyLoopChain(benchmark::State& state) {
 }
 
 BENCHMARK(BM_BareSimbodyLoop);
-BENCHMARK(BM_BareSimbodyLoopChain)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
+BENCHMARK(BM_BareSimbodyLoopChain)->Arg(2)->Arg(3)->Arg(6)->Arg(7)->Arg(12);
 
 }  // namespace
 }  // namespace blocksim

@@ -1,5 +1,6 @@
 #include "bench/serial_chain.h"
 
+#include <algorithm>
 #include <string>
 
 #include "multibody/arm_model.h"
@@ -15,7 +16,7 @@ RobotDescription SerialChain(int num_joints) {
   std::string parent = "base";
   for (int j = 0; j < num_joints; ++j) {
     const std::string link = "link" + std::to_string(j + 1);
-    const double mass = 4.0 - 0.4 * j;
+    const double mass = std::max(4.0 - 0.4 * j, 0.4);  // lighter outwards
     // A rod along x with an off-diagonal product of inertia: a full tensor.
     robot.links.push_back(
         {link, mass, {0.15, 0.01, 0}, {0.002, 0.0005, 0, 0.0005, 0.03, 0, 0, 0, 0.03}});

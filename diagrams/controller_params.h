@@ -76,7 +76,7 @@ struct ControllerParams {
   double w2_box = 10.0;   // W2 stays within W2(0) ± w2_box [rad/s²] (I10)
   EstimateLaws laws;
   /// The nominal model: M_n and g_n = M_n⁻¹ at the measured q (TwoLinkModel of Table 1 in the
-  /// paper; SimbodyNominalDynamics of a URDF file for any arm).
+  /// paper; RigidBodyNominalDynamics of a URDF file for any arm).
   std::shared_ptr<const NominalDynamics> model;
   DcMotorParams motor;      // nominal motor: f3n and b3
   FrictionParams friction;  // nominal friction: the observer's h and the σ̂, θ̂ laws

@@ -40,6 +40,7 @@ RobotParams ReadRobotParams(const std::string& path, const RobotDescription& pla
   p.setup = PaperActuatorsAndGains(plant, nominal);
   const YamlFile file(path);
   file.Read(file.root(), "", &p, plant.num_joints());
+  UseEngine(p.setup, nominal, p.setup.plant.engine);  // the file may name another
   ValidateFrom(path, [&] {
     p.setup.plant.Validate();
     p.setup.controller.Validate();

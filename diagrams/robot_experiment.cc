@@ -51,12 +51,17 @@ RobotSetup PaperActuatorsAndGains(const RobotDescription& plant, const RobotDesc
   }
   c.w2_initial = Vector::Zero(n);
   c.w2_box = p.w2_box;
-  c.model = std::make_shared<SimbodyNominalDynamics>(nominal);
   c.motor = s.plant.motor;  // the controller's nominal actuators are the plant's
   c.friction = s.plant.friction;
   c.deadzone = s.plant.deadzone;
   c.laws = EstimateLaws::Paper(c.friction, c.deadzone);
+  UseEngine(s, nominal, s.plant.engine);
   return s;
+}
+
+void UseEngine(RobotSetup& setup, const RobotDescription& nominal, Engine engine) {
+  setup.plant.engine = engine;
+  setup.controller.model = std::make_shared<RigidBodyNominalDynamics>(nominal, engine);
 }
 
 ClosedLoopRun RunRobotTracking(const RobotSetup& setup, Variant variant,

@@ -27,10 +27,13 @@ struct RobotSetup {
 /// parameter file changes what its joints need: diagrams/params_files.h): joint 1 takes
 /// Table 1's joint-1 motor, deadzone and friction and CONTROL.md 4.10's joint-1 gains, every other
 /// joint those of joint 2; the estimate laws follow from them (EstimateLaws::Paper). The
-/// controller's model is Simbody's of `nominal` (pass the plant's robot for an exact model, or
-/// another description for a deliberately wrong one). Throws if the two have different numbers
-/// of joints.
+/// controller's model is that of `nominal` (pass the plant's robot for an exact model, or
+/// another description for a deliberately wrong one), plant and model on the Featherstone
+/// engine. Throws if the two have different numbers of joints.
 RobotSetup PaperActuatorsAndGains(const RobotDescription& plant, const RobotDescription& nominal);
+
+/// Puts the plant's arm and the controller's model (of `nominal`) on `engine`.
+void UseEngine(RobotSetup& setup, const RobotDescription& nominal, Engine engine);
 
 struct RobotRunOptions {
   SimulatorConfig simulator;  // RK4 at 10 kHz by default

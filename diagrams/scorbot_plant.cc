@@ -7,7 +7,8 @@
 #include "framework/diagram_builder.h"
 #include "multibody/analytic_two_link_arm.h"
 #include "multibody/nominal_dynamics.h"
-#include "multibody/simbody_arm.h"
+#include "multibody/engines.h"
+#include "multibody/rigid_body_arm.h"
 #include "multibody/two_link_model.h"
 
 namespace blocksim {
@@ -101,8 +102,8 @@ void ArmPlant::SetState(Context& context, const Vector& q, const Vector& qdot,
 ArmPlant MakeScorbotPlant(const ScorbotParams& params, ArmBackend backend, std::string name) {
   params.Validate();
   if (backend == ArmBackend::kSimbody) {
-    return WireActuatedArm<SimbodyArm>(std::move(name), params.motor, params.deadzone,
-                                       params.friction, params.arm);
+    return WireActuatedArm<RigidBodyArm>(std::move(name), params.motor, params.deadzone,
+                                         params.friction, params.arm, Engine::kSimbody);
   }
   return WireActuatedArm<AnalyticTwoLinkArm>(std::move(name), params.motor, params.deadzone,
                                              params.friction, params.arm);
@@ -128,13 +129,13 @@ void RobotPlantParams::Validate() const {
 }
 
 Vector RobotPlantParams::HoldingCurrent(const Vector& q) const {
-  return HoldingCurrentFor(SimbodyNominalDynamics(robot).GravityVector(q), motor, deadzone);
+  return HoldingCurrentFor(RigidBodyNominalDynamics(robot, engine).GravityVector(q), motor, deadzone);
 }
 
 ArmPlant MakeRobotPlant(const RobotPlantParams& params, std::string name) {
   params.Validate();
-  return WireActuatedArm<SimbodyArm>(std::move(name), params.motor, params.deadzone,
-                                     params.friction, params.robot);
+  return WireActuatedArm<RigidBodyArm>(std::move(name), params.motor, params.deadzone,
+                                       params.friction, params.robot, params.engine);
 }
 
 }  // namespace blocksim

@@ -14,6 +14,7 @@
 #include "blocks/actuators/elastoplastic_friction.h"
 #include "framework/diagram.h"
 #include "multibody/arm_model.h"
+#include "multibody/engines.h"
 #include "multibody/robot_description.h"
 
 namespace blocksim {
@@ -69,6 +70,7 @@ ArmPlant MakeScorbotPlant(const ScorbotParams& params, ArmBackend backend,
 /// friction per movable joint: CONTROL.md 2 for n joints.
 struct RobotPlantParams {
   RobotDescription robot;
+  Engine engine = Engine::kFeatherstone;  // the arm's dynamics (multibody/engines.h)
   DcMotorParams motor;
   DeadzoneParams deadzone;
   FrictionParams friction;
@@ -78,19 +80,21 @@ struct RobotPlantParams {
   /// Throws naming the part and both joint counts.
   void Validate() const;
   /// The current that holds the robot at rest at q with z = 0 (CONTROL.md 6 for n joints), from
-  /// the robot's own gravity G(q) (Simbody).
+  /// the robot's own gravity G(q).
   Vector HoldingCurrent(const Vector& q) const;
 
-  /// The actuators (the robot comes from its URDF file).
+  /// The engine and the actuators (the robot comes from its URDF file).
   template <class Archive>
   void Serialize(Archive* a) {
+    a->Visit("engine", engine, EngineNames());
     a->Visit("motor", motor);
     a->Visit("deadzone", deadzone);
     a->Visit("friction", friction);
   }
 };
 
-/// The plant of RobotPlantParams: V → motors → deadzones → SimbodyArm, friction subtracted.
+/// The plant of RobotPlantParams: V → motors → deadzones → RigidBodyArm (on params.engine),
+/// friction subtracted.
 ArmPlant MakeRobotPlant(const RobotPlantParams& params, std::string name = "plant");
 
 }  // namespace blocksim

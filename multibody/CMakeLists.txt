@@ -14,6 +14,7 @@ target_link_libraries(blocksim_simbody PRIVATE SimTKsimbody blocksim_warnings)
 
 blocksim_add_library(blocksim_multibody
   SOURCES arm_model.cc two_link_model.cc kinematics.cc analytic_two_link_arm.cc robot_description.cc
-          urdf_loader.cc simbody_arm.cc nominal_dynamics.cc $<TARGET_OBJECTS:blocksim_simbody>
+          urdf_loader.cc rigid_body_arm.cc nominal_dynamics.cc engines.cc
+          featherstone_engine.cc $<TARGET_OBJECTS:blocksim_simbody>
   PUBLIC_DEPS blocksim_framework
   PRIVATE_DEPS SimTKsimbody urdfdom::urdfdom_model console_bridge::console_bridge tinyxml)

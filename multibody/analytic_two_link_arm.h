@@ -10,7 +10,7 @@ namespace blocksim {
 ///   inputs:  tau [2]  joint torques [Nm]
 ///   outputs: q [2] [rad], qdot [2] [rad/s]   (no direct feedthrough)
 ///   state:   (q1, q2, q̇1, q̇2), zero by default
-/// The cross-check of SimbodyArm, and the faster plant for long studies.
+/// The cross-check of RigidBodyArm, and the faster plant for long studies.
 class AnalyticTwoLinkArm final : public LeafSystem {
  public:
   explicit AnalyticTwoLinkArm(const ArmModel& arm, std::string name = "arm");

@@ -1,5 +1,7 @@
 #include "multibody/nominal_dynamics.h"
 
+#include "multibody/engines.h"
+
 namespace blocksim {
 
 Eigen::MatrixXd NominalDynamics::MassMatrix(const ConstVectorView& q) const {
@@ -20,12 +22,12 @@ Eigen::VectorXd NominalDynamics::GravityVector(const ConstVectorView& q) const {
   return g;
 }
 
-SimbodyNominalDynamics::SimbodyNominalDynamics(const RobotDescription& robot)
-    : engine_(robot), num_joints_(engine_.num_joints()) {}
+RigidBodyNominalDynamics::RigidBodyNominalDynamics(const RobotDescription& robot, Engine engine)
+    : engine_(MakeDynamicsEngine(robot, engine)), num_joints_(engine_->num_joints()) {}
 
-SimbodyNominalDynamics::~SimbodyNominalDynamics() = default;
+RigidBodyNominalDynamics::~RigidBodyNominalDynamics() = default;
 
-SimbodyNominalDynamics::WorkspacePtr SimbodyNominalDynamics::Take() const {
+RigidBodyNominalDynamics::WorkspacePtr RigidBodyNominalDynamics::Take() const {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!pool_.empty()) {
@@ -34,38 +36,40 @@ SimbodyNominalDynamics::WorkspacePtr SimbodyNominalDynamics::Take() const {
       return w;
     }
   }
-  return engine_.MakeWorkspace();
+  return engine_->MakeWorkspace();
 }
 
-void SimbodyNominalDynamics::Give(WorkspacePtr w) const {
+void RigidBodyNominalDynamics::Give(WorkspacePtr w) const {
   std::lock_guard<std::mutex> lock(mutex_);
   pool_.push_back(std::move(w));
 }
 
-// An Eigen::Ref to a vector is contiguous (inner stride 1), so its data() is what Simbody reads.
-void SimbodyNominalDynamics::CalcMassMatrix(const ConstVectorView& q,
+// An Eigen::Ref to a vector is contiguous (inner stride 1), so its data() is what the engine reads.
+void RigidBodyNominalDynamics::CalcMassMatrix(const ConstVectorView& q,
                                             Eigen::Ref<Eigen::MatrixXd> m) const {
   WorkspacePtr w = Take();
   if (m.outerStride() == num_joints_) {
-    engine_.CalcMassMatrix(*w, q.data(), m.data());
+    engine_->CalcMassMatrix(*w, q.data(), m.data());
   } else {  // a block of a larger matrix
     Eigen::MatrixXd whole(num_joints_, num_joints_);
-    engine_.CalcMassMatrix(*w, q.data(), whole.data());
+    engine_->CalcMassMatrix(*w, q.data(), whole.data());
     m = whole;
   }
   Give(std::move(w));
 }
 
-void SimbodyNominalDynamics::CalcBias(const ConstVectorView& q, const ConstVectorView& qdot,
+void RigidBodyNominalDynamics::CalcBias(const ConstVectorView& q, const ConstVectorView& qdot,
                                       Eigen::Ref<Eigen::VectorXd> bias) const {
   WorkspacePtr w = Take();
-  engine_.CalcBias(*w, q.data(), qdot.data(), bias.data());
+  engine_->CalcBias(*w, q.data(), qdot.data(), bias.data());
   Give(std::move(w));
 }
 
-void SimbodyNominalDynamics::CalcGravity(const ConstVectorView& q,
+void RigidBodyNominalDynamics::CalcGravity(const ConstVectorView& q,
                                          Eigen::Ref<Eigen::VectorXd> g) const {
-  CalcBias(q, Eigen::VectorXd::Zero(num_joints_), g);
+  WorkspacePtr w = Take();
+  engine_->CalcGravity(*w, q.data(), g.data());
+  Give(std::move(w));
 }
 
 }  // namespace blocksim

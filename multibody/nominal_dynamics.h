@@ -4,15 +4,15 @@
 // only this interface, never a concrete arm, so the model they are given may differ from the
 // plant (a deliberately wrong model is a robustness test).
 //
-// Two implementations: TwoLinkModel (eq. 67 in closed form) and SimbodyNominalDynamics (any
-// RobotDescription, e.g. from a URDF file, computed by Simbody). Both are thread-safe.
+// Two implementations: TwoLinkModel (eq. 67 in closed form) and RigidBodyNominalDynamics (any
+// RobotDescription, e.g. from a URDF file, computed by a DynamicsEngine). Both are thread-safe.
 #include <Eigen/Dense>
 #include <memory>
 #include <mutex>
 #include <vector>
 
 #include "multibody/robot_description.h"
-#include "multibody/simbody_engine.h"
+#include "multibody/dynamics_engine.h"
 
 namespace blocksim {
 
@@ -36,12 +36,14 @@ class NominalDynamics {
   Eigen::VectorXd GravityVector(const ConstVectorView& q) const;
 };
 
-/// The nominal dynamics of a RobotDescription (for example LoadUrdf's), computed by Simbody:
-/// M(q) by Simbody's calcM, the bias by its inverse-dynamics operator at zero acceleration.
-class SimbodyNominalDynamics final : public NominalDynamics {
+/// The nominal dynamics of a RobotDescription (for example LoadUrdf's), computed by `engine`
+/// (multibody/engines.h): M(q) by the composite rigid-body algorithm (Simbody: calcM), the bias
+/// by inverse dynamics at zero acceleration.
+class RigidBodyNominalDynamics final : public NominalDynamics {
  public:
-  explicit SimbodyNominalDynamics(const RobotDescription& robot);
-  ~SimbodyNominalDynamics() override;
+  explicit RigidBodyNominalDynamics(const RobotDescription& robot,
+                                    Engine engine = Engine::kFeatherstone);
+  ~RigidBodyNominalDynamics() override;
 
   int num_joints() const override { return num_joints_; }
   void CalcMassMatrix(const ConstVectorView& q, Eigen::Ref<Eigen::MatrixXd> m) const override;
@@ -50,11 +52,11 @@ class SimbodyNominalDynamics final : public NominalDynamics {
   void CalcGravity(const ConstVectorView& q, Eigen::Ref<Eigen::VectorXd> g) const override;
 
  private:
-  using WorkspacePtr = std::unique_ptr<SimbodyEngine::Workspace>;
+  using WorkspacePtr = std::unique_ptr<DynamicsEngine::Workspace>;
   WorkspacePtr Take() const;  // a free workspace from the pool, or a new one
   void Give(WorkspacePtr w) const;
 
-  SimbodyEngine engine_;
+  std::unique_ptr<DynamicsEngine> engine_;
   int num_joints_;
   mutable std::mutex mutex_;  // guards the pool: concurrent calls each take their own workspace
   mutable std::vector<WorkspacePtr> pool_;

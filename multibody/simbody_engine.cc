@@ -1,9 +1,5 @@
 #include "multibody/simbody_engine.h"
 
-#include <algorithm>
-#include <cmath>
-#include <initializer_list>
-#include <limits>
 #include <vector>
 
 #include "multibody/simbody_model.h"
@@ -11,32 +7,14 @@
 namespace blocksim {
 
 namespace {
-struct ModelWorkspace final : SimbodyEngine::Workspace {
+struct ModelWorkspace final : DynamicsEngine::Workspace {
   explicit ModelWorkspace(SimbodyModel::Workspace w) : w(std::move(w)) {}
   SimbodyModel::Workspace w;
 };
-SimbodyModel::Workspace& Of(SimbodyEngine::Workspace& w) {
+SimbodyModel::Workspace& Of(DynamicsEngine::Workspace& w) {
   return static_cast<ModelWorkspace&>(w).w;
 }
 
-bool AllFinite(const double* v, int n) {
-  for (int j = 0; j < n; ++j)
-    if (!std::isfinite(v[j])) return false;
-  return true;
-}
-
-// A state that is not finite (a diverged run) gives NaN, as the closed-form model does, and
-// never reaches Simbody, which throws from deep inside (a NaN inertia) instead.
-bool FillNanUnlessFinite(std::initializer_list<const double*> inputs, int n, double* out,
-                         int out_size) {
-  for (const double* v : inputs) {
-    if (!AllFinite(v, n)) {
-      std::fill(out, out + out_size, std::numeric_limits<double>::quiet_NaN());
-      return true;
-    }
-  }
-  return false;
-}
 }  // namespace
 
 SimbodyEngine::SimbodyEngine(const RobotDescription& robot)
@@ -44,7 +22,7 @@ SimbodyEngine::SimbodyEngine(const RobotDescription& robot)
 
 SimbodyEngine::~SimbodyEngine() = default;
 
-std::unique_ptr<SimbodyEngine::Workspace> SimbodyEngine::MakeWorkspace() const {
+std::unique_ptr<DynamicsEngine::Workspace> SimbodyEngine::MakeWorkspace() const {
   return std::make_unique<ModelWorkspace>(model_->MakeWorkspace());
 }
 

@@ -26,7 +26,7 @@ add_test(NAME install_and_find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties(install_and_find_package PROPERTIES LABELS "install" TIMEOUT 600)
-blocksim_add_test(multibody_tests SOURCES multibody/arm_test.cc multibody/urdf_test.cc multibody/urdf_errors_test.cc
+blocksim_add_test(multibody_tests SOURCES multibody/arm_test.cc multibody/urdf_test.cc multibody/urdf_errors_test.cc multibody/featherstone_test.cc
   LIBS blocksim LABELS unit)
 target_compile_definitions(multibody_tests PRIVATE BLOCKSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 blocksim_add_test(actuators_tests SOURCES actuators/actuators_test.cc LIBS blocksim LABELS unit)

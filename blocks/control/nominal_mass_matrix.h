@@ -14,7 +14,7 @@ namespace blocksim {
 ///   inputs:  q [n]
 ///   outputs: M_n [n²], g_n [n²]   (column-major; direct feedthrough on q)
 /// Any model: the closed form of eq. 67 (TwoLinkModel) or Simbody's of a URDF file
-/// (SimbodyNominalDynamics), which need not be the plant's.
+/// (RigidBodyNominalDynamics), which need not be the plant's.
 class NominalMassMatrix final : public LeafSystem {
  public:
   explicit NominalMassMatrix(std::shared_ptr<const NominalDynamics> model,

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
     for (const LinkDescription& l : robot.links) {
       std::printf("  %s mass %.17g kg com %s\n", l.name.c_str(), l.mass_kg, Vec(l.com_m).c_str());
     }
-    const SimbodyNominalDynamics dynamics(robot);
+    const RigidBodyNominalDynamics dynamics(robot, Engine::kSimbody);
     const Eigen::MatrixXd m = dynamics.MassMatrix(q);
     const Eigen::VectorXd bias = dynamics.Bias(q, qdot), gravity = dynamics.GravityVector(q);
     PrintRow("q", q);

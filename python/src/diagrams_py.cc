@@ -154,6 +154,8 @@ void BindRobotTracking(py::module_& m) {
 
   BindFields(py::class_<RobotSetup>(m, "RobotSetup"));
   m.def("PaperActuatorsAndGains", &PaperActuatorsAndGains, "plant"_a, "nominal"_a);
+  m.def("UseEngine", &UseEngine, "setup"_a, "nominal"_a, "engine"_a,
+        "Puts the plant's arm and the controller's model (of `nominal`) on `engine`.");
   BindFields(py::class_<RobotRunOptions>(m, "RobotRunOptions"));
   BindFields(py::class_<RobotParams>(m, "RobotParams"))
       .def_readwrite("setup", &RobotParams::setup, "plant and controller together");

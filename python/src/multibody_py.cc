@@ -2,10 +2,11 @@
 // interface (implementable in Python) and the two arm blocks.
 #include "multibody/analytic_two_link_arm.h"
 #include "multibody/arm_model.h"
+#include "multibody/engines.h"
 #include "multibody/kinematics.h"
 #include "multibody/nominal_dynamics.h"
 #include "multibody/robot_description.h"
-#include "multibody/simbody_arm.h"
+#include "multibody/rigid_body_arm.h"
 #include "multibody/two_link_model.h"
 #include "multibody/urdf_loader.h"
 #include "python/src/bindings.h"
@@ -159,17 +160,22 @@ void BindDynamics(py::module_& m) {
       .def("Acceleration", &TwoLinkModel::Acceleration, "q"_a, "qdot"_a, "tau"_a)
       .def("CoriolisTimesVelocity", &TwoLinkModel::CoriolisTimesVelocity, "q"_a, "qdot"_a)
       .def("Energy", &TwoLinkModel::Energy, "q"_a, "qdot"_a);
-  py::class_<SimbodyNominalDynamics, NominalDynamics>(m, "SimbodyNominalDynamics")
-      .def(py::init<const RobotDescription&>(), "robot"_a);
+  BindEnum(m, "Engine", EngineNames());
+  py::class_<RigidBodyNominalDynamics, NominalDynamics>(m, "RigidBodyNominalDynamics")
+      .def(py::init<const RobotDescription&, Engine>(), "robot"_a,
+           "engine"_a = Engine::kFeatherstone);
 
   py::class_<AnalyticTwoLinkArm, LeafSystem>(m, "AnalyticTwoLinkArm")
       .def(py::init<const ArmModel&, std::string>(), "arm"_a, "name"_a = "arm")
       .def("model", &AnalyticTwoLinkArm::model, py::return_value_policy::reference_internal);
-  py::class_<SimbodyArm, LeafSystem>(m, "SimbodyArm")
-      .def(py::init<const RobotDescription&, std::string>(), "robot"_a, "name"_a = "arm")
-      .def(py::init<const ArmModel&, std::string>(), "arm"_a, "name"_a = "arm")
-      .def("num_joints", &SimbodyArm::num_joints)
-      .def("robot", &SimbodyArm::robot, py::return_value_policy::copy);
+  py::class_<RigidBodyArm, LeafSystem>(m, "RigidBodyArm")
+      .def(py::init<const RobotDescription&, Engine, std::string>(), "robot"_a,
+           "engine"_a = Engine::kFeatherstone, "name"_a = "arm")
+      .def(py::init<const ArmModel&, Engine, std::string>(), "arm"_a, "engine"_a,
+           "name"_a = "arm")
+      .def("num_joints", &RigidBodyArm::num_joints)
+      .def("engine", &RigidBodyArm::engine_kind)
+      .def("robot", &RigidBodyArm::robot, py::return_value_policy::copy);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The arm: Simbody against the closed form of eq. 67, mass-matrix properties, energy,
+// The arm: both engines against the closed form of eq. 67, mass-matrix properties, energy,
 // kinematics against its own inverse and finite differences, and parameter checks.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include "framework/simulator.h"
 #include "multibody/analytic_two_link_arm.h"
 #include "multibody/kinematics.h"
-#include "multibody/simbody_arm.h"
+#include "multibody/rigid_body_arm.h"
 #include "tests/multibody/arm_checks.h"
 
 namespace blocksim {
@@ -20,12 +20,17 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 void ExpectArmsAgree(const ArmModel& model) {
-  EXPECT_LT(WorstRelativeDifference(SimbodyArm(model), AnalyticTwoLinkArm(model), 7, 1000), 1e-9);
+  const AnalyticTwoLinkArm closed_form(model);
+  EXPECT_LT(WorstRelativeDifference(RigidBodyArm(model, Engine::kSimbody), closed_form, 7, 1000),
+            1e-9);
+  EXPECT_LT(
+      WorstRelativeDifference(RigidBodyArm(model, Engine::kFeatherstone), closed_form, 7, 1000),
+      1e-12);
 }
 
-TEST(Arms, SimbodyMatchesClosedFormOnRandomStates) { ExpectArmsAgree(ArmModel::ScorbotPaper()); }
+TEST(Arms, EnginesMatchClosedFormOnRandomStates) { ExpectArmsAgree(ArmModel::ScorbotPaper()); }
 
-TEST(Arms, SimbodyMatchesClosedFormWithPayload) {
+TEST(Arms, EnginesMatchClosedFormWithPayload) {
   ArmModel model = ArmModel::ScorbotPaper();
   model.payload_kg = 1.8;
   ExpectArmsAgree(model);
@@ -72,9 +77,7 @@ TEST(TwoLinkModel, GravityIsMinusGradientOfPotential) {
   }
 }
 
-template <class Arm>
-double EnergyDrift() {
-  const Arm arm(ArmModel::ScorbotPaper());
+double EnergyDrift(const System& arm) {
   const TwoLinkModel model(ArmModel::ScorbotPaper());
   const Vector x0 = (Vector(4) << 0.3, 0.5, 1.0, -1.0).finished();
   const double e0 = model.Energy(x0.head<2>(), x0.tail<2>());
@@ -82,13 +85,17 @@ double EnergyDrift() {
   return std::abs(model.Energy(x1.head<2>(), x1.tail<2>()) - e0) / std::abs(e0);
 }
 
-TEST(Arms, FreeSimbodyArmConservesEnergy) { EXPECT_LT(EnergyDrift<SimbodyArm>(), 1e-8); }
-TEST(Arms, FreeAnalyticArmConservesEnergy) { EXPECT_LT(EnergyDrift<AnalyticTwoLinkArm>(), 1e-8); }
+TEST(Arms, FreeArmsConserveEnergy) {
+  const ArmModel paper = ArmModel::ScorbotPaper();
+  EXPECT_LT(EnergyDrift(RigidBodyArm(paper, Engine::kSimbody)), 1e-8);
+  EXPECT_LT(EnergyDrift(RigidBodyArm(paper, Engine::kFeatherstone)), 1e-8);
+  EXPECT_LT(EnergyDrift(AnalyticTwoLinkArm(paper)), 1e-8);
+}
 
 TEST(ArmModel, RejectsBadMassesAndLengthsNamingTheField) {
   ArmModel model = ArmModel::ScorbotPaper();
   model.links[1].mass_kg = -1;
-  EXPECT_THAT([&] { SimbodyArm arm(model, "arm"); },
+  EXPECT_THAT([&] { RigidBodyArm arm(model, Engine::kSimbody, "arm"); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   AllOf(HasSubstr("links[1].mass_kg = -1"), HasSubstr("> 0"))));
   model = ArmModel::ScorbotPaper();

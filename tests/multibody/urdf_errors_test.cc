@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "multibody/nominal_dynamics.h"
-#include "multibody/simbody_arm.h"
+#include "multibody/rigid_body_arm.h"
 #include "multibody/urdf_loader.h"
 #include "tests/multibody/urdf_text.h"
 
@@ -159,7 +159,7 @@ TEST(UrdfErrors, MasslessFrameWeldedToABodyIsFine) {
                       "<link name=\"frame\"/>\n"),
                 "ok.urdf");
   EXPECT_EQ(robot.num_joints(), 1);
-  const SimbodyNominalDynamics simbody(robot);
+  const RigidBodyNominalDynamics simbody(robot, Engine::kSimbody);
   EXPECT_NEAR(simbody.MassMatrix(Eigen::VectorXd::Zero(1))(0, 0), 0.01, 1e-15);  // m r²
 }
 
@@ -167,7 +167,7 @@ TEST(UrdfErrors, RobotWithoutMovableJointIsRefusedByThePlant) {
   const RobotDescription robot =
       ParseUrdf(Robot(Joint("w", "fixed", "world", "a") + Link("a", 1)), "still.urdf");
   EXPECT_THAT(
-      [&] { SimbodyArm arm(robot, "arm"); },
+      [&] { RigidBodyArm arm(robot, Engine::kSimbody, "arm"); },
       ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("arm"), HasSubstr("no movable joint"))));
 }
 

@@ -13,7 +13,7 @@
 #include "framework/simulator.h"
 #include "multibody/analytic_two_link_arm.h"
 #include "multibody/nominal_dynamics.h"
-#include "multibody/simbody_arm.h"
+#include "multibody/rigid_body_arm.h"
 #include "multibody/simbody_engine.h"
 #include "multibody/two_link_model.h"
 #include "multibody/urdf_loader.h"
@@ -40,7 +40,7 @@ TEST(Urdf, PaperArmLoadsWithItsJointsAndMasses) {
 }
 
 TEST(Urdf, SimbodyNominalModelOfThePaperArmEqualsTheClosedForm) {
-  const SimbodyNominalDynamics simbody(LoadUrdf(kModels + "/scorbot_2link.urdf"));
+  const RigidBodyNominalDynamics simbody(LoadUrdf(kModels + "/scorbot_2link.urdf"), Engine::kSimbody);
   const TwoLinkModel closed(ArmModel::ScorbotPaper());
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-3, 3);
@@ -71,7 +71,7 @@ TEST(Urdf, SimbodyGivesNanForAStateThatIsNotFinite) {
     EXPECT_TRUE(std::isnan(bias[0]) && std::isnan(bias[1])) << bad;
     EXPECT_TRUE(std::isnan(engine.CalcEnergy(*workspace, q, finite))) << bad;
   }
-  const SimbodyNominalDynamics nominal(robot);
+  const RigidBodyNominalDynamics nominal(robot, Engine::kSimbody);
   const TwoLinkModel closed(ArmModel::ScorbotPaper());
   const Eigen::Vector2d q(0.3, -1.2);
   EXPECT_LT((nominal.MassMatrix(q) - closed.MassMatrix(q)).cwiseAbs().maxCoeff(), 1e-10);
@@ -89,7 +89,7 @@ TEST(Urdf, NominalInterfaceOfTheClosedFormAgreesWithItsFixedSizeForm) {
 }
 
 TEST(Urdf, SimbodyNominalModelGivesTheSameAnswerOnManyThreads) {
-  const SimbodyNominalDynamics simbody(LoadUrdf(kModels + "/three_link_arm.urdf"));
+  const RigidBodyNominalDynamics simbody(LoadUrdf(kModels + "/three_link_arm.urdf"), Engine::kSimbody);
   const Eigen::Vector3d q(0.2, -0.4, 0.9), qdot(0.1, 0.3, -0.2);
   const Eigen::MatrixXd m0 = simbody.MassMatrix(q);
   const Eigen::VectorXd b0 = simbody.Bias(q, qdot);
@@ -107,15 +107,15 @@ TEST(Urdf, SimbodyNominalModelGivesTheSameAnswerOnManyThreads) {
 }
 
 TEST(Urdf, PlantFromTheFileMatchesTheClosedFormOnRandomStates) {
-  const SimbodyArm urdf(LoadUrdf(kModels + "/scorbot_2link.urdf"));
+  const RigidBodyArm urdf(LoadUrdf(kModels + "/scorbot_2link.urdf"), Engine::kSimbody);
   EXPECT_LT(WorstRelativeDifference(urdf, AnalyticTwoLinkArm(ArmModel::ScorbotPaper()), 3, 500),
             1e-9);
 }
 
 // Open loop, the same torques: the file's arm and today's ArmModel arm stay together.
 TEST(Urdf, PlantFromTheFileReproducesTheArmModelPlantOpenLoop) {
-  const SimbodyArm urdf(LoadUrdf(kModels + "/scorbot_2link.urdf"));
-  const SimbodyArm model(ArmModel::ScorbotPaper());
+  const RigidBodyArm urdf(LoadUrdf(kModels + "/scorbot_2link.urdf"), Engine::kSimbody);
+  const RigidBodyArm model(ArmModel::ScorbotPaper(), Engine::kSimbody);
   Vector final[2];
   const System* arms[2] = {&urdf, &model};
   for (int k = 0; k < 2; ++k) {
@@ -133,7 +133,7 @@ TEST(Urdf, PlantFromTheFileReproducesTheArmModelPlantOpenLoop) {
 TEST(Urdf, PayloadAddedToTheLastLinkMatchesTheClosedForm) {
   RobotDescription robot = LoadUrdf(kModels + "/scorbot_2link.urdf");
   robot.AddPointMass("forearm", {0.41, 0, 0}, 1.8);
-  const SimbodyNominalDynamics simbody(robot);
+  const RigidBodyNominalDynamics simbody(robot, Engine::kSimbody);
   ArmModel arm = ArmModel::ScorbotPaper();
   arm.payload_kg = 1.8;
   const TwoLinkModel closed(arm);
@@ -175,7 +175,7 @@ TEST(Urdf, PendulumWithFullInertiaAndObliqueAxisMatchesTheClosedForm) {
             Link("bob", mass, com_s.str(), inertia_attr.str(), rpy_i.str()));
   const RobotDescription robot = ParseUrdf(xml, "pendulum.urdf");
   EXPECT_EQ(robot.movable_joints()[0]->limits.upper, 3.0);
-  const SimbodyNominalDynamics simbody(robot);
+  const RigidBodyNominalDynamics simbody(robot, Engine::kSimbody);
 
   const Eigen::Matrix3d r_i = rot(rpy_inertial), r0 = rot(rpy_origin);
   const Eigen::Matrix3d i_com = r_i * inertia * r_i.transpose();
@@ -202,7 +202,7 @@ TEST(Urdf, CartPoleWithAPrismaticJointMatchesTheClosedForm) {
                   "<limit lower=\"-1\" upper=\"1\" effort=\"50\" velocity=\"1\"/>") +
             Link("cart", mc) + Joint("hinge", "continuous", "cart", "pole", "0 -1 0") +
             Link("pole", m, "0.6 0 0"));
-  const SimbodyNominalDynamics simbody(ParseUrdf(xml, "cart_pole.urdf"));
+  const RigidBodyNominalDynamics simbody(ParseUrdf(xml, "cart_pole.urdf"), Engine::kSimbody);
   for (double theta = -3; theta <= 3; theta += 0.5) {
     const double s = std::sin(theta), c = std::cos(theta), x = 0.2, xdot = -0.7, thetadot = 1.3;
     Eigen::Matrix2d mm;
@@ -229,7 +229,7 @@ TEST(Urdf, ThreeLinkArmLoadsItsJointsLimitsAndToolFrame) {
 
 // Without friction or input, the free 3-joint arm keeps its energy (RK45, tight tolerances).
 TEST(Urdf, FreeThreeLinkArmConservesEnergy) {
-  const SimbodyArm arm(LoadUrdf(kModels + "/three_link_arm.urdf"));
+  const RigidBodyArm arm(LoadUrdf(kModels + "/three_link_arm.urdf"), Engine::kSimbody);
   auto workspace = arm.engine().MakeWorkspace();
   auto energy = [&](const Vector& x) {
     return arm.engine().CalcEnergy(*workspace, x.data(), x.data() + 3);

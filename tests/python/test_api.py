@@ -117,9 +117,14 @@ def test_robot_descriptions_by_hand_and_from_text():
                      '<inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>\n</robot>', "r.urdf")
 
 
-def test_robot_plant_holds_at_its_holding_current():
+@pytest.mark.parametrize("engine", ["featherstone", "simbody"])
+def test_robot_plant_holds_at_its_holding_current(engine):
     robot = bs.LoadUrdf(str(ROOT / "models" / "three_link_arm.urdf"))
     setup = bs.PaperActuatorsAndGains(robot, robot)
+    assert setup.plant.engine == bs.Engine.kFeatherstone  # the default for a URDF robot
+    if engine == "simbody":
+        bs.UseEngine(setup, robot, bs.Engine.kSimbody)
+        assert setup.plant.engine == bs.Engine.kSimbody
     params = setup.plant
     assert params.num_joints() == 3
     params.Validate()

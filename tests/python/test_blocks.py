@@ -244,15 +244,19 @@ def test_two_link_model_and_kinematics():
         kin.Inverse(np.array([10.0, 0.0]))
 
 
-def test_urdf_model_simbody_dynamics_and_arm_blocks(tmp_path):
+def test_urdf_model_dynamics_on_both_engines_and_arm_blocks(tmp_path):
     robot = bs.LoadUrdf(str(pathlib_root() / "models" / "scorbot_2link.urdf"))
     assert robot.num_joints() == 2 and len(robot.movable_joint_names()) == 2
-    nominal = bs.SimbodyNominalDynamics(robot)
     closed = bs.TwoLinkModel(bs.ArmModel.ScorbotPaper())
     q = np.array([0.2, 0.5])
-    np.testing.assert_allclose(nominal.MassMatrix(q), closed.MassMatrix(q), rtol=1e-9, atol=1e-12)
-    np.testing.assert_allclose(nominal.GravityVector(q), closed.GravityVector(q), rtol=1e-9, atol=1e-12)
-    for arm in (bs.SimbodyArm(robot), bs.AnalyticTwoLinkArm(bs.ArmModel.ScorbotPaper()), bs.SimbodyArm(bs.ArmModel.ScorbotPaper())):
+    for engine in (bs.Engine.kSimbody, bs.Engine.kFeatherstone):
+        nominal = bs.RigidBodyNominalDynamics(robot, engine)
+        np.testing.assert_allclose(nominal.MassMatrix(q), closed.MassMatrix(q), rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(nominal.GravityVector(q), closed.GravityVector(q), rtol=1e-9, atol=1e-12)
+    arms = (bs.RigidBodyArm(robot), bs.RigidBodyArm(robot, bs.Engine.kSimbody), bs.AnalyticTwoLinkArm(bs.ArmModel.ScorbotPaper()),
+            bs.RigidBodyArm(bs.ArmModel.ScorbotPaper(), bs.Engine.kSimbody))
+    assert arms[0].engine() == bs.Engine.kFeatherstone
+    for arm in arms:
         assert arm.num_continuous_states() == 4
         c = arm.CreateDefaultContext()
         c.SetContinuousState(np.array([0.2, 0.5, 0.0, 0.0]))
