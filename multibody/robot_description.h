@@ -52,6 +52,9 @@ struct RobotDescription {
   std::vector<LinkDescription> links;    // root first, then in the order of `joints`' children
   std::vector<JointDescription> joints;  // each after its parent's joint (depth first)
   Vec3 gravity_m_s2{0, 0, -9.81};
+  /// What the loader accepted by a convention of Drake and Gazebo that URDF itself does not
+  /// state (an undeclared "world", a missing <limit>), one line each naming the joint.
+  std::vector<std::string> warnings;
 
   /// The movable joints in `joints` order: generalized coordinate j is movable_joints()[j].
   int num_joints() const;

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -58,7 +59,8 @@ LinkDescription DescribeLink(const urdf::Link& link) {
   return d;
 }
 
-JointDescription DescribeJoint(const urdf::Joint& joint, const std::string& where) {
+JointDescription DescribeJoint(const urdf::Joint& joint, const std::string& where,
+                               const std::set<std::string>& without_position_limits) {
   JointDescription d;
   d.name = joint.name;
   d.parent = joint.parent_link_name;
@@ -98,7 +100,8 @@ JointDescription DescribeJoint(const urdf::Joint& joint, const std::string& wher
   }
   if (joint.limits) {
     d.limits.has_position_limits =
-        d.type == JointType::kRevolute || d.type == JointType::kPrismatic;
+        (d.type == JointType::kRevolute || d.type == JointType::kPrismatic) &&
+        !without_position_limits.count(joint.name);
     d.limits.lower = joint.limits->lower;
     d.limits.upper = joint.limits->upper;
     d.limits.effort = joint.limits->effort;
@@ -258,6 +261,63 @@ void CheckNumbers(const TiXmlElement& robot, const std::string& source) {
   }
 }
 
+// The conventions of Drake's and Gazebo's files that urdfdom refuses, made explicit in `robot`
+// before urdfdom sees it: <link name="world"/> declared when a joint names it as its parent but
+// no link is called so, and every revolute or prismatic joint given a <limit> with an effort and
+// a velocity (0: not given). The joints left without position limits go into
+// `without_position_limits`; each change is one line in `warnings`.
+void AcceptCommonConventions(TiXmlElement& robot, const std::string& source,
+                             std::vector<std::string>& warnings,
+                             std::set<std::string>& without_position_limits) {
+  bool world_declared = false;
+  for (const TiXmlElement* l = robot.FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link")) {
+    const char* name = l->Attribute("name");
+    world_declared = world_declared || (name && std::string(name) == "world");
+  }
+  for (TiXmlElement* j = robot.FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* name = j->Attribute("name");
+    const char* type = j->Attribute("type");
+    if (!name || !type) continue;  // CheckTree and urdfdom name what is missing
+    const std::string who =
+        source + ":" + std::to_string(j->Row()) + ": joint '" + name + "': ";
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    if (!world_declared && parent_link && std::string(parent_link) == "world") {
+      TiXmlElement world("link");
+      world.SetAttribute("name", "world");
+      robot.InsertEndChild(world);
+      world_declared = true;
+      warnings.push_back(who + "parent link 'world' is not declared: taken as the fixed world");
+    }
+    if (std::string(type) != "revolute" && std::string(type) != "prismatic") continue;
+    TiXmlElement* limit = j->FirstChildElement("limit");
+    const bool had_limit = limit != nullptr;
+    if (!had_limit) {
+      TiXmlElement unlimited("limit");
+      j->InsertEndChild(unlimited);
+      limit = j->FirstChildElement("limit");
+    }
+    std::vector<std::string> missing;
+    for (const char* attribute : {"effort", "velocity"}) {
+      if (!limit->Attribute(attribute)) {
+        limit->SetAttribute(attribute, "0");
+        missing.push_back(attribute);
+      }
+    }
+    if (!limit->Attribute("lower") && !limit->Attribute("upper")) {
+      without_position_limits.insert(name);
+      missing.insert(missing.begin(), "lower and upper");
+    }
+    if (missing.empty()) continue;
+    std::string what;
+    for (std::size_t k = 0; k < missing.size(); ++k)
+      what += (k == 0 ? "" : k + 1 == missing.size() ? " and " : ", ") + missing[k];
+    warnings.push_back(who + (had_limit ? "<limit> without " + what : std::string("no <limit>")) +
+                       ": taken as unlimited");
+  }
+}
+
 // urdfdom's model of a file the checks above passed; its messages (console_bridge, one handler
 // for the process) collected into the error.
 urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const std::string& xml, const std::string& source) {
@@ -293,8 +353,11 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
     msg << source << ":" << doc.ErrorRow() << ": malformed XML: " << doc.ErrorDesc();
     throw std::invalid_argument(msg.str());
   }
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw std::invalid_argument(source + ": no <robot> element: not a URDF file");
+  std::vector<std::string> warnings;
+  std::set<std::string> without_position_limits;
+  AcceptCommonConventions(*robot, source, warnings, without_position_limits);
   CheckTree(*robot, source);  // names every link and joint, which CheckNumbers relies on
   CheckNumbers(*robot, source);
   // The file's order of joints, which urdfdom (a map by name) does not keep.
@@ -305,11 +368,14 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
       file_order.emplace(name, static_cast<int>(file_order.size()));
   }
 
-  const urdf::ModelInterfaceSharedPtr model = ParseWithUrdfdom(xml, source);
+  TiXmlPrinter explicit_xml;
+  doc.Accept(&explicit_xml);
+  const urdf::ModelInterfaceSharedPtr model = ParseWithUrdfdom(explicit_xml.CStr(), source);
   RobotDescription d;
   d.name = model->getName();
   d.source = source;
   d.gravity_m_s2 = options.gravity_m_s2;
+  d.warnings = warnings;
   const urdf::LinkConstSharedPtr root = model->getRoot();
   if (!root) throw std::invalid_argument(source + ": no root link");
   d.root_link = root->name;
@@ -332,7 +398,7 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source,
       continue;
     }
     const urdf::JointSharedPtr& joint = children[next++];
-    d.joints.push_back(DescribeJoint(*joint, source));
+    d.joints.push_back(DescribeJoint(*joint, source, without_position_limits));
     // CheckTree made sure the child exists and has this one parent, so the walk ends.
     const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
     d.links.push_back(DescribeLink(*child));

@@ -5,6 +5,12 @@
 // link is "world" or is welded to ground. Generalized coordinates are the movable joints in
 // depth-first order from the root, each link's child joints in the order the file lists them.
 //
+// Accepted as Drake and Gazebo accept them, each with one line in RobotDescription::warnings
+// naming the joint: a joint whose parent is "world" when no <link name="world"/> is declared
+// (the fixed world), a revolute or prismatic joint without <limit>, a <limit> without velocity
+// or effort, and one without lower and upper (unlimited: none is enforced anyway). Ignored:
+// <dynamics> (the plant's friction is the actuators' model), visuals, collisions, transmissions.
+//
 // Anything unsupported or wrong throws std::invalid_argument naming the file and the line (for
 // malformed XML), the link or the joint: a missing file, malformed XML, a floating, planar or
 // mimic joint, a missing parent, a closed loop, a negative mass, a non-physical inertia, a zero

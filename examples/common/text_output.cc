@@ -42,4 +42,8 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& t
   }
 }
 
+void PrintWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
 }  // namespace blocksim

@@ -2,6 +2,7 @@
 // Numbers and files as the programs write them (tables, reports, CSV, scripts).
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace blocksim {
 
@@ -14,5 +15,7 @@ std::string CsvField(const std::string& text);
 /// Writes `text` to `path` through `path`.part and a rename, so that a failure leaves the old
 /// file or none, never half of one. Throws std::runtime_error naming the file.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
+/// Each of `warnings` as "warning: …" on stderr (a loader's RobotDescription::warnings).
+void PrintWarnings(const std::vector<std::string>& warnings);
 
 }  // namespace blocksim

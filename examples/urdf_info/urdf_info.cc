@@ -1,12 +1,16 @@
 // Prints the model a URDF file loads to, so that a user can check their file: each movable joint
 // (name, type, axis, limits), each link's mass, then M(q) and C(q, q̇) q̇ + G(q) at the given
-// state (default zeros), computed by Simbody, with 17 significant digits.
+// state (default zeros), computed by the engine chosen (--engine, default featherstone), with 17
+// significant digits. What the file states only by a convention of Drake or Gazebo (an
+// undeclared world, a missing limit) is one warning line each on stderr.
 //   build/examples/urdf_info models/three_link_arm.urdf --q 0.1,0.2,0.3 --qdot 0,0,1
 // A bad file or state prints one line naming the culprit and exits with code 2.
 #include <cstdio>
 #include <iostream>
 
 #include "examples/common/command_line.h"
+#include "examples/common/text_output.h"
+#include "multibody/engines.h"
 #include "multibody/nominal_dynamics.h"
 #include "multibody/urdf_loader.h"
 
@@ -32,6 +36,7 @@ int main(int argc, char** argv) {
   CLI::App app("blocksim example: what a URDF file loads to");
   std::string path;
   std::vector<double> q_arg, qdot_arg, gravity_arg{0, 0, -9.81};
+  std::string engine = "featherstone";
   app.add_option("file", path, "URDF file")->required();
   app.add_option("--q", q_arg, "joint positions q1,q2,... [rad or m] (default zeros)")
       ->delimiter(',')
@@ -44,12 +49,15 @@ int main(int argc, char** argv) {
       ->check(cli::kFinite)
       ->expected(3)
       ->capture_default_str();
+  app.add_option("--engine", engine, JoinNames(EngineNames()))->capture_default_str();
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
   try {
     UrdfOptions options;
     options.gravity_m_s2 = {gravity_arg[0], gravity_arg[1], gravity_arg[2]};
+    const Engine dynamics_engine = ParseEngine(engine);
     const RobotDescription robot = LoadUrdf(path, options);
+    PrintWarnings(robot.warnings);
     const int n = robot.num_joints();
     if (n == 0) throw std::invalid_argument(path + ": the robot has no movable joint");
     auto state = [&](const std::vector<double>& v, const char* name) {
@@ -85,7 +93,8 @@ int main(int argc, char** argv) {
     for (const LinkDescription& l : robot.links) {
       std::printf("  %s mass %.17g kg com %s\n", l.name.c_str(), l.mass_kg, Vec(l.com_m).c_str());
     }
-    const RigidBodyNominalDynamics dynamics(robot, Engine::kSimbody);
+    const RigidBodyNominalDynamics dynamics(robot, dynamics_engine);
+    std::printf("dynamics by the %s engine:\n", engine.c_str());
     const Eigen::MatrixXd m = dynamics.MassMatrix(q);
     const Eigen::VectorXd bias = dynamics.Bias(q, qdot), gravity = dynamics.GravityVector(q);
     PrintRow("q", q);

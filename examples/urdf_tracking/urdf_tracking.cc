@@ -3,7 +3,8 @@
 // then the log, a figure of the tracking errors, the controller's diagram and the RMS per joint.
 //   build/examples/urdf_tracking --urdf models/three_link_arm.urdf --variant AF_DSMC_DF
 //                                --trajectory sine --duration 10 --out out/three_link
-// --nominal-urdf gives the controller another model than the plant's (a robustness test).
+// --nominal-urdf gives the controller another model than the plant's (a robustness test);
+// --engine simbody runs plant and model on Simbody instead of the Featherstone engine.
 // Exit code: 0 tracked, 1 diverged, 2 bad input (one line naming the culprit).
 #include <cstdio>
 #include <cstdlib>
@@ -80,7 +81,7 @@ bool DrawErrors(const fs::path& out, const std::string& csv, int n, const std::s
 
 struct Settings {
   std::string urdf, nominal_urdf, variant = "AF_DSMC_DF", trajectory = "sine",
-                                  out = "out/urdf_tracking", params;
+                                  out = "out/urdf_tracking", params, engine;
   double duration = 10, amplitude = 0.005, omega = 1.2566;
   bool print_params = false;
 };
@@ -103,6 +104,9 @@ void AddOptions(CLI::App& app, Settings& s) {
       ->check(cli::kPositive)
       ->capture_default_str();
   app.add_option("--out", s.out, "output folder")->capture_default_str();
+  app.add_option("--engine", s.engine,
+                 "the dynamics of plant and model: " + JoinNames(EngineNames()) +
+                     " (default: the params file's plant.engine, else featherstone)");
   app.add_option("--params", s.params,
                  "the robot's actuators, gains and run options (YAML; default: the .yaml beside "
                  "the URDF file, if there is one)");
@@ -111,17 +115,20 @@ void AddOptions(CLI::App& app, Settings& s) {
 }
 
 // The paper's actuators and gains on every joint, with the robot's own file over them (the
-// one given, else the one beside the URDF, if any). `s.params` is set to the file read.
+// one given, else the one beside the URDF, if any), and --engine over the file's. `s.params` is
+// set to the file read.
 RobotParams ParamsInForce(Settings& s, const RobotDescription& robot,
                           const RobotDescription& nominal) {
   if (s.params.empty() && fs::exists(RobotParamsPathFor(s.urdf)))
     s.params = RobotParamsPathFor(s.urdf);
+  RobotParams params;
   if (s.params.empty()) {
-    RobotParams params;
     params.setup = PaperActuatorsAndGains(robot, nominal);
-    return params;
+  } else {
+    params = ReadRobotParams(s.params, robot, nominal);
   }
-  return ReadRobotParams(s.params, robot, nominal);
+  if (!s.engine.empty()) UseEngine(params.setup, nominal, ParseEngine(s.engine));
+  return params;
 }
 
 // Runs and reports; the exit code: 0 tracked, 1 diverged.
@@ -147,6 +154,7 @@ int Track(const Settings& s, const RobotDescription& robot, const RobotParams& p
               s.trajectory.c_str(), s.duration);
   std::printf("  actuators and gains: %s\n",
               s.params.empty() ? "the paper's on every joint (no params file)" : s.params.c_str());
+  std::printf("  dynamics: %s engine\n", NameOf(EngineNames(), params.setup.plant.engine));
   const auto joints = robot.movable_joints();
   for (int j = 0; j < n; ++j) {
     std::printf("  %-12s RMS error %.4e rad, max %.4e rad\n", joints[j]->name.c_str(), r.rms_rad[j],
@@ -167,9 +175,12 @@ int main(int argc, char** argv) {
   AddOptions(app, s);
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
   try {
-    ParseVariant(s.variant);  // a bad name before anything is loaded or written
+    ParseVariant(s.variant);  // bad names before anything is loaded or written
+    if (!s.engine.empty()) ParseEngine(s.engine);
     const RobotDescription robot = LoadUrdf(s.urdf);
     const RobotDescription nominal = s.nominal_urdf.empty() ? robot : LoadUrdf(s.nominal_urdf);
+    PrintWarnings(robot.warnings);
+    if (!s.nominal_urdf.empty()) PrintWarnings(nominal.warnings);
     const RobotParams params = ParamsInForce(s, robot, nominal);
     if (s.print_params) {
       std::fputs(RobotParamsYaml(params).c_str(), stdout);

@@ -83,6 +83,57 @@ TEST(RobotTracking, ThreeJointArmTracksWithEveryEstimateInsideItsBounds) {
   }
 }
 
+// The largest |q_a − q_b| over two runs' tracking logs.
+double LargestDifference(const ClosedLoopRun& a, const ClosedLoopRun& b, int n) {
+  double worst = 0;
+  for (int j = 1; j <= n; ++j) {
+    const int ca = a.tracking.ColumnIndex("q" + std::to_string(j));
+    const int cb = b.tracking.ColumnIndex("q" + std::to_string(j));
+    for (std::size_t k = 0; k < std::min(a.tracking.num_samples(), b.tracking.num_samples()); ++k)
+      worst = std::max(worst, std::abs(a.tracking.value(k, ca) - b.tracking.value(k, cb)));
+  }
+  return worst;
+}
+
+// The 3-joint arm's closed loop, plant and model on each engine, for 1.5 s after a 0.5 s pre-roll.
+// The variants without a switching term follow one trajectory to 1e-9 rad. The sliding-mode ones
+// switch on surfaces that start at zero, at rest: there a difference at rounding level in any
+// model takes the two runs apart, as it does between Simbody and Simbody with every link mass
+// changed by 1 part in 1e14. The engines then differ by no more than that floor (a factor 10
+// for its spread; 20 s runs: docs/robots.md).
+TEST(RobotTracking, BothEnginesTrackTheSameWithinTheLoopsOwnSensitivity) {
+  const RobotDescription arm = LoadUrdf(kModels + "/three_link_arm.urdf");
+  RobotDescription nudged = arm;
+  for (LinkDescription& link : nudged.links) link.mass_kg *= 1 + 1e-14;
+  RobotRunOptions options;
+  options.preroll_s = 0.5;
+  options.logging.estimates_period_s = 0;
+  options.logging.w2_period_s = 0;
+  auto run = [&](const RobotDescription& robot, Engine engine, Variant variant) {
+    RobotSetup setup = ReadRobotParams(kModels + "/three_link_arm.yaml", robot, robot).setup;
+    UseEngine(setup, robot, engine);
+    ClosedLoopRun r = RunRobotTracking(setup, variant, PaperSine(3), 1.5, options);
+    EXPECT_FALSE(r.diverged) << r.stop_reason;
+    return r;
+  };
+  for (Variant variant : AllVariants()) {
+    const ClosedLoopRun simbody = run(arm, Engine::kSimbody, variant);
+    const ClosedLoopRun featherstone = run(arm, Engine::kFeatherstone, variant);
+    const double engines = LargestDifference(featherstone, simbody, 3);
+    const bool switching = variant != Variant::kAfDsc && variant != Variant::kAfDscDf;
+    std::printf("%s: engines differ by %.3g rad", VariantName(variant).c_str(), engines);
+    if (!switching) {
+      std::printf("\n");
+      EXPECT_LT(engines, 1e-9) << VariantName(variant);
+      continue;
+    }
+    const ClosedLoopRun other = run(nudged, Engine::kSimbody, variant);
+    const double floor = LargestDifference(other, simbody, 3);
+    std::printf(", Simbody from Simbody with masses x (1 + 1e-14) by %.3g rad\n", floor);
+    EXPECT_LT(engines, 10 * std::max(floor, 1e-9)) << VariantName(variant);
+  }
+}
+
 TEST(RobotTracking, ControllerForAnotherNumberOfJointsIsRefusedNamingBothPorts) {
   const RobotDescription arm = LoadUrdf(kModels + "/three_link_arm.urdf");
   const RobotSetup three = ReadRobotParams(kModels + "/three_link_arm.yaml", arm, arm).setup;

@@ -12,6 +12,7 @@
 #include "framework/context.h"
 #include "framework/simulator.h"
 #include "multibody/analytic_two_link_arm.h"
+#include "multibody/engines.h"
 #include "multibody/nominal_dynamics.h"
 #include "multibody/rigid_body_arm.h"
 #include "multibody/simbody_engine.h"
@@ -225,6 +226,95 @@ TEST(Urdf, ThreeLinkArmLoadsItsJointsLimitsAndToolFrame) {
   EXPECT_DOUBLE_EQ(joints[0]->limits.lower, -0.6109);
   EXPECT_EQ(robot.joints.back().type, JointType::kFixed);
   EXPECT_EQ(robot.FindLink("tool_tip")->mass_kg, 0.0);
+}
+
+// An acrobot written as Drake writes it (multibody/benchmarks/acrobot in Drake): the first
+// joint's parent is an undeclared "world", its <limit> gives only an effort, the second joint has
+// no <limit>; <dynamics>, visuals and a transmission are there too.
+const char* kDrakeStyleAcrobot = R"(<?xml version="1.0"?>
+<robot name="acrobot">
+  <link name="Link1">
+    <inertial>
+      <mass value="1"/>
+      <origin xyz="0 0 -0.5"/>
+      <inertia ixx="0.083" iyy="0.083" izz="5e-7" ixy="0" ixz="0" iyz="0"/>
+    </inertial>
+    <visual><origin xyz="0 0 -0.5"/><geometry><cylinder length="1.1" radius="0.05"/></geometry></visual>
+  </link>
+  <joint name="ShoulderJoint" type="revolute">
+    <child link="Link1"/>
+    <parent link="world"/>
+    <origin xyz="0 0.15 0"/>
+    <axis xyz="0 1 0"/>
+    <limit effort="0"/>
+    <dynamics damping="0.1"/>
+  </joint>
+  <link name="Link2">
+    <inertial>
+      <origin xyz="0 0 -1"/>
+      <mass value="1"/>
+      <inertia ixx="0.33" iyy="0.33" izz="5e-7" ixy="0" ixz="0" iyz="0"/>
+    </inertial>
+  </link>
+  <joint name="ElbowJoint" type="revolute">
+    <parent link="Link1"/>
+    <child link="Link2"/>
+    <axis xyz="0 1 0"/>
+    <origin xyz="0 0.15 -1"/>
+    <dynamics damping="0.1"/>
+  </joint>
+  <transmission type="SimpleTransmission" name="elbow_trans">
+    <actuator name="ElbowJoint"/>
+    <joint name="ElbowJoint"/>
+  </transmission>
+</robot>
+)";
+
+TEST(Urdf, DrakeStyleFileLoadsWithOneWarningPerConvention) {
+  const RobotDescription robot = ParseUrdf(kDrakeStyleAcrobot, "acrobot.urdf");
+  ASSERT_EQ(robot.num_joints(), 2);
+  EXPECT_EQ(robot.root_link, "world");
+  ASSERT_EQ(robot.warnings.size(), 3u);
+  EXPECT_EQ(robot.warnings[0],
+            "acrobot.urdf:11: joint 'ShoulderJoint': parent link 'world' is not declared: taken "
+            "as the fixed world");
+  EXPECT_EQ(robot.warnings[1],
+            "acrobot.urdf:11: joint 'ShoulderJoint': <limit> without lower and upper and "
+            "velocity: taken as unlimited");
+  EXPECT_EQ(robot.warnings[2], "acrobot.urdf:26: joint 'ElbowJoint': no <limit>: taken as unlimited");
+  for (const JointDescription* j : robot.movable_joints()) {
+    EXPECT_FALSE(j->limits.has_position_limits) << j->name;
+    EXPECT_EQ(j->limits.velocity, 0) << j->name;  // 0: not given
+  }
+  // Spong's acrobot in closed form (links hanging along −z, turning about y): with
+  // I1 = Ic1 + m1 lc1², I2 = Ic2 + m2 lc2², M = [[I1 + I2 + m2 l1² + 2 m2 l1 lc2 c2,
+  // I2 + m2 l1 lc2 c2], [·, I2]].
+  const double m2 = 1, l1 = 1, lc1 = 0.5, lc2 = 1, i1 = 0.083 + 1 * lc1 * lc1, i2 = 0.33 + m2 * lc2 * lc2;
+  for (Engine engine : {Engine::kSimbody, Engine::kFeatherstone}) {
+    const RigidBodyNominalDynamics dynamics(robot, engine);
+    const Eigen::Vector2d q(0.4, -1.1);
+    const Eigen::MatrixXd m = dynamics.MassMatrix(q);
+    const double c2 = std::cos(q[1]);
+    EXPECT_NEAR(m(0, 0), i1 + i2 + m2 * l1 * l1 + 2 * m2 * l1 * lc2 * c2, 1e-12);
+    EXPECT_NEAR(m(0, 1), i2 + m2 * l1 * lc2 * c2, 1e-12);
+    EXPECT_NEAR(m(1, 1), i2, 1e-12);
+  }
+}
+
+TEST(Urdf, ConventionsLeaveEveryOtherCheckStrict) {
+  std::string misspelt = kDrakeStyleAcrobot;
+  misspelt.replace(misspelt.find("\"world\""), 7, "\"wrold\"");
+  EXPECT_THAT([&] { ParseUrdf(misspelt, "acrobot.urdf"); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("acrobot.urdf:11: joint 'ShoulderJoint': parent link 'wrold' is not "
+                            "defined")));
+  std::string reversed = kDrakeStyleAcrobot;
+  reversed.replace(reversed.find("<limit effort=\"0\"/>"), 19,
+                   "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/>");
+  EXPECT_THAT([&] { ParseUrdf(reversed, "acrobot.urdf"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("ShoulderJoint")));
+  // A declared world and full limits: nothing to warn about.
+  EXPECT_TRUE(LoadUrdf(kModels + "/three_link_arm.urdf").warnings.empty());
 }
 
 // Without friction or input, the free 3-joint arm keeps its energy (RK45, tight tolerances).
