@@ -94,6 +94,8 @@ void BindRobotDescriptions(py::module_& m) {
       .def_readwrite("links", &RobotDescription::links)
       .def_readwrite("joints", &RobotDescription::joints)
       .def_readwrite("gravity_m_s2", &RobotDescription::gravity_m_s2)
+      .def_readonly("warnings", &RobotDescription::warnings,
+                    "what the loader accepted by a convention of Drake or Gazebo, one line each")
       .def("num_joints", &RobotDescription::num_joints)
       .def("movable_joint_names",
            [](const RobotDescription& r) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # urdf_info and urdf_tracking from the command line: urdf_info's M(q) and C(q, q̇)q̇ + G(q) for the
-# paper's arm (eq. 67) and a cart-pole (a prismatic joint) against closed forms computed here
-# independently (awk), its listing of the 3-joint arm,
+# paper's arm (eq. 67) and a cart-pole (a prismatic joint, on both engines) against closed forms
+# computed here independently (awk), its listing of the 3-joint arm, a Drake-style file's warnings,
 # a short tracking run's files and lines, and bad input (exit 2, one line naming the culprit,
 # nothing written).
 #   urdf_cli.sh URDF_INFO URDF_TRACKING MODELS_DIR
@@ -42,8 +42,10 @@ cat > "$scratch/cart_pole.urdf" <<'URDF'
   <link name="pole"><inertial><origin xyz="0.6 0 0"/><mass value="0.4"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
 </robot>
 URDF
-out=$("$info" "$scratch/cart_pole.urdf" --q 0.2,0.7 --qdot -0.7,1.3) || fail "urdf_info on the cart-pole exited $?"
+for engine in featherstone simbody; do
+out=$("$info" "$scratch/cart_pole.urdf" --q 0.2,0.7 --qdot -0.7,1.3 --engine $engine) || fail "urdf_info on the cart-pole exited $?"
 printf '%s\n' "$out" | grep -q "1 rail prismatic parent world child cart axis (1, 0, 0) limits \[-1, 1\]" || fail "rail line: $out"
+printf '%s\n' "$out" | grep -q "dynamics by the $engine engine" || fail "engine line: $out"
 rows=$(printf '%s\n' "$out" | awk '/^M\(q\):/{m=1; next} /^C\(q, qdot\)/{m=0; b=1; next} /^G\(q\):/{b=0} m||b {print $1, $2}')
 printf '%s\n' "$rows" | awk -v th=0.7 -v dth=1.3 '
   BEGIN { mc = 1.5; m = 0.4; l = 0.6; g = 9.81; s = sin(th); c = cos(th)
@@ -53,7 +55,23 @@ printf '%s\n' "$rows" | awk -v th=0.7 -v dth=1.3 '
   END { if (k != 6) { print "expected 6 numbers, got " k; exit 1 }
         for (i = 1; i <= 6; ++i) { d = v[i] - e[i]; if (d < 0) d = -d
           if (d > 1e-12 * (1 + (e[i] < 0 ? -e[i] : e[i]))) { print "entry " i ": " v[i] " != " e[i]; exit 1 } } }' \
-  || fail "urdf_info's cart-pole M and bias differ from the closed form"
+  || fail "urdf_info's cart-pole M and bias ($engine) differ from the closed form"
+done
+
+# A file as Drake writes it: an undeclared world, a <limit> with only an effort, a revolute joint
+# without <limit>. It loads, with one warning line per convention naming the joint.
+cat > "$scratch/acrobot.urdf" <<'URDF'
+<robot name="acrobot">
+  <link name="Link1"><inertial><origin xyz="0 0 -0.5"/><mass value="1"/><inertia ixx="0.083" iyy="0.083" izz="5e-7" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="ShoulderJoint" type="revolute"><child link="Link1"/><parent link="world"/><axis xyz="0 1 0"/><limit effort="0"/></joint>
+  <link name="Link2"><inertial><origin xyz="0 0 -1"/><mass value="1"/><inertia ixx="0.33" iyy="0.33" izz="5e-7" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="ElbowJoint" type="revolute"><parent link="Link1"/><child link="Link2"/><axis xyz="0 1 0"/><origin xyz="0 0.15 -1"/></joint>
+</robot>
+URDF
+err=$("$info" "$scratch/acrobot.urdf" 2>&1 >/dev/null) || fail "urdf_info refused the Drake-style acrobot: $err"
+[ "$(printf '%s\n' "$err" | grep -c '^warning: ')" -eq 3 ] || fail "expected 3 warnings: $err"
+printf '%s\n' "$err" | grep -q "acrobot.urdf:3: joint 'ShoulderJoint': parent link 'world' is not declared" || fail "world warning: $err"
+printf '%s\n' "$err" | grep -q "acrobot.urdf:5: joint 'ElbowJoint': no <limit>: taken as unlimited" || fail "limit warning: $err"
 
 out=$("$info" "$models/three_link_arm.urdf") || fail "urdf_info on the 3-joint arm exited $?"
 printf '%s\n' "$out" | grep -q "3 joints" || fail "3 joints"
@@ -70,6 +88,7 @@ expect_error() {  # expect_error BIN PATTERN ARGS...
   printf '%s\n' "$err" | grep -q -- "$pattern" || fail "$*: '$err' does not name '$pattern'"
 }
 expect_error "$info" "$scratch/none.urdf: cannot open" "$scratch/none.urdf"
+expect_error "$info" "unknown engine 'mujoco' (valid: simbody, featherstone)" "$models/scorbot_2link.urdf" --engine mujoco
 expect_error "$info" "\-\-q has 2 values, the robot has 3 joints" "$models/three_link_arm.urdf" --q 1,2
 expect_error "$info" "\-\-q: 'nan' is not a finite number" "$models/scorbot_2link.urdf" --q nan,0
 expect_error "$info" "$models: is a folder, not a URDF file" "$models"
@@ -80,6 +99,10 @@ expect_error "$info" "joint 'j': type 'floating' is not supported" "$scratch/flo
 run=$("$tracking" --urdf "$models/three_link_arm.urdf" --trajectory waypoints --amplitude 0.02 --duration 2 \
       --out "$scratch/run") || fail "urdf_tracking exited $?: $run"
 printf '%s\n' "$run" | grep -q "actuators and gains: $models/three_link_arm.yaml" || fail "setup line: $run"
+printf '%s\n' "$run" | grep -q "dynamics: featherstone engine" || fail "default engine line: $run"
+simbody=$("$tracking" --urdf "$models/three_link_arm.urdf" --duration 0.2 \
+          --engine simbody --out "$scratch/simbody") || fail "urdf_tracking --engine simbody exited $?: $simbody"
+printf '%s\n' "$simbody" | grep -q "dynamics: simbody engine" || fail "engine line: $simbody"
 for joint in shoulder elbow wrist_pitch; do
   printf '%s\n' "$run" | grep -q "$joint *RMS error" || fail "no RMS line for $joint: $run"
 done
@@ -103,6 +126,7 @@ expect_error "$tracking" "$scratch/short.yaml:2: key 'controller.c1': has 2 entr
 [ ! -e "$scratch/short" ] || fail "a bad params file created the output folder"
 
 expect_error "$tracking" "unknown variant 'AF_PID'" --urdf "$models/three_link_arm.urdf" --variant AF_PID --out "$scratch/a"
+expect_error "$tracking" "unknown engine 'fast'" --urdf "$models/three_link_arm.urdf" --engine fast --out "$scratch/h"
 expect_error "$tracking" "the circle is for the paper's planar 2-link arm" --urdf "$models/three_link_arm.urdf" \
   --trajectory circle --out "$scratch/b"
 expect_error "$tracking" "$scratch/none.urdf: cannot open" --urdf "$scratch/none.urdf" --out "$scratch/c"
@@ -115,5 +139,5 @@ expect_error "$tracking" "\-\-duration: 'abc' is not a number" --urdf "$models/t
   --duration abc --out "$scratch/f"
 expect_error "$tracking" "\-\-frequency: '-1' must be > 0" --urdf "$models/three_link_arm.urdf" \
   --frequency -1 --out "$scratch/g"
-for d in a b c d e f g; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
+for d in a b c d e f g h; do [ ! -e "$scratch/$d" ] || fail "--out $scratch/$d was created for a bad argument"; done
 echo "urdf_cli: all checks passed"

@@ -262,6 +262,16 @@ def test_urdf_model_dynamics_on_both_engines_and_arm_blocks(tmp_path):
         c.SetContinuousState(np.array([0.2, 0.5, 0.0, 0.0]))
         c.FixInputPort(0, closed.GravityVector(q))  # the torque that holds it
         np.testing.assert_allclose(arm.CalcTimeDerivatives(c), np.zeros(4), atol=1e-9)
+    assert robot.warnings == []
+    drake_style = bs.ParseUrdf('<robot name="r">\n<link name="a"><inertial><mass value="1"/><origin xyz="0 0 -1"/>'
+                               '<inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>\n'
+                               '<joint name="j" type="revolute"><parent link="world"/><child link="a"/><axis xyz="0 1 0"/></joint>\n'
+                               '</robot>', "drake.urdf")
+    assert drake_style.warnings == ["drake.urdf:3: joint 'j': parent link 'world' is not declared: taken as the fixed world",
+                                    "drake.urdf:3: joint 'j': no <limit>: taken as unlimited"]
+    pendulum = bs.RigidBodyNominalDynamics(drake_style)
+    np.testing.assert_allclose(pendulum.MassMatrix(np.array([0.3])), [[1.0]], rtol=1e-14)  # m l²
+    np.testing.assert_allclose(pendulum.GravityVector(np.array([0.3])), [9.81 * np.sin(0.3)], rtol=1e-14)
     bad = tmp_path / "bad.urdf"
     bad.write_text('<robot name="r">\n<link name="a"/>\n<joint name="j" type="floating"><parent link="a"/><child link="b"/></joint>\n<link name="b"/>\n</robot>\n')
     with pytest.raises(ValueError, match=r"bad.urdf.*'j'"):
