@@ -20,6 +20,11 @@ target_link_libraries(closed_loop_bench PRIVATE blocksim_fused_baseline benchmar
 add_executable(closed_loop_pairs closed_loop_pairs.cc)
 target_link_libraries(closed_loop_pairs PRIVATE blocksim_fused_baseline blocksim_warnings)
 
+# Whole runs on robots from URDF files on each engine, and a study's rate (a timed program).
+add_executable(robot_runs robot_runs.cc serial_chain.cc)
+target_link_libraries(robot_runs PRIVATE blocksim blocksim_study blocksim_warnings)
+target_compile_definitions(robot_runs PRIVATE BLOCKSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
 # RK4 against RK45 over the paper's runs (a timed program, not a Google Benchmark: each row is
 # 20 closed-loop runs).
 find_package(CLI11 REQUIRED)

@@ -57,19 +57,37 @@ std::unique_ptr<JointTrajectory> MakeReference(const std::string& kind, int n, d
   return csv;
 }
 
-// Tracking error of each joint against t, from the log's columns q_j and qd_j (by name).
-bool DrawErrors(const fs::path& out, const std::string& csv, int n, const std::string& title) {
+// Tracking error of each joint against t: errors.csv (t, e1 … en, from the log's q_j and qd_j)
+// and errors.png drawn from it. Gnuplot reads only these columns: parsing the whole log (every
+// estimate at 1 kHz) took it longer than the run itself.
+bool DrawErrors(const fs::path& out, const Log& tracking, int n, const std::string& title) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "t";
+  for (int j = 1; j <= n; ++j) csv << ",e" << j;
+  csv << "\n";
+  std::vector<std::pair<int, int>> columns;  // (q_j, qd_j)
+  for (int j = 1; j <= n; ++j) {
+    columns.emplace_back(tracking.ColumnIndex("q" + std::to_string(j)),
+                         tracking.ColumnIndex("qd" + std::to_string(j)));
+  }
+  for (std::size_t k = 0; k < tracking.num_samples(); ++k) {
+    csv << tracking.times[k];
+    for (const auto& [q, qd] : columns) csv << "," << tracking.value(k, q) - tracking.value(k, qd);
+    csv << "\n";
+  }
+  const fs::path errors = out / "errors.csv";
+  WriteFileAtomically(errors, csv.str());
   const fs::path script = out / "errors.gp";
   std::ostringstream gp;
   gp << "set terminal pngcairo noenhanced size 1000," << 250 + 150 * n << "\nset output '"
      << (out / "errors.png").string()
-     << "'\nset datafile separator ','\nset datafile columnheaders\nset multiplot layout " << n
+     << "'\nset datafile separator ','\nset key autotitle columnheader\nset multiplot layout " << n
      << ",1 title '" << title << "'\nset grid\nset autoscale xfix\n";
   for (int j = 1; j <= n; ++j) {
-    const std::string q = "q" + std::to_string(j), qd = "qd" + std::to_string(j);
     gp << "set ylabel 'e" << j << " [rad]'\n"
-       << (j == n ? "set xlabel 't [s]'\n" : "") << "plot '" << csv << "' using 1:(column('" << q
-       << "') - column('" << qd << "')) with lines lw 1.5 title '" << q << " - " << qd << "'\n";
+       << (j == n ? "set xlabel 't [s]'\n" : "") << "plot '" << errors.string() << "' using 1:"
+       << j + 1 << " with lines lw 1.5 title 'q" << j << " - qd" << j << "'\n";
   }
   gp << "unset multiplot\n";
   WriteFileAtomically(script, gp.str());
@@ -148,7 +166,7 @@ int Track(const Settings& s, const RobotDescription& robot, const RobotParams& p
       RunRobotTracking(params.setup, variant, std::move(reference), s.duration, params.run);
   const std::string log = (out / "log.csv").string();
   WriteCsv(log, {&r.tracking, &r.estimates});
-  DrawErrors(out, log, n, robot.name + ", " + s.variant + ", " + s.trajectory);
+  DrawErrors(out, r.tracking, n, robot.name + ", " + s.variant + ", " + s.trajectory);
 
   std::printf("%s (%d joints), %s, %s for %g s:\n", robot.name.c_str(), n, s.variant.c_str(),
               s.trajectory.c_str(), s.duration);
