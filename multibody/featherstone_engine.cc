@@ -41,18 +41,21 @@ struct Spatial {
   double dot(const Spatial& o) const { return angular.dot(o.angular) + linear.dot(o.linear); }
 };
 
+// The small operations below are forced inline: called a few times per body and evaluation,
+// as calls they cost a quarter of a 2-joint evaluation (measured: bench/arm_bench).
+
 // v ×m m, the rate of change of motion m carried by velocity v.
-Spatial CrossMotion(const Spatial& v, const Spatial& m) {
+[[gnu::always_inline]] inline Spatial CrossMotion(const Spatial& v, const Spatial& m) {
   return {v.angular.cross(m.angular), v.angular.cross(m.linear) + v.linear.cross(m.angular)};
 }
 
 // v ×f f, the same for a force.
-Spatial CrossForce(const Spatial& v, const Spatial& f) {
+[[gnu::always_inline]] inline Spatial CrossForce(const Spatial& v, const Spatial& f) {
   return {v.angular.cross(f.angular) + v.linear.cross(f.linear), v.angular.cross(f.linear)};
 }
 
 // The momentum of a rigid body moving with v.
-Spatial Times(const Inertia& inertia, const Spatial& v) {
+[[gnu::always_inline]] inline Spatial Times(const Inertia& inertia, const Spatial& v) {
   return {inertia.about_origin * v.angular + inertia.first_moment.cross(v.linear),
           inertia.mass * v.linear - inertia.first_moment.cross(v.angular)};
 }
@@ -74,7 +77,7 @@ struct Pose {
 // it sits at `x` in: the first moment moves with the origin, the rotational inertia by the
 // parallel-axis theorem, I' = R I Rᵀ − [h×][p×] − [p×][h×] − m [p×]² with h = R h_o, written
 // with −[a×][b×] = (a·b) 1 − b aᵀ.
-Inertia Moved(const Pose& x, const Inertia& inertia) {
+[[gnu::always_inline]] inline Inertia Moved(const Pose& x, const Inertia& inertia) {
   const Vector3d h = x.rotation * inertia.first_moment;
   const Vector3d& p = x.origin;
   const double m = inertia.mass;
@@ -108,7 +111,7 @@ struct Articulated {
 };
 
 // The body's frame in the world at joint position q, from its parent's (`parent`).
-Pose BodyPose(const Body& body, const Pose& parent, double q) {
+[[gnu::always_inline]] inline Pose BodyPose(const Body& body, const Pose& parent, double q) {
   if (body.prismatic) {
     const Matrix3d rotation = parent.rotation * body.joint_rotation;
     return {rotation, parent.origin + parent.rotation * body.joint_origin + rotation * body.axis * q};
