@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "framework/format.h"
 #include "framework/random.h"
@@ -15,56 +16,81 @@ namespace {
 
 enum class Sign { kPositive, kNegative, kNonNegative };
 
+// What a parameter perturbs, in either plant: the paper's (an ArmModel) or a robot's (a
+// RobotDescription); the actuators are the same structs in both.
+struct PlantParts {
+  ArmModel* arm = nullptr;
+  RobotDescription* robot = nullptr;
+  DcMotorParams* motor;
+  DeadzoneParams* deadzone;
+  FrictionParams* friction;
+  int num_joints() const { return arm ? arm->num_joints() : robot->num_joints(); }
+};
+PlantParts PartsOf(ScorbotParams& p) { return {&p.arm, nullptr, &p.motor, &p.deadzone, &p.friction}; }
+PlantParts PartsOf(RobotPlantParams& p) {
+  return {nullptr, &p.robot, &p.motor, &p.deadzone, &p.friction};
+}
+
+// The link moved by movable joint j of a robot.
+LinkDescription& MovedLink(RobotDescription& robot, int j) {
+  return *robot.FindLink(robot.movable_joints()[j]->child);
+}
+
 struct Parameter {
   const char* name;
   bool per_joint;
+  bool paper_arm_only;  // the paper's point-mass geometry (lengths, the tip payload)
   Sign sign;
-  double& (*at)(ScorbotParams&, int j);
+  double& (*at)(PlantParts&, int j);
 };
 
-// The catalog: what each name perturbs, and the sign a physical value keeps.
+// The catalog: what each name perturbs, and the sign a physical value keeps. A robot's link_mass
+// is the mass of the link its joint moves; Sample scales that link's inertia with it (the same
+// shape, denser).
 const std::vector<Parameter>& Catalog() {
   static const std::vector<Parameter> catalog = {
-      {"link_mass", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.arm.links[j].mass_kg; }},
-      {"link_length", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.arm.links[j].length_m; }},
-      {"payload_kg", false, Sign::kNonNegative,
-       [](ScorbotParams& p, int) -> double& { return p.arm.payload_kg; }},
-      {"motor_resistance", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.motor.resistance_ohm[j]; }},
-      {"motor_inductance", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.motor.inductance_h[j]; }},
-      {"motor_torque_constant", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.motor.torque_constant[j]; }},
-      {"motor_back_emf_constant", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.motor.back_emf_constant[j]; }},
-      {"deadzone_break_right", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.deadzone.break_right[j]; }},
-      {"deadzone_break_left", true, Sign::kNegative,
-       [](ScorbotParams& p, int j) -> double& { return p.deadzone.break_left[j]; }},
-      {"deadzone_slope_right", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.deadzone.slope_right[j]; }},
-      {"deadzone_slope_left", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.deadzone.slope_left[j]; }},
-      {"friction_sigma0", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.friction.sigma0[j]; }},
-      {"friction_sigma1", true, Sign::kNonNegative,
-       [](ScorbotParams& p, int j) -> double& { return p.friction.sigma1[j]; }},
-      {"friction_sigma2", true, Sign::kNonNegative,
-       [](ScorbotParams& p, int j) -> double& { return p.friction.sigma2[j]; }},
-      {"friction_coulomb", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.friction.coulomb_nm[j]; }},
-      {"friction_static", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.friction.static_nm[j]; }},
-      {"friction_stribeck_velocity", true, Sign::kPositive,
-       [](ScorbotParams& p, int j) -> double& { return p.friction.stribeck_rad_s[j]; }},
+      {"link_mass", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& {
+         return p.arm ? p.arm->links[j].mass_kg : MovedLink(*p.robot, j).mass_kg;
+       }},
+      {"link_length", true, true, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.arm->links[j].length_m; }},
+      {"payload_kg", false, true, Sign::kNonNegative,
+       [](PlantParts& p, int) -> double& { return p.arm->payload_kg; }},
+      {"motor_resistance", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.motor->resistance_ohm[j]; }},
+      {"motor_inductance", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.motor->inductance_h[j]; }},
+      {"motor_torque_constant", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.motor->torque_constant[j]; }},
+      {"motor_back_emf_constant", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.motor->back_emf_constant[j]; }},
+      {"deadzone_break_right", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.deadzone->break_right[j]; }},
+      {"deadzone_break_left", true, false, Sign::kNegative,
+       [](PlantParts& p, int j) -> double& { return p.deadzone->break_left[j]; }},
+      {"deadzone_slope_right", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.deadzone->slope_right[j]; }},
+      {"deadzone_slope_left", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.deadzone->slope_left[j]; }},
+      {"friction_sigma0", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.friction->sigma0[j]; }},
+      {"friction_sigma1", true, false, Sign::kNonNegative,
+       [](PlantParts& p, int j) -> double& { return p.friction->sigma1[j]; }},
+      {"friction_sigma2", true, false, Sign::kNonNegative,
+       [](PlantParts& p, int j) -> double& { return p.friction->sigma2[j]; }},
+      {"friction_coulomb", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.friction->coulomb_nm[j]; }},
+      {"friction_static", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.friction->static_nm[j]; }},
+      {"friction_stribeck_velocity", true, false, Sign::kPositive,
+       [](PlantParts& p, int j) -> double& { return p.friction->stribeck_rad_s[j]; }},
   };
   return catalog;
 }
 
-int JointsOf(const Parameter& p, const ScorbotParams& plant) {
-  return p.per_joint ? plant.arm.num_joints() : 1;
+int JointsOf(const Parameter& p, const PlantParts& plant) {
+  return p.per_joint ? plant.num_joints() : 1;
 }
 
 std::string Column(const Parameter& p, int j) {
@@ -174,11 +200,16 @@ void PlantUncertainty::Set(const std::string& parameter, const Distribution& dis
             [](const auto& x, const auto& y) { return x.first < y.first; });
 }
 
-void PlantUncertainty::Validate(const ScorbotParams& nominal) const {
-  ScorbotParams p = nominal;
+template <class Plant>
+void PlantUncertainty::ValidateAround(Plant nominal) const {
+  PlantParts p = PartsOf(nominal);
   for (const auto& [index, d] : entries_) {
     const Parameter& param = Catalog()[index];
-    for (int j = 0; j < JointsOf(param, nominal); ++j) {
+    if (param.paper_arm_only && !p.arm) {
+      throw std::invalid_argument(std::string(param.name) +
+                                  ": only for the paper's arm (a robot's geometry is its URDF file)");
+    }
+    for (int j = 0; j < JointsOf(param, p); ++j) {
       const double value = param.at(p, j);
       const auto [low, high] = d.Range(value);
       const bool ok = param.sign == Sign::kPositive      ? low > 0
@@ -199,18 +230,41 @@ void PlantUncertainty::Validate(const ScorbotParams& nominal) const {
   }
 }
 
-SampledPlant PlantUncertainty::Sample(const ScorbotParams& nominal, std::uint64_t seed) const {
-  SampledPlant s{nominal, {}};
+void PlantUncertainty::Validate(const ScorbotParams& nominal) const { ValidateAround(nominal); }
+void PlantUncertainty::Validate(const RobotPlantParams& nominal) const { ValidateAround(nominal); }
+
+template <class Plant>
+std::vector<std::pair<std::string, double>> PlantUncertainty::Perturb(Plant& plant,
+                                                                      std::uint64_t seed) const {
+  PlantParts p = PartsOf(plant);
+  std::vector<std::pair<std::string, double>> values;
   for (const auto& [index, d] : entries_) {
     const Parameter& param = Catalog()[index];
-    for (int j = 0; j < JointsOf(param, nominal); ++j) {
+    for (int j = 0; j < JointsOf(param, p); ++j) {
       const std::string column = Column(param, j);
-      double& value = param.at(s.plant, j);
+      double& value = param.at(p, j);
+      const double nominal = value;
       value = d.Sample(value, Mix64(Mix64(seed) ^ StreamId(column)));
-      s.values.emplace_back(column, value);
+      if (p.robot && std::string_view(param.name) == "link_mass") {  // its inertia too
+        for (double& i : MovedLink(*p.robot, j).inertia_kg_m2) i *= value / nominal;
+      }
+      values.emplace_back(column, value);
     }
   }
-  s.plant.Validate();
+  plant.Validate();
+  return values;
+}
+
+SampledPlant PlantUncertainty::Sample(const ScorbotParams& nominal, std::uint64_t seed) const {
+  SampledPlant s{nominal, {}};
+  s.values = Perturb(s.plant, seed);
+  return s;
+}
+
+SampledRobotPlant PlantUncertainty::Sample(const RobotPlantParams& nominal,
+                                           std::uint64_t seed) const {
+  SampledRobotPlant s{nominal, {}};
+  s.values = Perturb(s.plant, seed);
   return s;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Plant uncertainty for robustness studies: a distribution per physical parameter of the
-// Scorbot plant (masses, lengths, payload, motor, deadzone, friction), sampled per joint from a
-// seed. The controller keeps its nominal model: only the plant is perturbed.
+// Scorbot plant (masses, lengths, payload, motor, deadzone, friction) or of a robot's (its links'
+// masses and its actuators), sampled per joint from a seed. The controller keeps its nominal
+// model: only the plant is perturbed.
 //
 //   PlantUncertainty u;
 //   u.Set("friction_sigma0", Distribution::UniformPercent(20));
@@ -43,6 +44,11 @@ struct SampledPlant {
   std::vector<std::pair<std::string, double>> values;  // per uncertain parameter and joint
 };
 
+struct SampledRobotPlant {
+  RobotPlantParams plant;
+  std::vector<std::pair<std::string, double>> values;  // per uncertain parameter and joint
+};
+
 class PlantUncertainty {
  public:
   /// Every parameter that can be uncertain, in the order of the results' columns.
@@ -53,14 +59,23 @@ class PlantUncertainty {
   /// Refuses a distribution that can give a non-physical value around `nominal` (a negative
   /// mass, B_left above 0, …), saying which parameter, joint and value, and what would do.
   void Validate(const ScorbotParams& nominal) const;
+  /// The same for a robot; link_length and payload_kg are refused (the paper's arm only).
+  void Validate(const RobotPlantParams& nominal) const;
   /// The plant of sample `seed`: each uncertain parameter of each joint from its own stream.
   SampledPlant Sample(const ScorbotParams& nominal, std::uint64_t seed) const;
+  /// A robot's: link_mass_j scales the mass and the inertia of the link joint j moves.
+  SampledRobotPlant Sample(const RobotPlantParams& nominal, std::uint64_t seed) const;
   /// "parameter_j" (1-based joint) for each uncertain parameter and joint, as Sample's values.
   std::vector<std::string> ColumnNames(int num_joints) const;
   /// One line per uncertain parameter: "friction_sigma0: uniform_percent 20".
   std::string Describe() const;
 
  private:
+  template <class Plant>
+  void ValidateAround(Plant nominal) const;
+  template <class Plant>
+  std::vector<std::pair<std::string, double>> Perturb(Plant& plant, std::uint64_t seed) const;
+
   std::vector<std::pair<int, Distribution>> entries_;  // (parameter index, distribution), sorted
 };
 

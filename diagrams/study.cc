@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -10,8 +11,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "blocks/trajectories/sine_trajectory.h"
 #include "framework/format.h"
 #include "framework/yaml_fields.h"
+#include "multibody/urdf_loader.h"
 
 namespace blocksim {
 
@@ -83,6 +86,22 @@ class StudyReader {
     return d;
   }
 
+  // robot: a URDF file, with its parameter file beside it if there is one.
+  void ReadRobot(const YAML::Node& node, Study& s) const {
+    s.robot_path = file_.Scalar<std::string>(node, "robot", "a URDF file");
+    try {
+      s.robot = LoadUrdf(s.robot_path);
+      const std::string params = RobotParamsPathFor(s.robot_path);
+      if (std::filesystem::exists(params)) {
+        s.robot_params = ReadRobotParams(params, s.robot, s.robot);
+      } else {
+        s.robot_params.setup = PaperActuatorsAndGains(s.robot, s.robot);
+      }
+    } catch (const std::invalid_argument& e) {
+      file_.Fail(node, "robot", e.what());
+    }
+  }
+
   // scenarios: and variants: (a list, or `all`).
   void ReadCells(const YAML::Node& root, Study& s) const {
     for (const auto& name : Names(root["scenarios"], "scenarios")) {
@@ -90,6 +109,11 @@ class StudyReader {
         ScenarioByName(name);
       } catch (const std::invalid_argument& e) {
         file_.Fail(root["scenarios"], "scenarios", e.what());
+      }
+      if (s.on_robot() && name != "sine") {
+        file_.Fail(root["scenarios"], "scenarios",
+                   "a robot's study runs the sine on every joint; '" + name +
+                       "' is for the paper's arm");
       }
       s.scenarios.push_back(name);
     }
@@ -107,8 +131,32 @@ class StudyReader {
     }
   }
 
+  // A robot's plant: an engine's name, or a map of RobotPlantParams' fields; controller: its
+  // fields. The controller's model moves to the plant's engine.
+  void ReadRobotPlantAndController(const YAML::Node& root, Study& s) const {
+    RobotSetup& setup = s.robot_params.setup;
+    const int n = s.robot.num_joints();
+    if (root["plant"] && root["plant"].IsMap()) {
+      file_.Read(root["plant"], "plant", &setup.plant, n);
+      ValidateSection(root["plant"], "plant", [&] { setup.plant.Validate(); });
+    } else if (root["plant"]) {
+      const std::string engine =
+          file_.Scalar<std::string>(root["plant"], "plant", "an engine's name or a map");
+      ValidateSection(root["plant"], "plant", [&] { setup.plant.engine = ParseEngine(engine); });
+    }
+    UseEngine(setup, s.robot, setup.plant.engine);
+    if (root["controller"]) {
+      file_.Read(root["controller"], "controller", &setup.controller, n);
+      ValidateSection(root["controller"], "controller", [&] { setup.controller.Validate(); });
+    }
+  }
+
   // plant: a backend's name, or a map of it and ScorbotParams' fields; controller: its fields.
   void ReadPlantAndController(const YAML::Node& root, Study& s) const {
+    if (s.on_robot()) {
+      ReadRobotPlantAndController(root, s);
+      return;
+    }
     if (root["plant"] && root["plant"].IsMap()) {
       PlantSection section{s.backend, s.plant};
       file_.Read(root["plant"], "plant", &section, 2);
@@ -161,7 +209,13 @@ class StudyReader {
       const std::string key = "uncertainty." + entry.first.Scalar();
       s.uncertainty.Set(entry.first.Scalar(), ReadDistribution(entry.second, key));
     }
-    ValidateSection(uncertainty, "uncertainty", [&] { s.uncertainty.Validate(s.plant); });
+    ValidateSection(uncertainty, "uncertainty", [&] {
+      if (s.on_robot()) {
+        s.uncertainty.Validate(s.robot_params.setup.plant);
+      } else {
+        s.uncertainty.Validate(s.plant);
+      }
+    });
   }
 
   // A section's checks across its fields (ScorbotParams::Validate, …), named by its line.
@@ -187,8 +241,11 @@ std::vector<StudyCell> Study::Cells() const {
   return cells;
 }
 
-std::vector<std::string> Study::OutcomeNames() {
-  return {"rms_q1_rad", "rms_q2_rad", "max_abs_error_rad", "diverged"};
+std::vector<std::string> Study::OutcomeNames() const {
+  std::vector<std::string> names;
+  for (int j = 1; j <= num_joints(); ++j) names.push_back("rms_q" + std::to_string(j) + "_rad");
+  names.insert(names.end(), {"max_abs_error_rad", "diverged"});
+  return names;
 }
 
 std::vector<std::pair<std::string, std::string>> Study::Identity() const {
@@ -206,10 +263,17 @@ std::vector<std::pair<std::string, std::string>> Study::Identity() const {
     integrator << "rk45 rtol " << FormatNumber(simulator.rk45.rtol) << " atol "
                << FormatNumber(simulator.rk45.atol);
   }
+  const std::string plant_name = on_robot() ? NameOf(EngineNames(), robot_params.setup.plant.engine)
+                                            : NameOf(ArmBackendNames(), backend);
   std::vector<std::pair<std::string, std::string>> identity = {
       {"scenarios", join(scenarios)},   {"variants", join(variant_names)},
-      {"seed", std::to_string(seed)},   {"plant", NameOf(ArmBackendNames(), backend)},
+      {"seed", std::to_string(seed)},   {"plant", plant_name},
       {"integrator", integrator.str()}, {"uncertainty", uncertainty.Describe()}};
+  if (on_robot()) {
+    identity.emplace_back("robot", robot_path);
+    identity.emplace_back("robot_params", FieldsToYaml(robot_params));
+    return identity;
+  }
   // Parameters other than the paper's are part of what the samples mean (the paper's are left
   // out, so that a database of a study without them still matches).
   if (const std::string p = FieldsToYaml(plant); p != FieldsToYaml(ScorbotParams::Paper()))
@@ -225,14 +289,15 @@ Study ParseStudy(const std::string& text, const std::string& source) {
   const YAML::Node& root = file.root();
   if (!root.IsMap()) throw std::invalid_argument(source + ": a study is a YAML map of settings");
   file.CheckKeys(root, "",
-                 {"scenarios", "variants", "samples_per_cell", "seed", "plant", "controller",
-                  "integrator", "uncertainty", "database"});
+                 {"scenarios", "variants", "samples_per_cell", "seed", "robot", "plant",
+                  "controller", "integrator", "uncertainty", "database"});
   for (const char* required : {"scenarios", "variants", "samples_per_cell", "database"}) {
     if (!root[required])
       throw std::invalid_argument(source + ": key '" + required + "': missing");
   }
   Study s;
   s.source = source;
+  if (root["robot"]) r.ReadRobot(root["robot"], s);
   r.ReadCells(root, s);
   const YAML::Node samples = root["samples_per_cell"];
   s.samples_per_cell = file.Scalar<std::int64_t>(samples, "samples_per_cell", "an integer");
@@ -254,7 +319,41 @@ Study LoadStudy(const std::string& path) {
   return ParseStudy(text.str(), path);
 }
 
+namespace {
+
+// The outcome columns of a run: RMS per joint, the largest |e| over the joints, diverged.
+void AppendOutcome(const Vector& rms, const Vector& max_abs_error, bool diverged,
+                   SampleOutput& out) {
+  for (Eigen::Index j = 0; j < rms.size(); ++j) out.values.push_back(rms[j]);
+  out.values.push_back(max_abs_error.size() ? max_abs_error.maxCoeff()
+                                            : std::numeric_limits<double>::quiet_NaN());
+  out.values.push_back(diverged ? 1 : 0);
+}
+
+// A robot's sample: the paper's sine (CONTROL.md 3.1) on every joint, for the scenario's time.
+SampleOutput RunRobotSample(const Study& study, const StudyCell& cell, std::uint64_t seed) {
+  RobotSetup setup = study.robot_params.setup;
+  const SampledRobotPlant sampled = study.uncertainty.Sample(setup.plant, seed);
+  setup.plant = sampled.plant;  // the controller keeps the nominal model
+  RobotRunOptions options = study.robot_params.run;
+  options.simulator = study.simulator;
+  options.logging.estimates_period_s = 0;
+  options.logging.w2_period_s = 0;
+  const int n = study.num_joints();
+  const ClosedLoopRun r =
+      RunRobotTracking(setup, cell.variant, std::make_unique<SineTrajectory>(Vector::Constant(n, 0.005), 1.2566),
+                       cell.scenario->duration_s, options);
+  SampleOutput out;
+  for (const auto& [name, value] : sampled.values) out.values.push_back(value);
+  AppendOutcome(r.rms_rad, r.max_abs_error_rad, r.diverged, out);
+  out.note = r.stop_reason;
+  return out;
+}
+
+}  // namespace
+
 SampleOutput RunStudySample(const Study& study, const StudyCell& cell, std::uint64_t seed) {
+  if (study.on_robot()) return RunRobotSample(study, cell, seed);
   ExperimentOptions options;
   options.backend = study.backend;
   options.plant = study.plant;
@@ -269,11 +368,7 @@ SampleOutput RunStudySample(const Study& study, const StudyCell& cell, std::uint
   const RunResult r = RunExperiment(*cell.scenario, cell.variant, options);
   SampleOutput out;
   for (const auto& [name, value] : sampled.values) out.values.push_back(value);
-  out.values.push_back(r.rms_rad[0]);
-  out.values.push_back(r.rms_rad[1]);
-  out.values.push_back(r.max_abs_error_rad.size() ? r.max_abs_error_rad.maxCoeff()
-                                                  : std::numeric_limits<double>::quiet_NaN());
-  out.values.push_back(r.diverged ? 1 : 0);
+  AppendOutcome(r.rms_rad, r.max_abs_error_rad, r.diverged, out);
   out.note = r.stop_reason;
   return out;
 }

@@ -5,13 +5,16 @@
 // Table 1's), the controller (`controller:`, ControllerParams' fields over CONTROL.md's), the
 // integrator and the results database. Sample i of every cell runs
 // on the same perturbed plant (SampleSeed(seed, i)), so variants are compared on equal plants;
-// the controller keeps its nominal model.
+// the controller keeps its nominal model. With `robot: FILE.urdf` the study runs that robot
+// instead (its parameter file beside it, `plant:` its engine or RobotPlantParams' fields,
+// `controller:` its ControllerParams) on the paper's sine on every joint.
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "diagrams/experiment.h"
+#include "diagrams/params_files.h"
 #include "diagrams/plant_uncertainty.h"
 #include "framework/analysis/monte_carlo.h"
 
@@ -35,14 +38,23 @@ struct Study {
   SimulatorConfig simulator;
   PlantUncertainty uncertainty;
   std::string database;
+  // robot: a URDF file instead of the paper's arm; its description and parameters as read
+  // (the file beside it over PaperActuatorsAndGains, then plant: and controller:).
+  std::string robot_path;
+  RobotDescription robot;
+  RobotParams robot_params;
+
+  bool on_robot() const { return !robot_path.empty(); }
+  int num_joints() const { return on_robot() ? robot.num_joints() : 2; }
 
   /// Scenario-major: every variant of the first scenario, then of the next.
   std::vector<StudyCell> Cells() const;
   /// What makes two studies the same (their samples comparable): every setting but the samples
   /// per cell and the database path, as (key, value) text.
   std::vector<std::pair<std::string, std::string>> Identity() const;
-  /// The result columns after the sampled parameters: rms per joint, largest |e|, diverged.
-  static std::vector<std::string> OutcomeNames();
+  /// The result columns after the sampled parameters: rms per joint (rms_q1_rad …), largest
+  /// |e|, diverged.
+  std::vector<std::string> OutcomeNames() const;
 };
 
 /// Reads a study file. Unknown keys, wrong types, bad values and YAML syntax errors throw

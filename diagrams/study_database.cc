@@ -116,8 +116,8 @@ std::string List(const std::vector<std::string>& names) {
 }  // namespace
 
 void StudyDatabase::Open(const Study& study) {
-  columns_ = study.uncertainty.ColumnNames(2);
-  for (const auto& name : Study::OutcomeNames()) columns_.push_back(name);
+  columns_ = study.uncertainty.ColumnNames(study.num_joints());
+  for (const auto& name : study.OutcomeNames()) columns_.push_back(name);
   Lock();
   if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {

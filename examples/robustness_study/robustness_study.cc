@@ -2,8 +2,9 @@
 // variant) on samples_per_cell perturbed plants, the results in SQLite, one row per sample,
 // committed as each finishes. Run it again on the same database to resume; under `mpirun -n K`
 // the samples are spread over the ranks. Then prints and writes the summary per cell and draws
-// box plots of the RMS.
+// box plots of the RMS. A study of a robot from a URDF file (`robot:`) runs the same way:
 //   build/examples/robustness_study studies/robustness.yaml --samples 20 --db /tmp/s.sqlite
+//   build/examples/robustness_study studies/three_link_robustness.yaml
 #include <unistd.h>
 
 #include <algorithm>
@@ -46,7 +47,7 @@ double Quantile(std::vector<double> v, double p) {
 struct CellSummary {
   std::string cell;
   int samples = 0, diverged = 0;
-  std::vector<double> rms[2];  // of the samples that did not diverge
+  std::vector<std::vector<double>> rms;  // per joint, of the samples that did not diverge
 };
 
 std::vector<CellSummary> Summarize(const Study& study, const std::vector<StudyRow>& rows,
@@ -54,9 +55,13 @@ std::vector<CellSummary> Summarize(const Study& study, const std::vector<StudyRo
   const auto column = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
   };
-  const std::size_t q1 = column("rms_q1_rad"), q2 = column("rms_q2_rad"), div = column("diverged");
+  const int n = study.num_joints();
+  std::vector<std::size_t> rms_columns;
+  for (int j = 1; j <= n; ++j) rms_columns.push_back(column("rms_q" + std::to_string(j) + "_rad"));
+  const std::size_t div = column("diverged");
   std::vector<CellSummary> cells;
-  for (const StudyCell& c : study.Cells()) cells.push_back({c.Name(), 0, 0, {}});
+  for (const StudyCell& c : study.Cells())
+    cells.push_back({c.Name(), 0, 0, std::vector<std::vector<double>>(n)});
   for (const StudyRow& row : rows) {
     for (CellSummary& s : cells) {
       if (s.cell != row.cell) continue;
@@ -64,23 +69,25 @@ std::vector<CellSummary> Summarize(const Study& study, const std::vector<StudyRo
       if (row.values[div] != 0) {
         ++s.diverged;
       } else {
-        s.rms[0].push_back(row.values[q1]);
-        s.rms[1].push_back(row.values[q2]);
+        for (int j = 0; j < n; ++j) s.rms[j].push_back(row.values[rms_columns[j]]);
       }
     }
   }
   return cells;
 }
 
-std::string SummaryTable(const std::vector<CellSummary>& cells) {
+std::string SummaryTable(const std::vector<CellSummary>& cells, int n) {
   std::ostringstream md;
-  md << "| cell | samples | diverged | link 1 median | p95 | max | link 2 median | p95 | max |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+  md << "| cell | samples | diverged |";
+  for (int j = 1; j <= n; ++j) md << " link " << j << " median | p95 | max |";
+  md << "\n|---|---|---|";
+  for (int j = 1; j <= n; ++j) md << "---|---|---|";
+  md << "\n";
   for (const CellSummary& s : cells) {
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.1f %%", s.samples ? 100.0 * s.diverged / s.samples : 0.0);
     md << "| " << s.cell << " | " << s.samples << " | " << rate;
-    for (int j = 0; j < 2; ++j) {
+    for (int j = 0; j < n; ++j) {
       md << " | " << Sci(Quantile(s.rms[j], 0.5)) << " | " << Sci(Quantile(s.rms[j], 0.95))
          << " | " << Sci(s.rms[j].empty() ? NAN : *std::max_element(s.rms[j].begin(), s.rms[j].end()));
     }
@@ -89,15 +96,19 @@ std::string SummaryTable(const std::vector<CellSummary>& cells) {
   return md.str();
 }
 
-void WriteSummaryCsv(const fs::path& path, const std::vector<CellSummary>& cells) {
+void WriteSummaryCsv(const fs::path& path, const std::vector<CellSummary>& cells, int n) {
   std::ostringstream out;
   out.precision(17);
-  out << "cell,samples,diverged,divergence_rate,rms_q1_median_rad,rms_q1_p95_rad,rms_q1_max_rad,"
-         "rms_q2_median_rad,rms_q2_p95_rad,rms_q2_max_rad\n";
+  out << "cell,samples,diverged,divergence_rate";
+  for (int j = 1; j <= n; ++j) {
+    for (const char* statistic : {"median", "p95", "max"})
+      out << ",rms_q" << j << "_" << statistic << "_rad";
+  }
+  out << "\n";
   for (const CellSummary& s : cells) {
     out << s.cell << ',' << s.samples << ',' << s.diverged << ','
         << (s.samples ? static_cast<double>(s.diverged) / s.samples : 0.0);
-    for (int j = 0; j < 2; ++j) {
+    for (int j = 0; j < n; ++j) {
       const auto& v = s.rms[j];
       out << ',' << Quantile(v, 0.5) << ',' << Quantile(v, 0.95) << ','
           << (v.empty() ? NAN : *std::max_element(v.begin(), v.end()));
@@ -111,17 +122,19 @@ void WriteSummaryCsv(const fs::path& path, const std::vector<CellSummary>& cells
 bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<CellSummary>& cells) {
   const fs::path data = out / "rms_boxplots.csv", script = out / "rms_boxplots.gp",
                  png = out / "rms_boxplots.png";
+  const int n = study.num_joints();
   std::size_t rows = 0;
-  for (const auto& c : cells) rows = std::max({rows, c.rms[0].size(), c.rms[1].size()});
+  for (const auto& c : cells)
+    for (const auto& joint : c.rms) rows = std::max(rows, joint.size());
   {
     std::ostringstream csv;
     csv.precision(17);
     for (std::size_t k = 0; k < cells.size(); ++k)
-      csv << (k ? "," : "") << cells[k].cell << " q1," << cells[k].cell << " q2";
+      for (int j = 0; j < n; ++j) csv << (k || j ? "," : "") << cells[k].cell << " q" << j + 1;
     csv << "\n";
     for (std::size_t r = 0; r < rows; ++r) {
       for (std::size_t k = 0; k < cells.size(); ++k) {
-        for (int j = 0; j < 2; ++j) {
+        for (int j = 0; j < n; ++j) {
           csv << (k || j ? "," : "");
           if (r < cells[k].rms[j].size()) csv << cells[k].rms[j][r];
           else csv << "NaN";
@@ -133,7 +146,8 @@ bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<Cel
   }
   const int variants = static_cast<int>(study.variants.size());
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 1100," << 330 * study.scenarios.size() << " font 'Sans,9'\n"
+  gp << "set terminal pngcairo size " << 550 * n << "," << 330 * study.scenarios.size()
+     << " font 'Sans,9'\n"
      << "set output '" << png.string() << "'\nset datafile separator comma\nset datafile missing 'NaN'\n"
      << "set termoption noenhanced\nset style data boxplot\nset style boxplot outliers pointtype 7\nset pointsize 0.3\n"
      << "set logscale y\nset format y '%.0e'\nset grid y\nunset key\nset border 2\n"
@@ -141,15 +155,15 @@ bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<Cel
   for (int v = 0; v < variants; ++v)
     gp << (v ? ", " : "") << "'" << VariantName(study.variants[v]) << "' " << v + 1;
   gp << ") scale 0.0 nomirror\nset xrange [0.3:" << variants + 0.7 << "]\n"
-     << "set multiplot layout " << study.scenarios.size() << ",2 title 'RMS tracking error over "
+     << "set multiplot layout " << study.scenarios.size() << "," << n << " title 'RMS tracking error over "
      << "the perturbed plants (diverged samples left out)'\n";
   for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
-    for (int j = 0; j < 2; ++j) {
+    for (int j = 0; j < n; ++j) {
       gp << "set title '" << study.scenarios[s] << ", link " << j + 1 << "'\nset ylabel 'RMS [rad]'\nplot ";
       for (int v = 0; v < variants; ++v) {
         const std::size_t k = s * variants + v;
         gp << (v ? ", " : "") << "'" << data.string() << "' using (" << v + 1 << "):"
-           << 2 * k + j + 1 << " lc " << v + 1;
+           << n * k + j + 1 << " lc " << v + 1;
       }
       gp << "\n";
     }
@@ -237,6 +251,7 @@ std::optional<int> ReadArguments(int argc, char** argv, bool owner, Arguments& a
     if (a.jobs < 0)
       throw std::invalid_argument("--jobs " + std::to_string(a.jobs) + ": must be >= 0");
     study = LoadStudy(a.study_path);
+    if (owner) PrintWarnings(study.robot.warnings);
     if (a.samples > 0) study.samples_per_cell = a.samples;
     if (!a.db.empty()) study.database = a.db;
     CheckSampleCount(study, study.Cells().size());
@@ -308,8 +323,8 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
 
   try {
     const std::vector<CellSummary> summary = Summarize(study, database->Rows(), database->value_columns());
-    std::cout << SummaryTable(summary);
-    WriteSummaryCsv(fs::path(out) / "summary.csv", summary);
+    std::cout << SummaryTable(summary, study.num_joints());
+    WriteSummaryCsv(fs::path(out) / "summary.csv", summary, study.num_joints());
     const bool drawn = DrawBoxPlots(out, study, summary);
     // What the workers did not spend inside samples: scheduling, the database, idle ends.
     const int workers = threads * size;

@@ -198,13 +198,26 @@ void BindUncertainty(py::module_& m) {
   py::class_<SampledPlant>(m, "SampledPlant")
       .def_readonly("plant", &SampledPlant::plant)
       .def_readonly("values", &SampledPlant::values);
+  py::class_<SampledRobotPlant>(m, "SampledRobotPlant")
+      .def_readonly("plant", &SampledRobotPlant::plant)
+      .def_readonly("values", &SampledRobotPlant::values);
   py::class_<PlantUncertainty>(m, "PlantUncertainty")
       .def(py::init<>())
       .def_static("ParameterNames", &PlantUncertainty::ParameterNames)
       .def("Set", &PlantUncertainty::Set, "parameter"_a, "distribution"_a)
       .def("empty", &PlantUncertainty::empty)
-      .def("Validate", &PlantUncertainty::Validate, "nominal"_a)
-      .def("Sample", &PlantUncertainty::Sample, "nominal"_a, "seed"_a)
+      .def("Validate", py::overload_cast<const ScorbotParams&>(&PlantUncertainty::Validate, py::const_),
+           "nominal"_a)
+      .def("Validate",
+           py::overload_cast<const RobotPlantParams&>(&PlantUncertainty::Validate, py::const_),
+           "nominal"_a)
+      .def("Sample",
+           py::overload_cast<const ScorbotParams&, std::uint64_t>(&PlantUncertainty::Sample, py::const_),
+           "nominal"_a, "seed"_a)
+      .def("Sample",
+           py::overload_cast<const RobotPlantParams&, std::uint64_t>(&PlantUncertainty::Sample,
+                                                                     py::const_),
+           "nominal"_a, "seed"_a)
       .def("ColumnNames", &PlantUncertainty::ColumnNames, "num_joints"_a)
       .def("Describe", &PlantUncertainty::Describe);
 }

@@ -17,6 +17,7 @@
 #include <iterator>
 
 #include "diagrams/plant_uncertainty.h"
+#include "blocks/trajectories/sine_trajectory.h"
 #include "diagrams/study_database.h"
 #include "framework/random.h"
 
@@ -229,13 +230,92 @@ TEST(Study, ASampleOnTheNominalPlantIsThePlainExperiment) {
   options.simulator = s.simulator;
   options.estimates_log_period_s = options.w2_log_period_s = 0;
   const RunResult plain = RunExperiment(short_circle, Variant::kAfDsmcDf, options);
-  ASSERT_EQ(nominal.values.size(), 2u + Study::OutcomeNames().size());  // m1, m2, outcome
+  ASSERT_EQ(nominal.values.size(), 2u + s.OutcomeNames().size());  // m1, m2, outcome
   EXPECT_EQ(nominal.values[0], ScorbotParams::Paper().arm.links[0].mass_kg);
   EXPECT_EQ(nominal.values[2], plain.rms_rad[0]);
   EXPECT_EQ(nominal.values[3], plain.rms_rad[1]);
   EXPECT_EQ(nominal.values[4], plain.max_abs_error_rad.maxCoeff());
   EXPECT_EQ(nominal.values[5], 0);  // did not diverge
   EXPECT_GT(plain.rms_rad[0], 0);
+}
+
+// A robot's study: robot: names a URDF file, whose parameter file beside it is read; plant: is an
+// engine or RobotPlantParams' fields; the paper's geometry parameters and scenarios are refused.
+const std::string kModelsDir = BLOCKSIM_MODELS_DIR;
+std::string RobotStudy(const std::string& more = "") {
+  return "robot: " + kModelsDir + "/three_link_arm.urdf\nscenarios: [sine]\nvariants: [AF_DSC]\n"
+         "samples_per_cell: 2\nplant: simbody\ndatabase: unused.sqlite\n" + more;
+}
+
+TEST(Study, ARobotsStudyReadsItsRobotItsParameterFileAndItsEngine) {
+  const Study s = ParseStudy(RobotStudy("uncertainty:\n  link_mass: {uniform_percent: 10}\n"),
+                             "robot.yaml");
+  ASSERT_TRUE(s.on_robot());
+  EXPECT_EQ(s.num_joints(), 3);
+  EXPECT_EQ(s.robot_params.setup.plant.engine, Engine::kSimbody);
+  // The wrist's drive from models/three_link_arm.yaml, not the paper's elbow.
+  EXPECT_GT(s.robot_params.setup.plant.motor.resistance_ohm[2], 100);
+  EXPECT_THAT(s.OutcomeNames(), ::testing::ElementsAre("rms_q1_rad", "rms_q2_rad", "rms_q3_rad",
+                                                       "max_abs_error_rad", "diverged"));
+  EXPECT_THAT(s.uncertainty.ColumnNames(3),
+              ::testing::ElementsAre("link_mass_1", "link_mass_2", "link_mass_3"));
+  const auto identity = s.Identity();
+  EXPECT_TRUE(std::any_of(identity.begin(), identity.end(), [](const auto& kv) {
+    return kv.first == "plant" && kv.second == "simbody";
+  }));
+}
+
+TEST(Study, ARobotsLinkMassScalesTheLinksInertiaWithIt) {
+  const Study s = ParseStudy(RobotStudy("uncertainty:\n  link_mass: {uniform_percent: 10}\n"),
+                             "robot.yaml");
+  const RobotPlantParams& nominal = s.robot_params.setup.plant;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const SampledRobotPlant sampled = s.uncertainty.Sample(nominal, seed);
+    ASSERT_EQ(sampled.values.size(), 3u);
+    for (int j = 0; j < 3; ++j) {
+      const std::string& link = nominal.robot.movable_joints()[j]->child;
+      const LinkDescription& before = *nominal.robot.FindLink(link);
+      const LinkDescription& after = *sampled.plant.robot.FindLink(link);
+      const double factor = after.mass_kg / before.mass_kg;
+      EXPECT_EQ(sampled.values[j].second, after.mass_kg);
+      EXPECT_GE(factor, 0.9);
+      EXPECT_LE(factor, 1.1);
+      for (int k = 0; k < 9; ++k)
+        EXPECT_NEAR(after.inertia_kg_m2[k], factor * before.inertia_kg_m2[k], 1e-15) << link << k;
+    }
+  }
+}
+
+TEST(Study, ARobotsStudyRefusesWhatIsOnlyThePapers) {
+  ExpectStudyError(RobotStudy("uncertainty:\n  link_length: {uniform_percent: 5}\n"),
+                   "key 'uncertainty': link_length: only for the paper's arm");
+  ExpectStudyError(std::string(RobotStudy()).replace(RobotStudy().find("[sine]"), 6, "[circle]"),
+                   "bad.yaml:2: key 'scenarios': a robot's study runs the sine on every joint; "
+                   "'circle' is for the paper's arm");
+  ExpectStudyError(std::string(RobotStudy()).replace(RobotStudy().find("simbody"), 7, "mujoco"),
+                   "bad.yaml:5: key 'plant': unknown engine 'mujoco'");
+  ExpectStudyError(std::string(RobotStudy()).replace(RobotStudy().find("three_link_arm.urdf"), 19,
+                                                     "none.urdf"),
+                   "bad.yaml:1: key 'robot': ");
+}
+
+// A robot's sample with nothing uncertain is the plain run of RunRobotTracking.
+TEST(Study, ARobotsSampleOnTheNominalPlantIsThePlainRun) {
+  std::string text = RobotStudy("uncertainty:\n  link_mass: {uniform_percent: 0}\n");
+  Study s = ParseStudy(text.replace(text.find("simbody"), 7, "featherstone"), "r.yaml");
+  Scenario short_sine = ScenarioByName("sine");
+  short_sine.duration_s = 0.5;
+  const SampleOutput sample = RunStudySample(s, {&short_sine, Variant::kAfDsc}, 5);
+  RobotRunOptions options = s.robot_params.run;
+  options.simulator = s.simulator;
+  options.logging.estimates_period_s = options.logging.w2_period_s = 0;
+  const ClosedLoopRun plain = RunRobotTracking(
+      s.robot_params.setup, Variant::kAfDsc,
+      std::make_unique<SineTrajectory>(Vector::Constant(3, 0.005), 1.2566), 0.5, options);
+  ASSERT_EQ(sample.values.size(), 3u + s.OutcomeNames().size());
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(sample.values[3 + j], plain.rms_rad[j]) << j;
+  EXPECT_EQ(sample.values[6], plain.max_abs_error_rad.maxCoeff());
+  EXPECT_EQ(sample.values[7], 0);
 }
 
 class StudyDatabaseTest : public ::testing::Test {
@@ -259,7 +339,7 @@ TEST_F(StudyDatabaseTest, StoresExactlyAndResumes) {
   r.index = 2;
   r.seed = 0xFEDCBA9876543210ull;  // above INT64_MAX: stored as its bits
   r.output.values = {1.0 / 3, 2.5e-300, 0.1, 0.2, 0.3, 0.4, 7e-5, 8e-5, 9e-5, 1};
-  r.output.values.resize(s.uncertainty.ColumnNames(2).size() + Study::OutcomeNames().size(), 0.5);
+  r.output.values.resize(s.uncertainty.ColumnNames(2).size() + s.OutcomeNames().size(), 0.5);
   r.output.note = "diverged at t = 3 s";
   r.wall_s = 0.25;
   {

@@ -162,6 +162,18 @@ def test_plant_uncertainty_samples_within_its_bounds():
     bad.Set("link_mass", bs.Distribution.NormalPercent(50))
     with pytest.raises(ValueError, match="truncat"):
         bad.Validate(nominal)
+    # A robot's plant: the same actuator parameters, per joint of the robot.
+    robot = bs.LoadUrdf(str(pathlib.Path(__file__).resolve().parents[2] / "models" / "three_link_arm.urdf"))
+    robot_nominal = bs.PaperActuatorsAndGains(robot, robot).plant
+    u.Validate(robot_nominal)
+    sampled = u.Sample(robot_nominal, 3)
+    assert [name for name, _ in sampled.values] == u.ColumnNames(3)
+    ratio = sampled.plant.friction.sigma0 / robot_nominal.friction.sigma0
+    assert ((ratio >= 0.8) & (ratio <= 1.2)).all()
+    geometry = bs.PlantUncertainty()
+    geometry.Set("link_length", bs.Distribution.UniformPercent(5))
+    with pytest.raises(ValueError, match="only for the paper's arm"):
+        geometry.Validate(robot_nominal)
 
 
 def test_monte_carlo_results_do_not_depend_on_threads_and_errors_are_results():
