@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # robustness_study end to end: bad input (exit 2, nothing written), a threaded study, a study
 # killed with SIGKILL and resumed (nothing lost, the database intact and equal to an
-# uninterrupted run's), another study refused on the same database, and 2 MPI ranks giving the
-# same database, number for number, as threads.
+# uninterrupted run's), another study refused on the same database, 2 MPI ranks giving the
+# same database, number for number, as threads, and the 3-joint arm's shipped study.
 set -u
 bin=$1
 scratch=$(mktemp -d)
@@ -129,4 +129,14 @@ if command -v mpirun >/dev/null && ldd "$bin" | grep -q libmpi; then
 else
   echo "mpi: skipped (no mpirun or built without MPI)"
 fi
+# The 3-joint arm's shipped study, run as a user runs it (from the checkout, its robot path
+# relative), one sample per cell: five cells, a column per joint.
+root=$(cd "$(dirname "$0")/../.." && pwd)
+(cd "$root" && "$bin" studies/three_link_robustness.yaml --samples 1 --db "$scratch/robot.sqlite" \
+   --out "$scratch/robot" >"$scratch/robot.out" 2>&1) || fail "the 3-joint study failed: $(cat "$scratch/robot.out")"
+head -1 "$scratch/robot/summary.csv" | grep -q ",rms_q3_median_rad,rms_q3_p95_rad,rms_q3_max_rad$" \
+  || fail "summary.csv has no joint 3: $(head -1 "$scratch/robot/summary.csv")"
+[ "$(sqlite3 "$scratch/robot.sqlite" "SELECT count(*) FROM samples")" -eq 5 ] || fail "expected 5 samples"
+[ "$(sqlite3 "$scratch/robot.sqlite" "SELECT count(link_mass_3) FROM samples WHERE typeof(rms_q3_rad) IN ('real', 'null')")" -eq 5 ] \
+  || fail "the robot's columns are missing"
 echo "1 passed, 0 failed"
