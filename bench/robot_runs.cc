@@ -43,8 +43,8 @@ Timed Track(RobotSetup setup, const RobotDescription& robot, Engine engine,
             const RobotRunOptions& options) {
   UseEngine(setup, robot, engine);
   const auto t0 = Clock::now();
-  ClosedLoopRun run = RunRobotTracking(setup, Variant::kAfDsmcDf,
-                                       PaperSine(robot.num_joints()), 20.0, options);
+  ClosedLoopRun run =
+      RunRobotTracking(setup, Variant::kAfDsmcDf, PaperSine(robot.num_joints()), 20.0, options);
   return {Seconds(Clock::now() - t0), std::move(run)};
 }
 
@@ -107,7 +107,8 @@ void StudyRate(const RobotDescription& arm, const RobotParams& params, int sampl
       RobotSetup setup = params.setup;
       setup.plant.robot = plant;
       UseEngine(setup, arm, engine);  // the controller keeps the nominal model
-      const ClosedLoopRun r = RunRobotTracking(setup, Variant::kAfDsmcDf, PaperSine(3), 20.0, options);
+      const ClosedLoopRun r =
+          RunRobotTracking(setup, Variant::kAfDsmcDf, PaperSine(3), 20.0, options);
       return SampleOutput{{r.rms_rad[0], r.diverged ? 1.0 : 0.0}, r.stop_reason};
     };
     MonteCarloOptions mc;
@@ -117,8 +118,9 @@ void StudyRate(const RobotDescription& arm, const RobotParams& params, int sampl
     const double rate = samples / Seconds(Clock::now() - t0);
     int diverged = 0;
     for (const auto& r : results) diverged += !r.error.empty() || r.output.values.at(1) > 0;
-    std::printf("%-34s %-12s %7.3f samples/s (%d samples, %d diverged)", "3-joint study, masses +-10 %",
-                NameOf(EngineNames(), engine), rate, samples, diverged);
+    std::printf("%-34s %-12s %7.3f samples/s (%d samples, %d diverged)",
+                "3-joint study, masses +-10 %", NameOf(EngineNames(), engine), rate, samples,
+                diverged);
     if (engine == Engine::kSimbody) {
       simbody_rate = rate;
       std::printf("\n");

@@ -26,7 +26,9 @@ struct PlantParts {
   FrictionParams* friction;
   int num_joints() const { return arm ? arm->num_joints() : robot->num_joints(); }
 };
-PlantParts PartsOf(ScorbotParams& p) { return {&p.arm, nullptr, &p.motor, &p.deadzone, &p.friction}; }
+PlantParts PartsOf(ScorbotParams& p) {
+  return {&p.arm, nullptr, &p.motor, &p.deadzone, &p.friction};
+}
 PlantParts PartsOf(RobotPlantParams& p) {
   return {nullptr, &p.robot, &p.motor, &p.deadzone, &p.friction};
 }
@@ -206,8 +208,9 @@ void PlantUncertainty::ValidateAround(Plant nominal) const {
   for (const auto& [index, d] : entries_) {
     const Parameter& param = Catalog()[index];
     if (param.paper_arm_only && !p.arm) {
-      throw std::invalid_argument(std::string(param.name) +
-                                  ": only for the paper's arm (a robot's geometry is its URDF file)");
+      throw std::invalid_argument(
+          std::string(param.name) +
+          ": only for the paper's arm (a robot's geometry is its URDF file)");
     }
     for (int j = 0; j < JointsOf(param, p); ++j) {
       const double value = param.at(p, j);

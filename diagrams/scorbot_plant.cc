@@ -6,8 +6,8 @@
 #include "framework/context.h"
 #include "framework/diagram_builder.h"
 #include "multibody/analytic_two_link_arm.h"
-#include "multibody/nominal_dynamics.h"
 #include "multibody/engines.h"
+#include "multibody/nominal_dynamics.h"
 #include "multibody/rigid_body_arm.h"
 #include "multibody/two_link_model.h"
 
@@ -129,7 +129,8 @@ void RobotPlantParams::Validate() const {
 }
 
 Vector RobotPlantParams::HoldingCurrent(const Vector& q) const {
-  return HoldingCurrentFor(RigidBodyNominalDynamics(robot, engine).GravityVector(q), motor, deadzone);
+  return HoldingCurrentFor(RigidBodyNominalDynamics(robot, engine).GravityVector(q), motor,
+                           deadzone);
 }
 
 ArmPlant MakeRobotPlant(const RobotPlantParams& params, std::string name) {

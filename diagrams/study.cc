@@ -111,9 +111,9 @@ class StudyReader {
         file_.Fail(root["scenarios"], "scenarios", e.what());
       }
       if (s.on_robot() && name != "sine") {
-        file_.Fail(root["scenarios"], "scenarios",
-                   "a robot's study runs the sine on every joint; '" + name +
-                       "' is for the paper's arm");
+        file_.Fail(
+            root["scenarios"], "scenarios",
+            "a robot's study runs the sine on every joint; '" + name + "' is for the paper's arm");
       }
       s.scenarios.push_back(name);
     }
@@ -340,9 +340,9 @@ SampleOutput RunRobotSample(const Study& study, const StudyCell& cell, std::uint
   options.logging.estimates_period_s = 0;
   options.logging.w2_period_s = 0;
   const int n = study.num_joints();
-  const ClosedLoopRun r =
-      RunRobotTracking(setup, cell.variant, std::make_unique<SineTrajectory>(Vector::Constant(n, 0.005), 1.2566),
-                       cell.scenario->duration_s, options);
+  const ClosedLoopRun r = RunRobotTracking(
+      setup, cell.variant, std::make_unique<SineTrajectory>(Vector::Constant(n, 0.005), 1.2566),
+      cell.scenario->duration_s, options);
   SampleOutput out;
   for (const auto& [name, value] : sampled.values) out.values.push_back(value);
   AppendOutcome(r.rms_rad, r.max_abs_error_rad, r.diverged, out);

@@ -1,7 +1,8 @@
 #pragma once
 // Choosing a dynamics engine by name, for files, command lines and Python:
 //   simbody       Simbody (the reference; 4.8 µs per q̈ for 2 joints, 8.6 µs for 7)
-//   featherstone  FeatherstoneEngine (the recursive O(n) algorithms; docs/robots.md has its figures)
+//   featherstone  FeatherstoneEngine (the recursive O(n) algorithms; docs/robots.md has its
+//   figures)
 #include <memory>
 #include <string>
 

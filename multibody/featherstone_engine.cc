@@ -114,17 +114,28 @@ struct Articulated {
 [[gnu::always_inline]] inline Pose BodyPose(const Body& body, const Pose& parent, double q) {
   if (body.prismatic) {
     const Matrix3d rotation = parent.rotation * body.joint_rotation;
-    return {rotation, parent.origin + parent.rotation * body.joint_origin + rotation * body.axis * q};
+    return {rotation,
+            parent.origin + parent.rotation * body.joint_origin + rotation * body.axis * q};
   }
   // E R(a, q) = E aaᵀ + cos q E (1 − aaᵀ) + sin q E [a×] (Rodrigues), the three terms kept.
-  const Matrix3d local = body.turn_fixed + std::cos(q) * body.turn_cos + std::sin(q) * body.turn_sin;
+  const Matrix3d local =
+      body.turn_fixed + std::cos(q) * body.turn_cos + std::sin(q) * body.turn_sin;
   return {parent.rotation * local, parent.origin + parent.rotation * body.joint_origin};
 }
 
 struct FeatherstoneWorkspace final : DynamicsEngine::Workspace {
   explicit FeatherstoneWorkspace(int n)
-      : pose(n), subspace(n), inertia(n), velocity(n), bias_acceleration(n), acceleration(n),
-        force(n), articulated(n), articulated_subspace(n), pivot(n), joint_force(n),
+      : pose(n),
+        subspace(n),
+        inertia(n),
+        velocity(n),
+        bias_acceleration(n),
+        acceleration(n),
+        force(n),
+        articulated(n),
+        articulated_subspace(n),
+        pivot(n),
+        joint_force(n),
         at_rest(n, 0.0) {}
   std::vector<Pose> pose;         // each body's frame in the world
   std::vector<Spatial> subspace;  // each joint's motion subspace S (a unit twist), in the world
@@ -189,12 +200,13 @@ void FeatherstoneEngine::CalcKinematics(Workspace& workspace, const double* q) c
   const Pose world;
   for (int i = 0; i < num_joints(); ++i) {
     const Body& body = bodies_[i];
-    const Pose& pose = w.pose[i] = BodyPose(body, body.parent < 0 ? world : w.pose[body.parent], q[i]);
+    const Pose& pose = w.pose[i] =
+        BodyPose(body, body.parent < 0 ? world : w.pose[body.parent], q[i]);
     const Vector3d axis = pose.rotation * body.axis;
     // A turn about the axis through the body's origin moves the point at the world's origin
     // with ω × (0 − p) = p × ω.
-    w.subspace[i] = body.prismatic ? Spatial{Vector3d::Zero(), axis}
-                                   : Spatial{axis, pose.origin.cross(axis)};
+    w.subspace[i] =
+        body.prismatic ? Spatial{Vector3d::Zero(), axis} : Spatial{axis, pose.origin.cross(axis)};
     w.inertia[i] = Moved(pose, body.inertia);
   }
 }

@@ -46,7 +46,7 @@ void RigidBodyNominalDynamics::Give(WorkspacePtr w) const {
 
 // An Eigen::Ref to a vector is contiguous (inner stride 1), so its data() is what the engine reads.
 void RigidBodyNominalDynamics::CalcMassMatrix(const ConstVectorView& q,
-                                            Eigen::Ref<Eigen::MatrixXd> m) const {
+                                              Eigen::Ref<Eigen::MatrixXd> m) const {
   WorkspacePtr w = Take();
   if (m.outerStride() == num_joints_) {
     engine_->CalcMassMatrix(*w, q.data(), m.data());
@@ -59,14 +59,14 @@ void RigidBodyNominalDynamics::CalcMassMatrix(const ConstVectorView& q,
 }
 
 void RigidBodyNominalDynamics::CalcBias(const ConstVectorView& q, const ConstVectorView& qdot,
-                                      Eigen::Ref<Eigen::VectorXd> bias) const {
+                                        Eigen::Ref<Eigen::VectorXd> bias) const {
   WorkspacePtr w = Take();
   engine_->CalcBias(*w, q.data(), qdot.data(), bias.data());
   Give(std::move(w));
 }
 
 void RigidBodyNominalDynamics::CalcGravity(const ConstVectorView& q,
-                                         Eigen::Ref<Eigen::VectorXd> g) const {
+                                           Eigen::Ref<Eigen::VectorXd> g) const {
   WorkspacePtr w = Take();
   engine_->CalcGravity(*w, q.data(), g.data());
   Give(std::move(w));

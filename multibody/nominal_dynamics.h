@@ -11,8 +11,8 @@
 #include <mutex>
 #include <vector>
 
-#include "multibody/robot_description.h"
 #include "multibody/dynamics_engine.h"
+#include "multibody/robot_description.h"
 
 namespace blocksim {
 

@@ -30,7 +30,9 @@ class RigidBodyArm final : public LeafSystem {
   const DynamicsEngine& engine() const { return *engine_; }
 
  private:
-  void CalcQ(const LeafContext& c, VectorRef y) const { y = c.continuous_state().head(num_joints_); }
+  void CalcQ(const LeafContext& c, VectorRef y) const {
+    y = c.continuous_state().head(num_joints_);
+  }
   void CalcQdot(const LeafContext& c, VectorRef y) const {
     y = c.continuous_state().tail(num_joints_);
   }

@@ -279,8 +279,7 @@ void AcceptCommonConventions(TiXmlElement& robot, const std::string& source,
     const char* name = j->Attribute("name");
     const char* type = j->Attribute("type");
     if (!name || !type) continue;  // CheckTree and urdfdom name what is missing
-    const std::string who =
-        source + ":" + std::to_string(j->Row()) + ": joint '" + name + "': ";
+    const std::string who = source + ":" + std::to_string(j->Row()) + ": joint '" + name + "': ";
     const TiXmlElement* parent = j->FirstChildElement("parent");
     const char* parent_link = parent ? parent->Attribute("link") : nullptr;
     if (!world_declared && parent_link && std::string(parent_link) == "world") {

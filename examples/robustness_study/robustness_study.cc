@@ -148,22 +148,25 @@ bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<Cel
   std::ostringstream gp;
   gp << "set terminal pngcairo size " << 550 * n << "," << 330 * study.scenarios.size()
      << " font 'Sans,9'\n"
-     << "set output '" << png.string() << "'\nset datafile separator comma\nset datafile missing 'NaN'\n"
-     << "set termoption noenhanced\nset style data boxplot\nset style boxplot outliers pointtype 7\nset pointsize 0.3\n"
+     << "set output '" << png.string()
+     << "'\nset datafile separator comma\nset datafile missing 'NaN'\n"
+     << "set termoption noenhanced\nset style data boxplot\nset style boxplot outliers pointtype "
+        "7\nset pointsize 0.3\n"
      << "set logscale y\nset format y '%.0e'\nset grid y\nunset key\nset border 2\n"
      << "set xtics (";
   for (int v = 0; v < variants; ++v)
     gp << (v ? ", " : "") << "'" << VariantName(study.variants[v]) << "' " << v + 1;
   gp << ") scale 0.0 nomirror\nset xrange [0.3:" << variants + 0.7 << "]\n"
-     << "set multiplot layout " << study.scenarios.size() << "," << n << " title 'RMS tracking error over "
+     << "set multiplot layout " << study.scenarios.size() << "," << n
+     << " title 'RMS tracking error over "
      << "the perturbed plants (diverged samples left out)'\n";
   for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
     for (int j = 0; j < n; ++j) {
       gp << "set title '" << study.scenarios[s] << ", link " << j + 1 << "'\nset ylabel 'RMS [rad]'\nplot ";
       for (int v = 0; v < variants; ++v) {
         const std::size_t k = s * variants + v;
-        gp << (v ? ", " : "") << "'" << data.string() << "' using (" << v + 1 << "):"
-           << n * k + j + 1 << " lc " << v + 1;
+        gp << (v ? ", " : "") << "'" << data.string() << "' using (" << v + 1
+           << "):" << n * k + j + 1 << " lc " << v + 1;
       }
       gp << "\n";
     }

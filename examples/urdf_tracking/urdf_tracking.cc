@@ -86,8 +86,8 @@ bool DrawErrors(const fs::path& out, const Log& tracking, int n, const std::stri
      << ",1 title '" << title << "'\nset grid\nset autoscale xfix\n";
   for (int j = 1; j <= n; ++j) {
     gp << "set ylabel 'e" << j << " [rad]'\n"
-       << (j == n ? "set xlabel 't [s]'\n" : "") << "plot '" << errors.string() << "' using 1:"
-       << j + 1 << " with lines lw 1.5 title 'q" << j << " - qd" << j << "'\n";
+       << (j == n ? "set xlabel 't [s]'\n" : "") << "plot '" << errors.string()
+       << "' using 1:" << j + 1 << " with lines lw 1.5 title 'q" << j << " - qd" << j << "'\n";
   }
   gp << "unset multiplot\n";
   WriteFileAtomically(script, gp.str());

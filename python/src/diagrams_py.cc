@@ -206,13 +206,15 @@ void BindUncertainty(py::module_& m) {
       .def_static("ParameterNames", &PlantUncertainty::ParameterNames)
       .def("Set", &PlantUncertainty::Set, "parameter"_a, "distribution"_a)
       .def("empty", &PlantUncertainty::empty)
-      .def("Validate", py::overload_cast<const ScorbotParams&>(&PlantUncertainty::Validate, py::const_),
+      .def("Validate",
+           py::overload_cast<const ScorbotParams&>(&PlantUncertainty::Validate, py::const_),
            "nominal"_a)
       .def("Validate",
            py::overload_cast<const RobotPlantParams&>(&PlantUncertainty::Validate, py::const_),
            "nominal"_a)
       .def("Sample",
-           py::overload_cast<const ScorbotParams&, std::uint64_t>(&PlantUncertainty::Sample, py::const_),
+           py::overload_cast<const ScorbotParams&, std::uint64_t>(&PlantUncertainty::Sample,
+                                                                  py::const_),
            "nominal"_a, "seed"_a)
       .def("Sample",
            py::overload_cast<const RobotPlantParams&, std::uint64_t>(&PlantUncertainty::Sample,

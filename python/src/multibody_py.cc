@@ -5,8 +5,8 @@
 #include "multibody/engines.h"
 #include "multibody/kinematics.h"
 #include "multibody/nominal_dynamics.h"
-#include "multibody/robot_description.h"
 #include "multibody/rigid_body_arm.h"
+#include "multibody/robot_description.h"
 #include "multibody/two_link_model.h"
 #include "multibody/urdf_loader.h"
 #include "python/src/bindings.h"
@@ -173,8 +173,7 @@ void BindDynamics(py::module_& m) {
   py::class_<RigidBodyArm, LeafSystem>(m, "RigidBodyArm")
       .def(py::init<const RobotDescription&, Engine, std::string>(), "robot"_a,
            "engine"_a = Engine::kFeatherstone, "name"_a = "arm")
-      .def(py::init<const ArmModel&, Engine, std::string>(), "arm"_a, "engine"_a,
-           "name"_a = "arm")
+      .def(py::init<const ArmModel&, Engine, std::string>(), "arm"_a, "engine"_a, "name"_a = "arm")
       .def("num_joints", &RigidBodyArm::num_joints)
       .def("engine", &RigidBodyArm::engine_kind)
       .def("robot", &RigidBodyArm::robot, py::return_value_policy::copy);

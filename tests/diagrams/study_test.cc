@@ -16,8 +16,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "diagrams/plant_uncertainty.h"
 #include "blocks/trajectories/sine_trajectory.h"
+#include "diagrams/plant_uncertainty.h"
 #include "diagrams/study_database.h"
 #include "framework/random.h"
 
@@ -243,13 +243,15 @@ TEST(Study, ASampleOnTheNominalPlantIsThePlainExperiment) {
 // engine or RobotPlantParams' fields; the paper's geometry parameters and scenarios are refused.
 const std::string kModelsDir = BLOCKSIM_MODELS_DIR;
 std::string RobotStudy(const std::string& more = "") {
-  return "robot: " + kModelsDir + "/three_link_arm.urdf\nscenarios: [sine]\nvariants: [AF_DSC]\n"
-         "samples_per_cell: 2\nplant: simbody\ndatabase: unused.sqlite\n" + more;
+  return "robot: " + kModelsDir +
+         "/three_link_arm.urdf\nscenarios: [sine]\nvariants: [AF_DSC]\n"
+         "samples_per_cell: 2\nplant: simbody\ndatabase: unused.sqlite\n" +
+         more;
 }
 
 TEST(Study, ARobotsStudyReadsItsRobotItsParameterFileAndItsEngine) {
-  const Study s = ParseStudy(RobotStudy("uncertainty:\n  link_mass: {uniform_percent: 10}\n"),
-                             "robot.yaml");
+  const Study s =
+      ParseStudy(RobotStudy("uncertainty:\n  link_mass: {uniform_percent: 10}\n"), "robot.yaml");
   ASSERT_TRUE(s.on_robot());
   EXPECT_EQ(s.num_joints(), 3);
   EXPECT_EQ(s.robot_params.setup.plant.engine, Engine::kSimbody);
@@ -266,8 +268,8 @@ TEST(Study, ARobotsStudyReadsItsRobotItsParameterFileAndItsEngine) {
 }
 
 TEST(Study, ARobotsLinkMassScalesTheLinksInertiaWithIt) {
-  const Study s = ParseStudy(RobotStudy("uncertainty:\n  link_mass: {uniform_percent: 10}\n"),
-                             "robot.yaml");
+  const Study s =
+      ParseStudy(RobotStudy("uncertainty:\n  link_mass: {uniform_percent: 10}\n"), "robot.yaml");
   const RobotPlantParams& nominal = s.robot_params.setup.plant;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     const SampledRobotPlant sampled = s.uncertainty.Sample(nominal, seed);
@@ -294,9 +296,9 @@ TEST(Study, ARobotsStudyRefusesWhatIsOnlyThePapers) {
                    "'circle' is for the paper's arm");
   ExpectStudyError(std::string(RobotStudy()).replace(RobotStudy().find("simbody"), 7, "mujoco"),
                    "bad.yaml:5: key 'plant': unknown engine 'mujoco'");
-  ExpectStudyError(std::string(RobotStudy()).replace(RobotStudy().find("three_link_arm.urdf"), 19,
-                                                     "none.urdf"),
-                   "bad.yaml:1: key 'robot': ");
+  ExpectStudyError(
+      std::string(RobotStudy()).replace(RobotStudy().find("three_link_arm.urdf"), 19, "none.urdf"),
+      "bad.yaml:1: key 'robot': ");
 }
 
 // A robot's sample with nothing uncertain is the plain run of RunRobotTracking.

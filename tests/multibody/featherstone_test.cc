@@ -51,24 +51,23 @@ RobotDescription RandomTree(std::mt19937& rng, int num_links) {
     link.mass_kg = 0.5 + 4 * positive(rng);
     link.com_m = {0.2 * unit(rng), 0.2 * unit(rng), 0.2 * unit(rng)};
     const double a = 0.1 * positive(rng), b = 0.1 * positive(rng), c = 0.1 * positive(rng);
-    const Eigen::Vector3d principal = link.mass_kg / 12 *
-                                      Eigen::Vector3d(b * b + c * c, a * a + c * c, a * a + b * b);
+    const Eigen::Vector3d principal =
+        link.mass_kg / 12 * Eigen::Vector3d(b * b + c * c, a * a + c * c, a * a + b * b);
     const Eigen::Matrix3d r = random_rotation();
     link.inertia_kg_m2 = RowMajor(r * principal.asDiagonal() * r.transpose());
     JointDescription joint;
     joint.name = "joint" + std::to_string(k);
     const int kind = std::uniform_int_distribution<int>(0, 4)(rng);
-    joint.type = kind == 0   ? JointType::kRevolute
-                 : kind == 1 ? JointType::kContinuous
-                 : kind == 2 ? JointType::kPrismatic
+    joint.type = kind == 0            ? JointType::kRevolute
+                 : kind == 1          ? JointType::kContinuous
+                 : kind == 2          ? JointType::kPrismatic
                  : kind == 3 && k > 1 ? JointType::kFixed
-                              : JointType::kRevolute;
+                                      : JointType::kRevolute;
     joint.parent = robot.links[std::uniform_int_distribution<int>(0, k - 1)(rng)].name;
     joint.child = link.name;
     joint.origin_xyz_m = {0.3 * unit(rng), 0.3 * unit(rng), 0.3 * unit(rng)};
     joint.origin_rotation = RowMajor(random_rotation());
-    const Eigen::Vector3d axis =
-        Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+    const Eigen::Vector3d axis = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
     joint.axis = {axis[0], axis[1], axis[2]};
     robot.links.push_back(link);
     robot.joints.push_back(joint);
@@ -240,9 +239,8 @@ TEST(Featherstone, FixedJointsAreMergedIntoTheirBody) {
   RobotDescription robot;
   robot.name = robot.source = "welded";
   robot.root_link = "base";
-  robot.links = {{"base", 0, {0, 0, 0}, {}},
-                 {"arm", 2, {0.5, 0, 0}, {}},
-                 {"tool", 1, {0, 0, 0}, {}}};
+  robot.links = {
+      {"base", 0, {0, 0, 0}, {}}, {"arm", 2, {0.5, 0, 0}, {}}, {"tool", 1, {0, 0, 0}, {}}};
   JointDescription pin, weld;
   pin.name = "pin";
   pin.parent = "base";

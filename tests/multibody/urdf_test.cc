@@ -41,7 +41,8 @@ TEST(Urdf, PaperArmLoadsWithItsJointsAndMasses) {
 }
 
 TEST(Urdf, SimbodyNominalModelOfThePaperArmEqualsTheClosedForm) {
-  const RigidBodyNominalDynamics simbody(LoadUrdf(kModels + "/scorbot_2link.urdf"), Engine::kSimbody);
+  const RigidBodyNominalDynamics simbody(LoadUrdf(kModels + "/scorbot_2link.urdf"),
+                                         Engine::kSimbody);
   const TwoLinkModel closed(ArmModel::ScorbotPaper());
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-3, 3);
@@ -90,7 +91,8 @@ TEST(Urdf, NominalInterfaceOfTheClosedFormAgreesWithItsFixedSizeForm) {
 }
 
 TEST(Urdf, SimbodyNominalModelGivesTheSameAnswerOnManyThreads) {
-  const RigidBodyNominalDynamics simbody(LoadUrdf(kModels + "/three_link_arm.urdf"), Engine::kSimbody);
+  const RigidBodyNominalDynamics simbody(LoadUrdf(kModels + "/three_link_arm.urdf"),
+                                         Engine::kSimbody);
   const Eigen::Vector3d q(0.2, -0.4, 0.9), qdot(0.1, 0.3, -0.2);
   const Eigen::MatrixXd m0 = simbody.MassMatrix(q);
   const Eigen::VectorXd b0 = simbody.Bias(q, qdot);
@@ -281,7 +283,8 @@ TEST(Urdf, DrakeStyleFileLoadsWithOneWarningPerConvention) {
   EXPECT_EQ(robot.warnings[1],
             "acrobot.urdf:11: joint 'ShoulderJoint': <limit> without lower and upper and "
             "velocity: taken as unlimited");
-  EXPECT_EQ(robot.warnings[2], "acrobot.urdf:26: joint 'ElbowJoint': no <limit>: taken as unlimited");
+  EXPECT_EQ(robot.warnings[2],
+            "acrobot.urdf:26: joint 'ElbowJoint': no <limit>: taken as unlimited");
   for (const JointDescription* j : robot.movable_joints()) {
     EXPECT_FALSE(j->limits.has_position_limits) << j->name;
     EXPECT_EQ(j->limits.velocity, 0) << j->name;  // 0: not given
@@ -289,7 +292,8 @@ TEST(Urdf, DrakeStyleFileLoadsWithOneWarningPerConvention) {
   // Spong's acrobot in closed form (links hanging along −z, turning about y): with
   // I1 = Ic1 + m1 lc1², I2 = Ic2 + m2 lc2², M = [[I1 + I2 + m2 l1² + 2 m2 l1 lc2 c2,
   // I2 + m2 l1 lc2 c2], [·, I2]].
-  const double m2 = 1, l1 = 1, lc1 = 0.5, lc2 = 1, i1 = 0.083 + 1 * lc1 * lc1, i2 = 0.33 + m2 * lc2 * lc2;
+  const double m2 = 1, l1 = 1, lc1 = 0.5, lc2 = 1, i1 = 0.083 + 1 * lc1 * lc1,
+               i2 = 0.33 + m2 * lc2 * lc2;
   for (Engine engine : {Engine::kSimbody, Engine::kFeatherstone}) {
     const RigidBodyNominalDynamics dynamics(robot, engine);
     const Eigen::Vector2d q(0.4, -1.1);
