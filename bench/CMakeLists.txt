@@ -23,7 +23,7 @@ target_link_libraries(closed_loop_pairs PRIVATE blocksim_fused_baseline blocksim
 # Whole runs on robots from URDF files on each engine, and a study's rate (a timed program).
 add_executable(robot_runs robot_runs.cc serial_chain.cc)
 target_link_libraries(robot_runs PRIVATE blocksim blocksim_study blocksim_warnings)
-target_compile_definitions(robot_runs PRIVATE BLOCKSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(robot_runs PRIVATE BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # RK4 against RK45 over the paper's runs (a timed program, not a Google Benchmark: each row is
 # 20 closed-loop runs).

@@ -5,20 +5,22 @@
 //   - a 7-joint spatial chain (bench/serial_chain.h) swinging freely under gravity for 20 s
 //     (RK4 at 10 kHz): the paper's gains on every joint do not hold it (light outer links, as
 //     docs/robots.md says of the 3-joint arm's wrist), so this run has the plant alone
-//   - a robustness study's rate on the 3-joint arm: the run above without the estimates log, on
-//     plants whose link masses are each drawn ±10 % (uniform), through RunMonteCarlo on one thread
+//   - the rate of the shipped 3-joint study (studies/three_link_robustness.yaml): its AF_DSMC_DF
+//     cell's samples through RunMonteCarlo on one thread
 // Prints wall time, derivative evaluations, time per evaluation and the ratio Simbody/Featherstone.
 //   taskset -c 0 build/bench/robot_runs [samples=4]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "bench/serial_chain.h"
 #include "blocks/trajectories/sine_trajectory.h"
 #include "diagrams/params_files.h"
+#include "diagrams/study.h"
 #include "framework/analysis/monte_carlo.h"
-#include "framework/random.h"
 #include "framework/simulator.h"
 #include "multibody/rigid_body_arm.h"
 #include "multibody/urdf_loader.h"
@@ -48,22 +50,36 @@ Timed Track(RobotSetup setup, const RobotDescription& robot, Engine engine,
   return {Seconds(Clock::now() - t0), std::move(run)};
 }
 
+// Prints one engine's row, Simbody's first; Featherstone's ends with its gain over Simbody's
+// `figure` (a time, or a rate when `is_rate`).
+void PrintRow(const std::string& what, Engine engine, const std::string& figures, double figure,
+              bool is_rate, double& simbody_figure) {
+  std::printf("%-34s %-12s %s", what.c_str(), NameOf(EngineNames(), engine), figures.c_str());
+  if (engine == Engine::kSimbody) {
+    simbody_figure = figure;
+    std::printf("\n");
+  } else {
+    std::printf("  (%.1fx)\n", is_rate ? figure / simbody_figure : simbody_figure / figure);
+  }
+}
+
+std::string TimeAndEvaluations(double wall_s, std::int64_t evaluations) {
+  char text[128];
+  std::snprintf(text, sizeof text, "%7.3f s  %lld evaluations  %6.3f us each", wall_s,
+                static_cast<long long>(evaluations),
+                1e6 * wall_s / static_cast<double>(evaluations));
+  return text;
+}
+
 void CompareEngines(const std::string& what, const RobotDescription& robot, const RobotSetup& setup,
                     const RobotRunOptions& options) {
   double simbody_s = 0;
   for (Engine engine : {Engine::kSimbody, Engine::kFeatherstone}) {
     const Timed t = Track(setup, robot, engine, options);
-    const auto evaluations = t.run.integrator.derivative_evaluations;
-    std::printf("%-34s %-12s %7.3f s  %lld evaluations  %6.3f us each  %s", what.c_str(),
-                NameOf(EngineNames(), engine), t.wall_s, static_cast<long long>(evaluations),
-                1e6 * t.wall_s / static_cast<double>(evaluations),
-                t.run.diverged ? ("diverged: " + t.run.stop_reason).c_str() : "tracked");
-    if (engine == Engine::kSimbody) {
-      simbody_s = t.wall_s;
-      std::printf("\n");
-    } else {
-      std::printf("  (%.1fx)\n", simbody_s / t.wall_s);
-    }
+    PrintRow(what, engine,
+             TimeAndEvaluations(t.wall_s, t.run.integrator.derivative_evaluations) + "  " +
+                 (t.run.diverged ? "diverged: " + t.run.stop_reason : "tracked"),
+             t.wall_s, false, simbody_s);
   }
 }
 
@@ -80,53 +96,40 @@ void FreeSwing(const std::string& what, const RobotDescription& robot) {
     const auto t0 = Clock::now();
     sim.AdvanceTo(20.0);
     const double wall_s = Seconds(Clock::now() - t0);
-    const auto evaluations = sim.integrator_stats().derivative_evaluations;
-    std::printf("%-34s %-12s %7.3f s  %lld evaluations  %6.3f us each", what.c_str(),
-                NameOf(EngineNames(), engine), wall_s, static_cast<long long>(evaluations),
-                1e6 * wall_s / static_cast<double>(evaluations));
-    if (engine == Engine::kSimbody) {
-      simbody_s = wall_s;
-      std::printf("\n");
-    } else {
-      std::printf("  (%.1fx)\n", simbody_s / wall_s);
-    }
+    PrintRow(what, engine,
+             TimeAndEvaluations(wall_s, sim.integrator_stats().derivative_evaluations), wall_s,
+             false, simbody_s);
   }
 }
 
-// Samples per second of a study of the 3-joint arm with every link mass ±10 %.
-void StudyRate(const RobotDescription& arm, const RobotParams& params, int samples) {
-  RobotRunOptions options = params.run;
-  options.logging.estimates_period_s = 0;
-  options.logging.w2_period_s = 0;
+// Samples per second of the shipped 3-joint study (studies/three_link_robustness.yaml), its
+// AF_DSMC_DF cell, on one thread: the samples the study itself runs.
+void StudyRate(const std::string& root, int samples) {
+  std::ifstream in(root + "/studies/three_link_robustness.yaml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string relative = "robot: models/";
+  yaml.replace(yaml.find(relative), relative.size(), "robot: " + root + "/models/");
+  Study study = ParseStudy(yaml, "studies/three_link_robustness.yaml");
+  const StudyCell cell{&ScenarioByName("sine"), Variant::kAfDsmcDf};
   double simbody_rate = 0;
   for (Engine engine : {Engine::kSimbody, Engine::kFeatherstone}) {
-    const SampleFunction sample = [&](std::int64_t, std::uint64_t seed) {
-      RobotDescription plant = arm;
-      for (std::size_t k = 0; k < plant.links.size(); ++k)
-        plant.links[k].mass_kg *= 0.9 + 0.2 * UniformAt(seed, k);
-      RobotSetup setup = params.setup;
-      setup.plant.robot = plant;
-      UseEngine(setup, arm, engine);  // the controller keeps the nominal model
-      const ClosedLoopRun r =
-          RunRobotTracking(setup, Variant::kAfDsmcDf, PaperSine(3), 20.0, options);
-      return SampleOutput{{r.rms_rad[0], r.diverged ? 1.0 : 0.0}, r.stop_reason};
-    };
+    UseEngine(study.robot_params.setup, study.robot, engine);
     MonteCarloOptions mc;
+    mc.base_seed = study.seed;
     mc.num_threads = 1;
     const auto t0 = Clock::now();
-    const auto results = RunMonteCarlo(samples, sample, mc);
+    const auto results = RunMonteCarlo(
+        samples, [&](std::int64_t, std::uint64_t seed) { return RunStudySample(study, cell, seed); },
+        mc);
     const double rate = samples / Seconds(Clock::now() - t0);
     int diverged = 0;
-    for (const auto& r : results) diverged += !r.error.empty() || r.output.values.at(1) > 0;
-    std::printf("%-34s %-12s %7.3f samples/s (%d samples, %d diverged)",
-                "3-joint study, masses +-10 %", NameOf(EngineNames(), engine), rate, samples,
-                diverged);
-    if (engine == Engine::kSimbody) {
-      simbody_rate = rate;
-      std::printf("\n");
-    } else {
-      std::printf("  (%.1fx)\n", rate / simbody_rate);
-    }
+    for (const auto& r : results) diverged += !r.error.empty() || r.output.values.back() > 0;
+    char figures[96];
+    std::snprintf(figures, sizeof figures, "%7.3f samples/s (%d samples, %d diverged)", rate,
+                  samples, diverged);
+    PrintRow("3-joint study, AF_DSMC_DF cell", engine, figures, rate, true, simbody_rate);
   }
 }
 
@@ -138,11 +141,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: the number of samples must be >= 1, got '%s'\n", argv[1]);
     return 2;
   }
-  const std::string models = BLOCKSIM_MODELS_DIR;
+  const std::string models = std::string(BLOCKSIM_SOURCE_DIR) + "/models";
   const RobotDescription arm = LoadUrdf(models + "/three_link_arm.urdf");
   const RobotParams params = ReadRobotParams(models + "/three_link_arm.yaml", arm, arm);
   CompareEngines("three_link_arm.urdf, 20 s", arm, params.setup, params.run);
   FreeSwing("7-joint chain, free, 20 s", bench::SerialChain(7));
-  StudyRate(arm, params, samples);
+  StudyRate(BLOCKSIM_SOURCE_DIR, samples);
   return 0;
 }

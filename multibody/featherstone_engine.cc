@@ -31,7 +31,6 @@ Vector3d ToVector(const Vec3& v) { return {v[0], v[1], v[2]}; }
 struct Spatial {
   Vector3d angular = Vector3d::Zero(), linear = Vector3d::Zero();
   Spatial operator+(const Spatial& o) const { return {angular + o.angular, linear + o.linear}; }
-  Spatial operator-(const Spatial& o) const { return {angular - o.angular, linear - o.linear}; }
   Spatial& operator+=(const Spatial& o) {
     angular += o.angular;
     linear += o.linear;

@@ -1,7 +1,5 @@
 #include "multibody/simbody_engine.h"
 
-#include <vector>
-
 #include "multibody/simbody_model.h"
 
 namespace blocksim {
@@ -45,8 +43,8 @@ void SimbodyEngine::CalcBias(Workspace& w, const double* q, const double* qdot,
 }
 
 void SimbodyEngine::CalcGravity(Workspace& w, const double* q, double* g) const {
-  const std::vector<double> at_rest(num_joints_, 0.0);
-  CalcBias(w, q, at_rest.data(), g);
+  if (FillNanUnlessFinite({q}, num_joints_, g, num_joints_)) return;
+  model_->CalcBias(Of(w), q, nullptr, g);  // no velocities: at rest, nothing allocated
 }
 
 double SimbodyEngine::CalcEnergy(Workspace& w, const double* q, const double* qdot) const {

@@ -61,23 +61,20 @@ std::unique_ptr<JointTrajectory> MakeReference(const std::string& kind, int n, d
 // and errors.png drawn from it. Gnuplot reads only these columns: parsing the whole log (every
 // estimate at 1 kHz) took it longer than the run itself.
 bool DrawErrors(const fs::path& out, const Log& tracking, int n, const std::string& title) {
-  std::ostringstream csv;
-  csv.precision(17);
-  csv << "t";
-  for (int j = 1; j <= n; ++j) csv << ",e" << j;
-  csv << "\n";
+  Log errors_log;
+  errors_log.column_names = JointColumns({"e"}, n);
+  errors_log.times = tracking.times;
   std::vector<std::pair<int, int>> columns;  // (q_j, qd_j)
   for (int j = 1; j <= n; ++j) {
     columns.emplace_back(tracking.ColumnIndex("q" + std::to_string(j)),
                          tracking.ColumnIndex("qd" + std::to_string(j)));
   }
   for (std::size_t k = 0; k < tracking.num_samples(); ++k) {
-    csv << tracking.times[k];
-    for (const auto& [q, qd] : columns) csv << "," << tracking.value(k, q) - tracking.value(k, qd);
-    csv << "\n";
+    for (const auto& [q, qd] : columns)
+      errors_log.values.push_back(tracking.value(k, q) - tracking.value(k, qd));
   }
   const fs::path errors = out / "errors.csv";
-  WriteFileAtomically(errors, csv.str());
+  WriteCsv(errors.string(), {&errors_log});
   const fs::path script = out / "errors.gp";
   std::ostringstream gp;
   gp << "set terminal pngcairo noenhanced size 1000," << 250 + 150 * n << "\nset output '"
