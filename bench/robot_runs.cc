@@ -121,8 +121,8 @@ void StudyRate(const std::string& root, int samples) {
     mc.num_threads = 1;
     const auto t0 = Clock::now();
     const auto results = RunMonteCarlo(
-        samples, [&](std::int64_t, std::uint64_t seed) { return RunStudySample(study, cell, seed); },
-        mc);
+        samples,
+        [&](std::int64_t, std::uint64_t seed) { return RunStudySample(study, cell, seed); }, mc);
     const double rate = samples / Seconds(Clock::now() - t0);
     int diverged = 0;
     for (const auto& r : results) diverged += !r.error.empty() || r.output.values.back() > 0;
