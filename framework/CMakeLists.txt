@@ -11,3 +11,9 @@ blocksim_add_library(blocksim_framework
 find_package(yaml-cpp REQUIRED)
 add_library(blocksim_yaml yaml_fields.cc)
 target_link_libraries(blocksim_yaml PUBLIC blocksim_framework yaml-cpp PRIVATE blocksim_warnings)
+
+# Tuning (analysis/tune.h) searches with NLopt: for the programs, the study and the Python
+# package; not part of the installed package, whose users need no NLopt.
+find_package(NLopt REQUIRED)
+add_library(blocksim_tune analysis/tune.cc)
+target_link_libraries(blocksim_tune PUBLIC blocksim_framework PRIVATE NLopt::nlopt blocksim_warnings)

@@ -11,7 +11,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # MPI packages. BLOCKSIM_MAIN_JOB=1 (scripts/run.sh) installs the first set only, configures
 # without tests and benchmarks and builds reproduce_paper alone: a first run compiles what it runs.
 packages=(build-essential cmake ninja-build libeigen3-dev libsimbody-dev libboost-graph-dev libcli11-dev
-          liburdfdom-dev libyaml-cpp-dev libsqlite3-dev graphviz gnuplot-nox)
+          liburdfdom-dev libyaml-cpp-dev libsqlite3-dev libnlopt-dev graphviz gnuplot-nox)
 # The Python package: pybind11 and Debian's python3 with numpy (matplotlib for the examples).
 # The notebooks (examples/notebooks/) run under Jupyter's kernel: the suite executes them.
 python_packages=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest
