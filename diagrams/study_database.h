@@ -15,9 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "diagrams/sqlite_file.h"
 #include "diagrams/study.h"
-
-struct sqlite3;
 
 namespace blocksim {
 
@@ -38,8 +37,6 @@ class StudyDatabase {
   /// samples.
   StudyDatabase(const std::string& path, const Study& study);
   ~StudyDatabase();
-  StudyDatabase(const StudyDatabase&) = delete;
-  StudyDatabase& operator=(const StudyDatabase&) = delete;
 
   /// The (cell, sample_index) already stored.
   std::set<std::pair<std::string, std::int64_t>> Finished() const;
@@ -52,18 +49,13 @@ class StudyDatabase {
 
  private:
   void Open(const Study& study);
-  void Close();
-  void Lock();                              // the flock, before SQLite writes anything
-  void Exec(const std::string& sql) const;  // throws naming the file
-  std::vector<std::string> ColumnsOf(const std::string& table) const;
   /// Refuses, unchanged, a file that is not a study database or holds another study.
   void CheckExisting(const Study& study, const std::vector<std::string>& tables) const;
   void CreateTables(const Study& study);
 
+  SqliteFile file_;
   std::string path_;
   std::vector<std::string> columns_;
-  sqlite3* db_ = nullptr;
-  int lock_fd_ = -1;  // holds the advisory lock on the file
 };
 
 }  // namespace blocksim
