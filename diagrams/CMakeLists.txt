@@ -5,5 +5,5 @@ blocksim_add_library(blocksim_diagrams
 # Robustness studies: the YAML study file and the SQLite results store (not part of the
 # installed package, whose users need neither).
 find_package(SQLite3 REQUIRED)
-add_library(blocksim_study params_files.cc study.cc sqlite_file.cc study_database.cc)
-target_link_libraries(blocksim_study PUBLIC blocksim_diagrams blocksim_yaml PRIVATE SQLite::SQLite3 blocksim_warnings)
+add_library(blocksim_study params_files.cc study.cc sqlite_file.cc study_database.cc tuning.cc tuning_database.cc)
+target_link_libraries(blocksim_study PUBLIC blocksim_diagrams blocksim_yaml blocksim_tune PRIVATE SQLite::SQLite3 blocksim_warnings)

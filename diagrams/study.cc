@@ -13,6 +13,7 @@
 
 #include "blocks/trajectories/sine_trajectory.h"
 #include "framework/format.h"
+#include "framework/random.h"
 #include "framework/yaml_fields.h"
 #include "multibody/urdf_loader.h"
 
@@ -269,6 +270,7 @@ std::vector<std::pair<std::string, std::string>> Study::Identity() const {
       {"scenarios", join(scenarios)},   {"variants", join(variant_names)},
       {"seed", std::to_string(seed)},   {"plant", plant_name},
       {"integrator", integrator.str()}, {"uncertainty", uncertainty.Describe()}};
+  if (sensors != "ideal") identity.emplace_back("sensors", sensors);  // old files: ideal
   if (on_robot()) {
     identity.emplace_back("robot", robot_path);
     identity.emplace_back("robot_params", FieldsToYaml(robot_params));
@@ -283,14 +285,15 @@ std::vector<std::pair<std::string, std::string>> Study::Identity() const {
   return identity;
 }
 
-Study ParseStudy(const std::string& text, const std::string& source) {
-  const YamlFile file = YamlFile::FromText(text, source);
+Study ReadStudySettings(const YamlFile& file, const std::vector<std::string>& more_keys) {
   const StudyReader r(file);
   const YAML::Node& root = file.root();
-  if (!root.IsMap()) throw std::invalid_argument(source + ": a study is a YAML map of settings");
-  file.CheckKeys(root, "",
-                 {"scenarios", "variants", "samples_per_cell", "seed", "robot", "plant",
-                  "controller", "integrator", "uncertainty", "database"});
+  const std::string& source = file.source();
+  std::vector<std::string> keys = {"scenarios",  "variants",   "samples_per_cell", "seed",
+                                   "robot",      "plant",      "controller",       "integrator",
+                                   "sensors",    "uncertainty", "database"};
+  keys.insert(keys.end(), more_keys.begin(), more_keys.end());
+  file.CheckKeys(root, "", keys);
   for (const char* required : {"scenarios", "variants", "samples_per_cell", "database"}) {
     if (!root[required])
       throw std::invalid_argument(source + ": key '" + required + "': missing");
@@ -305,10 +308,22 @@ Study ParseStudy(const std::string& text, const std::string& source) {
   if (root["seed"]) s.seed = file.Scalar<std::uint64_t>(root["seed"], "seed", "an integer >= 0");
   r.ReadPlantAndController(root, s);
   if (root["integrator"]) r.ReadIntegrator(root["integrator"], s.simulator);
+  if (root["sensors"]) {
+    s.sensors = file.Scalar<std::string>(root["sensors"], "sensors", "a chain's name");
+    if (s.on_robot()) file.Fail(root["sensors"], "sensors", "the measurement chain is the paper's arm's");
+    r.ValidateSection(root["sensors"], "sensors", [&] { SensorOptions::ByName(s.sensors); });
+  }
   if (root["uncertainty"]) r.ReadUncertainty(root["uncertainty"], s);
   s.database = file.Scalar<std::string>(root["database"], "database", "a path");
   if (s.database.empty()) file.Fail(root["database"], "database", "must not be empty");
   return s;
+}
+
+Study ParseStudy(const std::string& text, const std::string& source) {
+  const YamlFile file = YamlFile::FromText(text, source);
+  if (!file.root().IsMap())
+    throw std::invalid_argument(source + ": a study is a YAML map of settings");
+  return ReadStudySettings(file, {});
 }
 
 Study LoadStudy(const std::string& path) {
@@ -352,20 +367,27 @@ SampleOutput RunRobotSample(const Study& study, const StudyCell& cell, std::uint
 
 }  // namespace
 
-SampleOutput RunStudySample(const Study& study, const StudyCell& cell, std::uint64_t seed) {
-  if (study.on_robot()) return RunRobotSample(study, cell, seed);
+ExperimentOptions StudyRunOptions(const Study& study, std::uint64_t seed, SampledPlant* sampled) {
   ExperimentOptions options;
   options.backend = study.backend;
   options.plant = study.plant;
   options.controller = study.controller;
   options.simulator = study.simulator;
+  options.sensors = SensorOptions::ByName(study.sensors);
+  options.random_seed = Mix64(seed ^ 0x636861696e);  // "chain": apart from the plant's draws
   options.reference_arm = options.plant.arm;  // the reference of the nominal arm
   options.estimates_log_period_s = 0;
   options.w2_log_period_s = 0;
   // The scenario's payload is added by the experiment; the uncertainty perturbs the rest.
-  const SampledPlant sampled = study.uncertainty.Sample(options.plant, seed);
-  options.plant = sampled.plant;
-  const RunResult r = RunExperiment(*cell.scenario, cell.variant, options);
+  *sampled = study.uncertainty.Sample(options.plant, seed);
+  options.plant = sampled->plant;
+  return options;
+}
+
+SampleOutput RunStudySample(const Study& study, const StudyCell& cell, std::uint64_t seed) {
+  if (study.on_robot()) return RunRobotSample(study, cell, seed);
+  SampledPlant sampled;
+  const RunResult r = RunExperiment(*cell.scenario, cell.variant, StudyRunOptions(study, seed, &sampled));
   SampleOutput out;
   for (const auto& [name, value] : sampled.values) out.values.push_back(value);
   AppendOutcome(r.rms_rad, r.max_abs_error_rad, r.diverged, out);

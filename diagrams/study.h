@@ -3,7 +3,8 @@
 // variants and scenarios whose cells are run, the plant's uncertainty, samples per cell, the base
 // seed, the plant (`plant: analytic`, or a map of its backend and ScorbotParams' fields over
 // Table 1's), the controller (`controller:`, ControllerParams' fields over CONTROL.md's), the
-// integrator and the results database. Sample i of every cell runs
+// integrator, the measurement chain (`sensors:`, ideal unless given: each sample's chain has a
+// noise seed of its own, derived from the sample's) and the results database. Sample i of every cell runs
 // on the same perturbed plant (SampleSeed(seed, i)), so variants are compared on equal plants;
 // the controller keeps its nominal model. With `robot: FILE.urdf` the study runs that robot
 // instead (its parameter file beside it, `plant:` its engine or RobotPlantParams' fields,
@@ -36,6 +37,7 @@ struct Study {
   ScorbotParams plant = ScorbotParams::Paper();             // the nominal plant (plant: map)
   ControllerParams controller = ControllerParams::Paper();  // controller: (its model stays)
   SimulatorConfig simulator;
+  std::string sensors = "ideal";  // a SensorOptions::ByName name (the paper's arm only)
   PlantUncertainty uncertainty;
   std::string database;
   // robot: a URDF file instead of the paper's arm; its description and parameters as read
@@ -57,11 +59,22 @@ struct Study {
   std::vector<std::string> OutcomeNames() const;
 };
 
+class YamlFile;
+
+/// The settings a study file and a tuning file (tuning.h) share, read from `file`'s root, which
+/// may also hold `more_keys` (the caller's). Errors as LoadStudy's.
+Study ReadStudySettings(const YamlFile& file, const std::vector<std::string>& more_keys);
+
 /// Reads a study file. Unknown keys, wrong types, bad values and YAML syntax errors throw
 /// std::invalid_argument "FILE:LINE: key 'KEY': what is wrong".
 Study LoadStudy(const std::string& path);
 /// The same from text (`source` names it in messages).
 Study ParseStudy(const std::string& text, const std::string& source);
+
+/// The experiment of a sample of the paper's arm with `seed`: the study's nominal plant perturbed
+/// by its uncertainty (the values drawn into `sampled`), its controller, integrator and chain
+/// (with the chain's noise seed drawn from `seed`), no estimate or W2 logs.
+ExperimentOptions StudyRunOptions(const Study& study, std::uint64_t seed, SampledPlant* sampled);
 
 /// Runs sample `index` of `cell` with `seed`: the sampled parameter values (as
 /// uncertainty.ColumnNames), then OutcomeNames()'s values; the note is why it diverged.

@@ -19,6 +19,8 @@ add_executable(reproduce_paper reproduce_paper/reproduce_paper.cc reproduce_pape
 target_link_libraries(reproduce_paper PRIVATE blocksim_example_common blocksim_study Threads::Threads blocksim_warnings)
 add_executable(loop_analysis loop_analysis/loop_analysis.cc loop_analysis/loop_report.cc)
 target_link_libraries(loop_analysis PRIVATE blocksim_example_common blocksim_study Threads::Threads blocksim_warnings)
+add_executable(tune_gains tune_gains/tune_gains.cc)
+target_link_libraries(tune_gains PRIVATE blocksim_example_common blocksim_study Threads::Threads blocksim_warnings)
 add_executable(urdf_info urdf_info/urdf_info.cc)
 target_link_libraries(urdf_info PRIVATE blocksim_example_common blocksim_warnings)
 add_executable(urdf_tracking urdf_tracking/urdf_tracking.cc)

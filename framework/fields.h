@@ -245,4 +245,49 @@ void SetNumberField(P& params, const std::string& path, double value) {
   setter.CheckFound();
 }
 
+/// One number field's value, read by its path (NumberSetter's, without an entry's [j]): a
+/// double field as one entry and `scalar`.
+struct NumberFieldValue {
+  Vector value;
+  bool scalar = false;
+};
+
+/// The walk GetNumberField makes.
+class NumberGetter : public FieldWalker<NumberGetter> {
+ public:
+  explicit NumberGetter(std::string path) : path_(std::move(path)) {}
+
+  template <class T>
+  void Visit(const char* name, T& field, const char* /*unit*/ = "", Limits /*limits*/ = {}) {
+    const std::string full = Path(name);
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> ||
+                  std::is_same_v<T, std::uint64_t>) {
+      if (full == path_) found_ = NumberFieldValue{Vector::Constant(1, static_cast<double>(field)), true};
+    } else if constexpr (std::is_same_v<T, Vector>) {
+      if (full == path_) found_ = NumberFieldValue{field, false};
+    } else if constexpr (!std::is_same_v<T, bool> && !std::is_same_v<T, std::string>) {
+      Descend(full, field);
+    }
+  }
+  template <class E>
+  void Visit(const char*, E&, const NameTable<E>&) {}
+
+  const NumberFieldValue& found() const {
+    if (found_.value.size() == 0) throw std::invalid_argument("no number field '" + path_ + "'");
+    return found_;
+  }
+
+ private:
+  std::string path_;
+  NumberFieldValue found_;
+};
+
+/// The number field `path` of `params`; throws std::invalid_argument if there is none.
+template <class P>
+NumberFieldValue GetNumberField(const P& params, const std::string& path) {
+  NumberGetter getter(path);
+  const_cast<P&>(params).Serialize(&getter);  // Serialize only lists the fields
+  return getter.found();
+}
+
 }  // namespace blocksim

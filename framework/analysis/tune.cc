@@ -115,10 +115,13 @@ class Search {
     return u;
   }
 
-  // The record of the candidate at u, evaluating it unless it was.
-  const TuneRecord& At(const double* u) {
+  // The record of the candidate at u, evaluating it unless it was; null once the stage's
+  // budget is spent (DIRECT finishes its sweep past NLopt's maxeval: the budget is ours).
+  const TuneRecord* At(const double* u) {
     std::vector<double> x = Values(u);
-    if (const auto known = seen_.find(x); known != seen_.end()) return result_.records[known->second];
+    if (const auto known = seen_.find(x); known != seen_.end()) return &result_.records[known->second];
+    if (stage_evaluations_ >= budget_) return nullptr;
+    ++stage_evaluations_;
     TuneRecord r;
     r.index = static_cast<int>(result_.records.size());
     r.stage = stage_;
@@ -131,15 +134,23 @@ class Search {
       result_.best = r.index;
     result_.records.push_back(std::move(r));
     if (on_record_) on_record_(result_);
-    return result_.records.back();
+    return &result_.records.back();
   }
 
-  // What the optimizer sees; an exception stops it and is kept for Run.
+  // The objective an infeasible candidate without one shows the optimizer.
+  double Placeholder() const { return std::isfinite(worst_finite_) ? worst_finite_ : 0.0; }
+
+  // What the optimizer sees; an exception or the end of the budget stops it (the exception is
+  // kept for Run).
   double Objective(const double* u, nlopt_opt opt) {
     try {
-      const TuneEvaluation& e = At(u).evaluation;
-      if (std::isfinite(e.objective)) return e.objective;
-      return std::isfinite(worst_finite_) ? worst_finite_ : 0.0;
+      const TuneRecord* r = At(u);
+      if (r == nullptr) {
+        nlopt_force_stop(opt);
+        return Placeholder();
+      }
+      const TuneEvaluation& e = r->evaluation;
+      return std::isfinite(e.objective) ? e.objective : Placeholder();
     } catch (...) {
       error_ = std::current_exception();
       nlopt_force_stop(opt);
@@ -148,7 +159,12 @@ class Search {
   }
   double Constraint(const double* u, nlopt_opt opt) {
     try {
-      const TuneEvaluation& e = At(u).evaluation;
+      const TuneRecord* r = At(u);
+      if (r == nullptr) {
+        nlopt_force_stop(opt);
+        return 1;
+      }
+      const TuneEvaluation& e = r->evaluation;
       if (std::isnan(e.constraint)) return 1;
       if (e.constraint <= 0 && !std::isfinite(e.objective)) return 1;  // no objective: infeasible
       return e.constraint;
@@ -162,6 +178,8 @@ class Search {
   // One stage from u (in and out: where it ended).
   void Run(int stage, const TuneStage& s, const TuneOptions& options, std::vector<double>& u) {
     stage_ = stage;
+    stage_evaluations_ = 0;
+    budget_ = s.evaluations;
     const unsigned n = static_cast<unsigned>(u.size());
     nlopt_opt opt = nlopt_create(NloptAlgorithm(s.algorithm), n);
     nlopt_opt outer = nullptr;  // AUGLAG around an algorithm that takes no constraint
@@ -215,7 +233,7 @@ class Search {
   TuneResult result_;
   std::map<std::vector<double>, int> seen_;
   double worst_finite_ = -std::numeric_limits<double>::infinity();
-  int stage_ = 0;
+  int stage_ = 0, stage_evaluations_ = 0, budget_ = 0;
   std::exception_ptr error_;
 };
 

@@ -52,7 +52,10 @@ TEST(Tune, FindsAShiftedQuadraticsMinimum) {
     const TuneResult r =
         Tune(Box(3, -3, 3), Unconstrained(f), Stages(TuneAlgorithm::kDirectL, 150, local, 400));
     ASSERT_TRUE(r.Found());
-    EXPECT_LE(r.records.size(), 560u);  // within the budgets (DIRECT finishes its last sweep)
+    EXPECT_LE(r.records.size(), 550u);  // within the budgets
+    int global = 0;
+    for (const TuneRecord& rec : r.records) global += rec.stage == 0;
+    EXPECT_EQ(global, 150);  // DIRECT would finish its sweep past NLopt's maxeval
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.Best().values[i], centre[i], 1e-4) << i;
     EXPECT_EQ(r.Best().stage, 1);
   }

@@ -1,0 +1,410 @@
+#include "diagrams/tuning.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "framework/format.h"
+#include "framework/random.h"
+#include "framework/yaml_fields.h"
+
+namespace blocksim {
+
+const NameTable<TuneMetric>& TuneMetricNames() {
+  static const NameTable<TuneMetric> names = {
+      {TuneMetric::kRms, "rms"}, {TuneMetric::kLogRms, "log_rms"}, {TuneMetric::kMaxError, "max_error"}};
+  return names;
+}
+
+std::string TuneStatistic::Name() const {
+  switch (kind) {
+    case Kind::kMean: return "mean";
+    case Kind::kMax: return "max";
+    case Kind::kPercentile: return "p" + FormatNumber(percentile);
+  }
+  return "mean";
+}
+
+TuneStatistic TuneStatistic::Parse(const std::string& name) {
+  if (name == "mean") return {Kind::kMean, 0};
+  if (name == "max") return {Kind::kMax, 0};
+  if (name.size() > 1 && name[0] == 'p') {
+    char* end = nullptr;
+    const double p = std::strtod(name.c_str() + 1, &end);
+    if (*end == '\0' && p > 0 && p < 100) return {Kind::kPercentile, p};
+  }
+  throw std::invalid_argument("unknown statistic '" + name +
+                              "' (valid: mean, max, pNN with 0 < NN < 100, e.g. p90)");
+}
+
+double TuneStatistic::Of(std::vector<double> values) const {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  for (double v : values)
+    if (std::isnan(v)) return v;
+  switch (kind) {
+    case Kind::kMean:
+      return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+    case Kind::kMax: return *std::max_element(values.begin(), values.end());
+    case Kind::kPercentile: {
+      std::sort(values.begin(), values.end());
+      const double at = percentile / 100 * static_cast<double>(values.size() - 1);
+      const auto below = static_cast<std::size_t>(std::floor(at));
+      const std::size_t above = std::min(below + 1, values.size() - 1);
+      return values[below] + (at - static_cast<double>(below)) * (values[above] - values[below]);
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<std::pair<std::string, std::string>> TuningFile::Identity() const {
+  std::vector<std::pair<std::string, std::string>> identity = study.Identity();
+  std::ostringstream parameters;
+  for (const TuneParameter& p : this->parameters) {
+    parameters << p.name << " [" << FormatNumber(p.lower) << ", " << FormatNumber(p.upper) << "]"
+               << (p.log_scale ? " log" : "") << "; ";
+  }
+  auto stage = [](const TuneStage& s) {
+    return std::string(NameOf(TuneAlgorithmNames(), s.algorithm)) + " " +
+           std::to_string(s.evaluations);
+  };
+  identity.emplace_back("parameters", parameters.str());
+  identity.emplace_back("global", stage(options.global));
+  identity.emplace_back("local", stage(options.local) + " step " + FormatNumber(options.local_step) +
+                                     " tolerance " + FormatNumber(options.local_tolerance));
+  identity.emplace_back("objective", std::string(NameOf(TuneMetricNames(), metric)) + " " +
+                                         statistic.Name());
+  return identity;
+}
+
+std::string TuningFile::GainsFileName(Variant variant) const {
+  return study.sensors + "_" + VariantName(variant) + ".yaml";
+}
+
+namespace {
+
+class TuningReader {
+ public:
+  explicit TuningReader(const YamlFile& file) : file_(file) {}
+
+  // parameters: a list of {name, lower, upper, log}; each name an ExperimentOptions number field
+  // of the controller or the chain, its bounds within that field's limits.
+  std::vector<TuneParameter> Parameters(const YAML::Node& list, const Study& study) const {
+    if (!list.IsSequence() || list.size() == 0)
+      file_.Fail(list, "parameters", "must be a non-empty list of {name, lower, upper, log}");
+    std::vector<TuneParameter> parameters;
+    std::set<std::string> seen;
+    SampledPlant unused;
+    const ExperimentOptions nominal = StudyRunOptions(study, 0, &unused);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node item = list[i];
+      const std::string key = "parameters[" + std::to_string(i) + "]";
+      if (!item.IsMap()) file_.Fail(item, key, "must be a map {name, lower, upper, log}");
+      file_.CheckKeys(item, key, {"name", "lower", "upper", "log"});
+      for (const char* required : {"name", "lower", "upper"})
+        if (!item[required]) file_.Fail(item, key + "." + required, "missing");
+      TuneParameter p;
+      p.name = file_.Scalar<std::string>(item["name"], key + ".name", "a field's path");
+      if (p.name.rfind("controller.", 0) != 0 && p.name.rfind("sensors.", 0) != 0) {
+        file_.Fail(item["name"], key + ".name",
+                   "'" + p.name + "': only the controller's and the chain's fields are tuned "
+                   "(controller.…, sensors.…); the plant is what they must work on");
+      }
+      if (!seen.insert(p.name).second)
+        file_.Fail(item["name"], key + ".name", "'" + p.name + "' is listed twice");
+      p.lower = file_.Number(item["lower"], key + ".lower");
+      p.upper = file_.Number(item["upper"], key + ".upper");
+      if (item["log"]) p.log_scale = file_.Scalar<bool>(item["log"], key + ".log", "true or false");
+      try {
+        p.Validate();
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(item, key, e.what());
+      }
+      // The field exists, and both bounds are values it may take.
+      for (const auto& [bound, value] : {std::pair{"lower", p.lower}, std::pair{"upper", p.upper}}) {
+        try {
+          ExperimentOptions probe = nominal;
+          SetNumberField(probe, p.name, value);
+        } catch (const std::invalid_argument& e) {
+          const bool unknown = std::string(e.what()).rfind("no number field", 0) == 0;
+          file_.Fail(item[unknown ? "name" : bound], key + "." + (unknown ? "name" : bound),
+                     e.what());
+        }
+      }
+      parameters.push_back(p);
+    }
+    return parameters;
+  }
+
+  // global: / local: {algorithm, evaluations} (local also step, tolerance).
+  void Stage(const YAML::Node& node, const std::string& key, TuneStage& stage,
+             TuneOptions* local) const {
+    std::vector<std::string> keys = {"algorithm", "evaluations"};
+    if (local) keys.insert(keys.end(), {"step", "tolerance"});
+    file_.CheckKeys(node, key, keys);
+    if (node["algorithm"]) {
+      const std::string name =
+          file_.Scalar<std::string>(node["algorithm"], key + ".algorithm", "a name");
+      try {
+        stage.algorithm = ParseName(TuneAlgorithmNames(), name, "algorithm");
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(node["algorithm"], key + ".algorithm", e.what());
+      }
+      if (IsGlobal(stage.algorithm) != !local) {
+        file_.Fail(node["algorithm"], key + ".algorithm",
+                   "'" + name + "' is a " + (local ? "global" : "local") + " algorithm (" + key +
+                       ": " + (local ? "cobyla, bobyqa, sbplx" : "direct_l, crs2, isres") + ")");
+      }
+    }
+    if (node["evaluations"]) {
+      stage.evaluations = file_.Scalar<int>(node["evaluations"], key + ".evaluations", "an integer");
+      if (stage.evaluations < 0) file_.Fail(node["evaluations"], key + ".evaluations", "must be >= 0");
+    }
+    if (!local) return;
+    for (auto [name, value] : {std::pair{"step", &local->local_step},
+                               std::pair{"tolerance", &local->local_tolerance}}) {
+      if (!node[name]) continue;
+      *value = file_.Number(node[name], key + "." + name);
+      if (!(*value > 0 && *value <= 1))
+        file_.Fail(node[name], key + "." + name, "must be in (0, 1] (a fraction of each range)");
+    }
+  }
+
+  void Objective(const YAML::Node& node, TuningFile& t) const {
+    file_.CheckKeys(node, "objective", {"metric", "statistic"});
+    if (node["metric"]) {
+      const std::string name = file_.Scalar<std::string>(node["metric"], "objective.metric", "a name");
+      try {
+        t.metric = ParseName(TuneMetricNames(), name, "metric");
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(node["metric"], "objective.metric", e.what());
+      }
+    }
+    if (node["statistic"]) {
+      const std::string name =
+          file_.Scalar<std::string>(node["statistic"], "objective.statistic", "a name");
+      try {
+        t.statistic = TuneStatistic::Parse(name);
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(node["statistic"], "objective.statistic", e.what());
+      }
+    }
+  }
+
+  std::vector<std::string> ValidateScenarios(const YAML::Node& node) const {
+    file_.CheckKeys(node, "validate", {"scenarios"});
+    const YAML::Node list = node["scenarios"];
+    if (!list) file_.Fail(node, "validate.scenarios", "missing");
+    if (!list.IsSequence() || list.size() == 0)
+      file_.Fail(list, "validate.scenarios", "must be a non-empty list");
+    std::vector<std::string> names;
+    for (const auto& item : list) {
+      const std::string name = file_.Scalar<std::string>(item, "validate.scenarios", "a name");
+      try {
+        ScenarioByName(name);
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(item, "validate.scenarios", e.what());
+      }
+      if (std::find(names.begin(), names.end(), name) != names.end())
+        file_.Fail(item, "validate.scenarios", "'" + name + "' is listed twice");
+      names.push_back(name);
+    }
+    return names;
+  }
+
+ private:
+  const YamlFile& file_;
+};
+
+}  // namespace
+
+TuningFile ParseTuningFile(const std::string& text, const std::string& source) {
+  const YamlFile file = YamlFile::FromText(text, source);
+  const YAML::Node& root = file.root();
+  if (!root.IsMap()) throw std::invalid_argument(source + ": a tuning file is a YAML map of settings");
+  TuningFile t;
+  t.study = ReadStudySettings(file, {"parameters", "objective", "global", "local", "validate"});
+  if (t.study.on_robot())
+    file.Fail(root["robot"], "robot", "tuning runs the paper's arm (a robot's study has no chain)");
+  if (!root["parameters"]) throw std::invalid_argument(source + ": key 'parameters': missing");
+  const TuningReader r(file);
+  t.parameters = r.Parameters(root["parameters"], t.study);
+  t.options.seed = t.study.seed;
+  if (root["global"]) r.Stage(root["global"], "global", t.options.global, nullptr);
+  if (root["local"]) r.Stage(root["local"], "local", t.options.local, &t.options);
+  try {
+    t.options.Validate();
+  } catch (const std::invalid_argument& e) {
+    file.Fail(root["global"] ? root["global"] : root, "global", e.what());
+  }
+  if (root["objective"]) r.Objective(root["objective"], t);
+  t.validate_scenarios = root["validate"] ? r.ValidateScenarios(root["validate"]) : [] {
+    std::vector<std::string> all;
+    for (const Scenario& s : AllScenarios()) all.push_back(s.name);
+    return all;
+  }();
+  return t;
+}
+
+TuningFile LoadTuningFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot open tuning file '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseTuningFile(text.str(), path);
+}
+
+ExperimentOptions CandidateOptions(const TuningFile& tuning, const std::vector<double>& values,
+                                   std::uint64_t seed, SampledPlant* sampled) {
+  ExperimentOptions options = StudyRunOptions(tuning.study, seed, sampled);
+  for (std::size_t i = 0; i < tuning.parameters.size(); ++i)
+    SetNumberField(options, tuning.parameters[i].name, values.at(i));
+  return options;
+}
+
+std::vector<TuningRun> RunCandidate(const TuningFile& tuning, Variant variant,
+                                    const std::vector<double>& values,
+                                    const std::vector<std::string>& scenarios,
+                                    std::int64_t samples, std::uint64_t base_seed, int threads,
+                                    const std::function<bool(const TuningRun&)>& skip,
+                                    const std::function<void(const TuningRun&)>& on_run) {
+  const auto num_runs = static_cast<std::int64_t>(scenarios.size()) * samples;
+  std::vector<TuningRun> runs(num_runs);
+  for (std::int64_t k = 0; k < num_runs; ++k) {
+    runs[k].scenario = scenarios[k / samples];
+    runs[k].sample_index = k % samples;
+    runs[k].seed = SampleSeed(base_seed, runs[k].sample_index);  // one plant in every scenario
+  }
+  const SampleFunction run = [&](std::int64_t k, std::uint64_t) {
+    TuningRun& r = runs[k];
+    try {
+      SampledPlant sampled;
+      const RunResult result = RunExperiment(ScenarioByName(r.scenario), variant,
+                                             CandidateOptions(tuning, values, r.seed, &sampled));
+      r.rms_rad = result.rms_rad;
+      r.max_abs_error_rad = result.max_abs_error_rad.maxCoeff();
+      r.diverged = result.diverged;
+      r.stop_time_s = result.stop_time_s;
+      r.reason = result.stop_reason;
+    } catch (const std::exception& e) {  // a value the blocks refuse: diverged before it began
+      r.rms_rad = Vector::Constant(tuning.study.num_joints(), std::numeric_limits<double>::quiet_NaN());
+      r.max_abs_error_rad = std::numeric_limits<double>::quiet_NaN();
+      r.diverged = true;
+      r.stop_time_s = -ExperimentOptions{}.preroll_s;
+      r.reason = std::string("error: ") + e.what();
+    }
+    return SampleOutput{};
+  };
+  MonteCarloOptions mc;
+  mc.num_threads = threads;
+  if (skip) mc.skip = [&](std::int64_t k) { return skip(runs[k]); };
+  mc.on_result = [&](const MonteCarloResult& m) {
+    runs[m.index].wall_s = m.wall_s;
+    if (on_run) on_run(runs[m.index]);
+  };
+  std::vector<TuningRun> ran;
+  for (const MonteCarloResult& m : RunMonteCarlo(num_runs, run, mc)) ran.push_back(runs[m.index]);
+  return ran;
+}
+
+std::vector<TuningRun> RunEvaluationSet(const TuningFile& tuning, Variant variant,
+                                        const std::vector<double>& values, int threads) {
+  return RunCandidate(tuning, variant, values, tuning.study.scenarios,
+                      tuning.study.samples_per_cell, tuning.study.seed, threads);
+}
+
+std::uint64_t ValidationSeed(const TuningFile& tuning) {
+  return Mix64(tuning.study.seed ^ 0x76616c6964617465);  // "validate"
+}
+
+TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& runs) {
+  const ExperimentOptions defaults;
+  TuneEvaluation e;
+  e.constraint = -std::numeric_limits<double>::infinity();
+  std::vector<double> metrics;
+  int diverged = 0;
+  for (const TuningRun& r : runs) {
+    double metric = 0;
+    switch (tuning.metric) {
+      case TuneMetric::kRms: metric = r.rms_rad.mean(); break;
+      case TuneMetric::kLogRms: metric = r.rms_rad.array().log10().mean(); break;
+      case TuneMetric::kMaxError: metric = r.max_abs_error_rad; break;
+    }
+    metrics.push_back(metric);
+    const double duration = ScenarioByName(r.scenario).duration_s;
+    const double margin =
+        r.diverged ? (duration - r.stop_time_s) / (duration + defaults.preroll_s)
+                   : r.max_abs_error_rad / defaults.divergence_error_rad - 1;
+    e.constraint = std::max(e.constraint, std::isnan(margin) ? 1.0 : margin);
+    if (r.diverged && diverged++ == 0) {
+      e.note = r.scenario + " sample " + std::to_string(r.sample_index) + ": " + r.reason;
+    }
+  }
+  if (diverged > 1) e.note += " (and " + std::to_string(diverged - 1) + " more)";
+  e.objective = tuning.statistic.Of(metrics);
+  return e;
+}
+
+namespace {
+
+// The tuned fields as nested maps ("controller.laws.rho3.gain" → controller: {laws: {rho3: …}}).
+struct FieldTree {
+  std::map<std::string, FieldTree> children;
+  NumberFieldValue leaf;
+
+  void Emit(YAML::Emitter& out) const {
+    if (children.empty()) {
+      if (leaf.scalar) {
+        out << leaf.value[0];
+        return;
+      }
+      out << YAML::Flow << YAML::BeginSeq;
+      for (Eigen::Index j = 0; j < leaf.value.size(); ++j) out << leaf.value[j];
+      out << YAML::EndSeq;
+      return;
+    }
+    out << YAML::BeginMap;
+    for (const auto& [name, child] : children) {
+      out << YAML::Key << name << YAML::Value;
+      child.Emit(out);
+    }
+    out << YAML::EndMap;
+  }
+};
+
+}  // namespace
+
+std::string GainsYaml(const TuningFile& tuning, const std::vector<double>& values,
+                      const std::string& header) {
+  SampledPlant unused;
+  const ExperimentOptions options = CandidateOptions(tuning, values, 0, &unused);
+  FieldTree root;
+  for (const TuneParameter& p : tuning.parameters) {
+    const std::string field = p.name.substr(0, p.name.find('['));  // a per-joint field whole
+    FieldTree* node = &root;
+    std::istringstream parts(field);
+    for (std::string part; std::getline(parts, part, '.');) node = &node->children[part];
+    node->leaf = GetNumberField(options, field);
+  }
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);  // read back, the very values evaluated
+  root.Emit(out);
+  std::string text;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) text += "# " + line + "\n";
+  return text + out.c_str() + "\n";
+}
+
+double FailureBound(std::int64_t runs, double beta) {
+  if (runs <= 0) return 1;
+  return 1 - std::pow(beta, 1.0 / static_cast<double>(runs));
+}
+
+}  // namespace blocksim

@@ -1,0 +1,116 @@
+#pragma once
+// Gain tuning of the paper's experiment (a YAML file, e.g. studies/tune_realistic.yaml): a
+// study's settings (study.h) say what a candidate is run on — the evaluation set: each variant
+// tuned apart, on every scenario × samples_per_cell perturbed plants, each plant with its own
+// measurement-chain seed, the same plants and seeds for every candidate (common random
+// numbers) — and these keys what is tuned and how:
+//
+//   parameters:                    # ExperimentOptions' number fields, by path
+//     - {name: controller.tau2, lower: 0.002, upper: 0.05, log: true}
+//     - {name: controller.laws.rho3.gain[0], lower: 1, upper: 2e4, log: true}
+//   objective: {metric: rms, statistic: mean}   # or log_rms, max_error; max, p90
+//   global: {algorithm: direct_l, evaluations: 60}
+//   local: {algorithm: cobyla, evaluations: 40}
+//   validate: {scenarios: [sine, circle, circle_dist, sine_nograv]}
+//
+// A candidate whose run diverges is infeasible (Tune's constraint: how early the first run
+// stopped, or how near its largest error came to the divergence threshold), whatever its RMS.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "diagrams/study.h"
+#include "framework/analysis/tune.h"
+
+namespace blocksim {
+
+/// A run's number: rms — the mean over the joints of their RMS error; log_rms — the mean of
+/// log10 of it; max_error — the largest |e| of any joint.
+enum class TuneMetric { kRms, kLogRms, kMaxError };
+const NameTable<TuneMetric>& TuneMetricNames();
+
+/// Over the evaluation set's runs: their mean, their largest, or a percentile (linear between
+/// order statistics).
+struct TuneStatistic {
+  enum class Kind { kMean, kMax, kPercentile } kind = Kind::kMean;
+  double percentile = 0;  // in (0, 100), for kPercentile
+  /// "mean", "max", "p90".
+  std::string Name() const;
+  /// Throws std::invalid_argument for anything but those names.
+  static TuneStatistic Parse(const std::string& name);
+  double Of(std::vector<double> values) const;
+};
+
+struct TuningFile {
+  Study study;  // the evaluation set and the plant, controller and chain around the candidates
+  std::vector<TuneParameter> parameters;
+  TuneOptions options;
+  TuneMetric metric = TuneMetric::kRms;
+  TuneStatistic statistic;
+  std::vector<std::string> validate_scenarios;  // --validate's; default: every scenario
+
+  /// What makes two tunings the same (their stored evaluations reusable): the study's identity,
+  /// the parameters, the stages and the objective.
+  std::vector<std::pair<std::string, std::string>> Identity() const;
+  /// The file of gains a tuning of `variant` writes and reproduce_paper --tuned-gains reads:
+  /// "SENSORS_VARIANT.yaml" (gains are for a chain).
+  std::string GainsFileName(Variant variant) const;
+};
+
+/// Reads a tuning file. Unknown keys, wrong types, an unknown parameter, bounds reversed or
+/// outside the field's limits, a log scale over a non-positive range, a parameter listed twice,
+/// an empty evaluation set: std::invalid_argument "FILE:LINE: key 'KEY': what is wrong".
+TuningFile LoadTuningFile(const std::string& path);
+TuningFile ParseTuningFile(const std::string& text, const std::string& source);
+
+/// One run of a candidate.
+struct TuningRun {
+  std::string scenario;
+  std::int64_t sample_index = 0;
+  std::uint64_t seed = 0;  // the plant's and (drawn from it) the chain's
+  Vector rms_rad;          // per joint
+  double max_abs_error_rad = 0;
+  bool diverged = false;
+  double stop_time_s = 0;
+  std::string reason;  // why it diverged, or the error it threw
+  double wall_s = 0;
+};
+
+/// The experiment options of `values` (in the parameters' order) on sample `seed`.
+ExperimentOptions CandidateOptions(const TuningFile& tuning, const std::vector<double>& values,
+                                   std::uint64_t seed, SampledPlant* sampled);
+
+/// Runs `values` for `variant` on `scenarios` × samples 0 … samples − 1 of `base_seed` (sample
+/// i's plant and chain from SampleSeed(base_seed, i) in every scenario), on `threads` threads
+/// (RunMonteCarlo), less those `skip` says; returns those it ran, scenario-major, and calls
+/// `on_run` as each finishes (one call at a time). The same numbers for any number of threads.
+/// A run whose values the blocks refuse counts as diverged at its start, the message its reason.
+std::vector<TuningRun> RunCandidate(const TuningFile& tuning, Variant variant,
+                                    const std::vector<double>& values,
+                                    const std::vector<std::string>& scenarios,
+                                    std::int64_t samples, std::uint64_t base_seed, int threads,
+                                    const std::function<bool(const TuningRun&)>& skip = {},
+                                    const std::function<void(const TuningRun&)>& on_run = {});
+/// The evaluation set: the study's scenarios × samples of its seed.
+std::vector<TuningRun> RunEvaluationSet(const TuningFile& tuning, Variant variant,
+                                        const std::vector<double>& values, int threads);
+/// The base seed of --validate's fresh plants and chains (never the evaluation set's).
+std::uint64_t ValidationSeed(const TuningFile& tuning);
+
+/// The candidate's objective (the statistic of the metric over the runs) and its constraint:
+/// for a diverged run the fraction of the run it did not reach, (T − t_stop)/(T + pre-roll) > 0;
+/// otherwise its largest error over the divergence threshold, minus one (< 0); the largest over
+/// the runs.
+TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& runs);
+
+/// `values` as a parameter file (ExperimentOptions' YAML, only the fields tuned, each whole),
+/// for reproduce_paper --params or --tuned-gains; `header` comes first as comments.
+std::string GainsYaml(const TuningFile& tuning, const std::vector<double>& values,
+                      const std::string& header);
+
+/// The failure probability a validation of `runs` runs without a failure bounds with
+/// confidence 1 − beta: the ε with (1 − ε)^runs = beta.
+double FailureBound(std::int64_t runs, double beta);
+
+}  // namespace blocksim

@@ -1,0 +1,288 @@
+// Tunes the controller's gains for each variant of a tuning file (e.g. studies/tune_realistic.yaml)
+// on its evaluation set, every evaluation stored in SQLite as it finishes: run it again on the
+// same database to resume (what is stored is read back, not run). Then, per variant, writes the
+// best candidate as a parameter file (OUT/SENSORS_VARIANT.yaml, for reproduce_paper --params or
+// --tuned-gains), its evaluations (CSV), the convergence figure and a table of its runs, and
+// with --validate N runs it on N fresh plants and chain seeds of the validation scenarios:
+//   build/examples/tune_gains studies/tune_realistic.yaml --out out/tune --validate 459
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "diagrams/tuning_database.h"
+#include "examples/common/command_line.h"
+#include "examples/common/external_tools.h"
+#include "examples/common/text_output.h"
+
+namespace fs = std::filesystem;
+using namespace blocksim;
+
+namespace {
+
+struct Settings {
+  std::string tuning_file, db, out = "out/tune_gains";
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::int64_t validate = 0;
+};
+
+// "[AF_DSC  37/100 local ] 1.234e-04 | best 1.101e-04 (#21) | 0.9 evaluations/s", at most every
+// 2 s and for every new best; evaluations read back from the database are counted, not printed.
+class TuningLog {
+ public:
+  TuningLog(Variant variant, int budget) : variant_(VariantName(variant)), budget_(budget) {}
+
+  void operator()(const TuningProgress& p) {
+    const TuneRecord& rec = p.evaluation.record;
+    if (p.replayed) {
+      ++replayed_;
+      return;
+    }
+    ++run_;
+    const auto now = std::chrono::steady_clock::now();
+    const bool new_best = p.result.best == rec.index;
+    if (!new_best && now - last_ < std::chrono::seconds(2)) return;
+    last_ = now;
+    const double rate = run_ / std::chrono::duration<double>(now - start_).count();
+    std::string best = "none feasible yet";
+    if (p.result.Found())
+      best = Sci(p.result.Best().evaluation.objective) + " (#" + std::to_string(p.result.best) + ")";
+    std::fprintf(stderr, "[%-10s %4d/%d %-6s] %-10s %s| best %s | %.2f evaluations/s%s\n",
+                 variant_.c_str(), rec.index + 1, budget_, rec.stage ? "local" : "global",
+                 rec.evaluation.Feasible() ? Sci(rec.evaluation.objective).c_str() : "infeasible",
+                 rec.evaluation.Feasible() ? "" : ("(" + rec.evaluation.note + ") ").c_str(),
+                 best.c_str(), rate, replayed_ ? (", " + std::to_string(replayed_) + " read back").c_str() : "");
+  }
+
+ private:
+  std::string variant_;
+  int budget_;
+  int run_ = 0, replayed_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
+};
+
+std::string RunsTable(const std::vector<TuningRun>& runs, int joints) {
+  std::ostringstream md;
+  md << "| scenario | sample | seed |";
+  for (int j = 1; j <= joints; ++j) md << " RMS q" << j << " (rad) |";
+  md << " max abs e (rad) | diverged |\n|---|---|---|";
+  for (int j = 0; j < joints; ++j) md << "---|";
+  md << "---|---|\n";
+  for (const TuningRun& r : runs) {
+    md << "| " << r.scenario << " | " << r.sample_index << " | " << r.seed << " |";
+    for (int j = 0; j < joints; ++j) md << " " << Sci(r.rms_rad[j]) << " |";
+    md << " " << Sci(r.max_abs_error_rad) << " | "
+       << (r.diverged ? "at t = " + OneDecimal(r.stop_time_s) + " s: " + r.reason : "no") << " |\n";
+  }
+  return md.str();
+}
+
+void WriteRunsCsv(const fs::path& path, const std::vector<TuningRun>& runs, int joints) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "scenario,sample_index,seed";
+  for (int j = 1; j <= joints; ++j) csv << ",rms_q" << j << "_rad";
+  csv << ",max_abs_error_rad,diverged,stop_time_s,reason\n";
+  for (const TuningRun& r : runs) {
+    csv << r.scenario << ',' << r.sample_index << ',' << r.seed;
+    for (int j = 0; j < joints; ++j) csv << ',' << r.rms_rad[j];
+    csv << ',' << r.max_abs_error_rad << ',' << r.diverged << ',' << r.stop_time_s << ','
+        << CsvField(r.reason) << '\n';
+  }
+  WriteFileAtomically(path, csv.str());
+}
+
+// evaluations.csv and the convergence figure: each candidate's objective (infeasible ones on
+// the top edge) and the best so far.
+bool WriteConvergence(const fs::path& out, const TuningFile& tuning, Variant variant,
+                      const TuneResult& result) {
+  const std::string name = VariantName(variant);
+  const fs::path csv = out / (name + "_evaluations.csv"), script = out / (name + "_convergence.gp"),
+                 png = out / (name + "_convergence.png");
+  std::ostringstream data;
+  data.precision(17);
+  data << "evaluation,stage";
+  for (const TuneParameter& p : tuning.parameters) data << ',' << CsvField(p.name);
+  data << ",objective,constraint,feasible,best_so_far,note\n";
+  double best = NAN;
+  for (const TuneRecord& r : result.records) {
+    const TuneEvaluation& e = r.evaluation;
+    if (e.Feasible() && !(e.objective >= best)) best = e.objective;
+    data << r.index << ',' << (r.stage ? "local" : "global");
+    for (double v : r.values) data << ',' << v;
+    data << ',' << e.objective << ',' << e.constraint << ',' << e.Feasible() << ',' << best << ','
+         << CsvField(e.note) << '\n';
+  }
+  WriteFileAtomically(csv, data.str());
+  const int p = static_cast<int>(tuning.parameters.size());
+  const int objective = 3 + p, feasible = 5 + p, best_column = 6 + p;
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 800,450\nset output '" << png.string()
+     << "'\nset datafile separator comma\nset datafile missing 'nan'\nset termoption noenhanced\n"
+     << "set logscale y\nset format y '%.0e'\nset grid\nset key top right\n"
+     << "set xlabel 'evaluation'\nset ylabel '" << NameOf(TuneMetricNames(), tuning.metric) << " "
+     << tuning.statistic.Name() << " [rad]'\nset title '" << name << ": " << tuning.study.sensors
+     << " chain, " << result.records.size() << " evaluations'\n"
+     << "plot '" << csv.string() << "' skip 1 using 1:($" << feasible << " == 1 ? $" << objective
+     << " : 1/0) with points pointtype 7 pointsize 0.6 title 'feasible', '' skip 1 using 1:$"
+     << best_column << " with steps linewidth 2 title 'best so far'\n";
+  WriteFileAtomically(script, gp.str());
+  return DrawFigure(script, png);
+}
+
+std::string ParameterList(const TuningFile& tuning, const std::vector<double>& values) {
+  std::string text;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    text += (i ? ", " : "") + tuning.parameters[i].name + " = " + FormatNumber(values[i]);
+  return text;
+}
+
+// --validate: failures per scenario, and the bound none earns.
+std::string ValidationReport(const TuningFile& tuning, const std::vector<TuningRun>& runs,
+                             std::int64_t samples) {
+  std::ostringstream md;
+  int total_failures = 0;
+  md << "| scenario | runs | diverged | worst RMS (rad) |\n|---|---|---|---|\n";
+  for (const std::string& scenario : tuning.validate_scenarios) {
+    int failures = 0;
+    double worst = 0;
+    for (const TuningRun& r : runs) {
+      if (r.scenario != scenario) continue;
+      if (r.diverged) {
+        ++failures;
+      } else {
+        worst = std::max(worst, r.rms_rad.maxCoeff());
+      }
+    }
+    total_failures += failures;
+    md << "| " << scenario << " | " << samples << " | " << failures << " | " << Sci(worst) << " |\n";
+  }
+  const double bound = FailureBound(samples, 0.01);
+  if (total_failures == 0) {
+    md << "\nNo run diverged: per scenario, the probability that a plant and chain drawn as these "
+          "diverge is below "
+       << OneDecimal(100 * bound) << " % with 99 % confidence ((1 - e)^" << samples << " <= 0.01).\n";
+  } else {
+    md << "\n" << total_failures << " of " << runs.size() << " validation runs diverged.\n";
+  }
+  return md.str();
+}
+
+struct VariantOutcome {
+  Variant variant;
+  bool found = false;
+  std::string text;  // its section of summary.md
+};
+
+VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant variant,
+                       TuningDatabase& db) {
+  const fs::path out(s.out);
+  const std::string name = VariantName(variant);
+  const int budget = tuning.options.global.evaluations + tuning.options.local.evaluations;
+  const std::int64_t runs_per_candidate =
+      static_cast<std::int64_t>(tuning.study.scenarios.size()) * tuning.study.samples_per_cell;
+  std::fprintf(stderr, "tuning %s: %zu parameters, %d + %d evaluations of %lld runs each\n",
+               name.c_str(), tuning.parameters.size(), tuning.options.global.evaluations,
+               tuning.options.local.evaluations, static_cast<long long>(runs_per_candidate));
+  TuningLog log(variant, budget);
+  const TuneResult result = TuneVariant(tuning, variant, s.jobs, &db, std::ref(log));
+  const bool drawn = WriteConvergence(out, tuning, variant, result);
+  VariantOutcome outcome{variant, result.Found(), ""};
+  std::ostringstream md;
+  md << "## " << name << "\n\n" << result.records.size() << " evaluations";
+  if (!result.Found()) {
+    const auto nearest = std::min_element(
+        result.records.begin(), result.records.end(), [](const TuneRecord& a, const TuneRecord& b) {
+          return a.evaluation.constraint < b.evaluation.constraint;
+        });
+    md << ", none feasible: every candidate had a run diverge. Nearest (#" << nearest->index
+       << ", " << ParameterList(tuning, nearest->values) << "): " << nearest->evaluation.note << "\n\n";
+    outcome.text = md.str();
+    std::cout << outcome.text;
+    return outcome;
+  }
+  const TuneRecord& best = result.Best();
+  md << "; best #" << best.index << " (" << (best.stage ? "local" : "global") << " stage): "
+     << NameOf(TuneMetricNames(), tuning.metric) << " " << tuning.statistic.Name() << " = "
+     << Sci(best.evaluation.objective) << " rad\n\n" << ParameterList(tuning, best.values) << "\n\n";
+  std::ostringstream header;
+  header << "Gains of " << name << " for the " << tuning.study.sensors << " chain, tuned by\n"
+         << "  tune_gains " << tuning.study.source << "\n"
+         << "best of " << result.records.size() << " evaluations (#" << best.index << "): "
+         << NameOf(TuneMetricNames(), tuning.metric) << " " << tuning.statistic.Name() << " "
+         << Sci(best.evaluation.objective) << " rad over " << runs_per_candidate << " runs.";
+  const fs::path gains = out / tuning.GainsFileName(variant);
+  WriteFileAtomically(gains, GainsYaml(tuning, best.values, header.str()));
+  const std::vector<TuningRun> best_runs = db.Evaluations(variant).at(best.index).runs;
+  WriteRunsCsv(out / (name + "_best_runs.csv"), best_runs, tuning.study.num_joints());
+  md << "Its runs (the evaluation set):\n\n" << RunsTable(best_runs, tuning.study.num_joints()) << "\n";
+  if (s.validate > 0) {
+    const std::vector<TuningRun> validation =
+        ValidateCandidate(tuning, variant, best.values, s.validate, s.jobs, &db);
+    WriteRunsCsv(out / (name + "_validation.csv"), validation, tuning.study.num_joints());
+    md << "Validation on " << s.validate << " fresh plants and chain seeds:\n\n"
+       << ValidationReport(tuning, validation, s.validate) << "\n";
+  }
+  md << "Wrote " << gains.string() << (drawn ? ", " + name + "_convergence.png" : "") << ".\n\n";
+  outcome.text = md.str();
+  std::cout << outcome.text;
+  return outcome;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings s;
+  CLI::App app("Tunes the controller's gains of each variant of a tuning file on its evaluation set");
+  app.add_option("tuning", s.tuning_file, "the tuning file (YAML), e.g. studies/tune_realistic.yaml")
+      ->required();
+  app.add_option("--db", s.db, "the SQLite database (default: the file's database:)");
+  app.add_option("--jobs", s.jobs, "threads per evaluation (default: number of cores)")
+      ->capture_default_str();
+  app.add_option("--out", s.out, "output folder")->capture_default_str();
+  app.add_option("--validate", s.validate,
+                 "run each best candidate on N fresh plants and chain seeds of the validation "
+                 "scenarios (459 bounds a failure rate of 1 % with 99 % confidence)");
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
+
+  TuningFile tuning;
+  std::unique_ptr<TuningDatabase> db;
+  try {  // every argument is checked before anything runs
+    if (s.jobs < 1) throw std::invalid_argument("--jobs " + std::to_string(s.jobs) + ": must be >= 1");
+    if (s.validate < 0)
+      throw std::invalid_argument("--validate " + std::to_string(s.validate) + ": must be >= 0");
+    tuning = LoadTuningFile(s.tuning_file);
+    if (s.db.empty()) s.db = tuning.study.database;
+    std::error_code ec;
+    fs::create_directories(s.out, ec);
+    if (ec) throw std::runtime_error("cannot create output folder '" + s.out + "': " + ec.message());
+    if (const fs::path parent = fs::path(s.db).parent_path(); !parent.empty())
+      fs::create_directories(parent, ec);
+    db = std::make_unique<TuningDatabase>(s.db, tuning);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::ostringstream summary;
+  summary << "# Tuning " << s.tuning_file << "\n\nDatabase " << s.db << "; " << tuning.study.sensors
+          << " chain; each candidate on " << tuning.study.scenarios.size() << " scenarios x "
+          << tuning.study.samples_per_cell << " perturbed plants.\n\n";
+  bool all_found = true;
+  try {
+    for (Variant v : tuning.study.variants) {
+      const VariantOutcome outcome = TuneOne(s, tuning, v, *db);
+      summary << outcome.text;
+      all_found = all_found && outcome.found;
+      WriteFileAtomically(fs::path(s.out) / "summary.md", summary.str());  // what is done so far
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  std::printf("wrote %s/summary.md\n", s.out.c_str());
+  return all_found ? 0 : 1;
+}
