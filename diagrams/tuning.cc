@@ -67,9 +67,9 @@ double TuneStatistic::Of(std::vector<double> values) const {
 std::vector<std::pair<std::string, std::string>> TuningFile::Identity() const {
   std::vector<std::pair<std::string, std::string>> identity = study.Identity();
   std::ostringstream parameters;
-  for (const TuneParameter& p : this->parameters) {
+  for (const TuningParameter& p : this->parameters) {
     parameters << p.name << " [" << FormatNumber(p.lower) << ", " << FormatNumber(p.upper) << "]"
-               << (p.log_scale ? " log" : "") << "; ";
+               << (p.log_scale ? " log" : "") << (p.relative ? " relative" : "") << "; ";
   }
   auto stage = [](const TuneStage& s) {
     return std::string(NameOf(TuneAlgorithmNames(), s.algorithm)) + " " +
@@ -88,7 +88,32 @@ std::string TuningFile::GainsFileName(Variant variant) const {
   return study.sensors + "_" + VariantName(variant) + ".yaml";
 }
 
+std::vector<TuneParameter> TuningFile::SearchSpace() const {
+  return {parameters.begin(), parameters.end()};
+}
+
 namespace {
+
+// Sets `p` to `value` in `options` (which hold the study's controller: a relative parameter's
+// nominal values).
+void Apply(const TuningParameter& p, double value, ExperimentOptions& options) {
+  if (!p.relative) {
+    SetNumberField(options, p.name, value);
+    return;
+  }
+  const std::size_t bracket = p.name.find('[');
+  const std::string field = p.name.substr(0, bracket);
+  const NumberFieldValue nominal = GetNumberField(options, field);
+  if (nominal.scalar) {
+    SetNumberField(options, field, nominal.value[0] * value);
+    return;
+  }
+  for (Eigen::Index j = 0; j < nominal.value.size(); ++j) {
+    const std::string entry = field + "[" + std::to_string(j) + "]";
+    if (bracket == std::string::npos || entry == p.name)
+      SetNumberField(options, entry, nominal.value[j] * value);
+  }
+}
 
 class TuningReader {
  public:
@@ -96,10 +121,10 @@ class TuningReader {
 
   // parameters: a list of {name, lower, upper, log}; each name an ExperimentOptions number field
   // of the controller or the chain, its bounds within that field's limits.
-  std::vector<TuneParameter> Parameters(const YAML::Node& list, const Study& study) const {
+  std::vector<TuningParameter> Parameters(const YAML::Node& list, const Study& study) const {
     if (!list.IsSequence() || list.size() == 0)
       file_.Fail(list, "parameters", "must be a non-empty list of {name, lower, upper, log}");
-    std::vector<TuneParameter> parameters;
+    std::vector<TuningParameter> parameters;
     std::set<std::string> seen;
     SampledPlant unused;
     const ExperimentOptions nominal = StudyRunOptions(study, 0, &unused);
@@ -107,10 +132,10 @@ class TuningReader {
       const YAML::Node item = list[i];
       const std::string key = "parameters[" + std::to_string(i) + "]";
       if (!item.IsMap()) file_.Fail(item, key, "must be a map {name, lower, upper, log}");
-      file_.CheckKeys(item, key, {"name", "lower", "upper", "log"});
+      file_.CheckKeys(item, key, {"name", "lower", "upper", "log", "relative"});
       for (const char* required : {"name", "lower", "upper"})
         if (!item[required]) file_.Fail(item, key + "." + required, "missing");
-      TuneParameter p;
+      TuningParameter p;
       p.name = file_.Scalar<std::string>(item["name"], key + ".name", "a field's path");
       if (p.name.rfind("controller.", 0) != 0 && p.name.rfind("sensors.", 0) != 0) {
         file_.Fail(item["name"], key + ".name",
@@ -122,6 +147,8 @@ class TuningReader {
       p.lower = file_.Number(item["lower"], key + ".lower");
       p.upper = file_.Number(item["upper"], key + ".upper");
       if (item["log"]) p.log_scale = file_.Scalar<bool>(item["log"], key + ".log", "true or false");
+      if (item["relative"])
+        p.relative = file_.Scalar<bool>(item["relative"], key + ".relative", "true or false");
       try {
         p.Validate();
       } catch (const std::invalid_argument& e) {
@@ -131,7 +158,7 @@ class TuningReader {
       for (const auto& [bound, value] : {std::pair{"lower", p.lower}, std::pair{"upper", p.upper}}) {
         try {
           ExperimentOptions probe = nominal;
-          SetNumberField(probe, p.name, value);
+          Apply(p, value, probe);
         } catch (const std::invalid_argument& e) {
           const bool unknown = std::string(e.what()).rfind("no number field", 0) == 0;
           file_.Fail(item[unknown ? "name" : bound], key + "." + (unknown ? "name" : bound),
@@ -265,7 +292,7 @@ ExperimentOptions CandidateOptions(const TuningFile& tuning, const std::vector<d
                                    std::uint64_t seed, SampledPlant* sampled) {
   ExperimentOptions options = StudyRunOptions(tuning.study, seed, sampled);
   for (std::size_t i = 0; i < tuning.parameters.size(); ++i)
-    SetNumberField(options, tuning.parameters[i].name, values.at(i));
+    Apply(tuning.parameters[i], values.at(i), options);
   return options;
 }
 
@@ -386,7 +413,7 @@ std::string GainsYaml(const TuningFile& tuning, const std::vector<double>& value
   SampledPlant unused;
   const ExperimentOptions options = CandidateOptions(tuning, values, 0, &unused);
   FieldTree root;
-  for (const TuneParameter& p : tuning.parameters) {
+  for (const TuningParameter& p : tuning.parameters) {
     const std::string field = p.name.substr(0, p.name.find('['));  // a per-joint field whole
     FieldTree* node = &root;
     std::istringstream parts(field);

@@ -7,7 +7,8 @@
 //
 //   parameters:                    # ExperimentOptions' number fields, by path
 //     - {name: controller.tau2, lower: 0.002, upper: 0.05, log: true}
-//     - {name: controller.laws.rho3.gain[0], lower: 1, upper: 2e4, log: true}
+//     - {name: "controller.laws.rho3.gain[0]", lower: 1, upper: 2e4, log: true}
+//     - {name: controller.c1, lower: 0.5, upper: 2, log: true, relative: true}  # × its value
 //   objective: {metric: rms, statistic: mean}   # or log_rms, max_error; max, p90
 //   global: {algorithm: direct_l, evaluations: 60}
 //   local: {algorithm: cobyla, evaluations: 40}
@@ -42,9 +43,17 @@ struct TuneStatistic {
   double Of(std::vector<double> values) const;
 };
 
+/// A tuned field: Tune's parameter, named by the field's path, whose value replaces the field's
+/// (every entry of a per-joint field, or the one "[j]" names) or, `relative`, multiplies its
+/// value in the study's controller (each entry its own: c1 [120, 80] × 0.5 is [60, 40]; a gain
+/// of either sign keeps its sign).
+struct TuningParameter : TuneParameter {
+  bool relative = false;
+};
+
 struct TuningFile {
   Study study;  // the evaluation set and the plant, controller and chain around the candidates
-  std::vector<TuneParameter> parameters;
+  std::vector<TuningParameter> parameters;
   TuneOptions options;
   TuneMetric metric = TuneMetric::kRms;
   TuneStatistic statistic;
@@ -56,6 +65,8 @@ struct TuningFile {
   /// The file of gains a tuning of `variant` writes and reproduce_paper --tuned-gains reads:
   /// "SENSORS_VARIANT.yaml" (gains are for a chain).
   std::string GainsFileName(Variant variant) const;
+  /// The parameters as Tune searches them.
+  std::vector<TuneParameter> SearchSpace() const;
 };
 
 /// Reads a tuning file. Unknown keys, wrong types, an unknown parameter, bounds reversed or

@@ -14,7 +14,7 @@ const std::vector<std::string> kTables = {"evaluations", "runs", "tuning", "vali
 
 TuningDatabase::TuningDatabase(const std::string& path, const TuningFile& tuning)
     : file_(path, kInUse), tuning_(tuning) {
-  for (const TuneParameter& p : tuning.parameters) parameter_columns_.push_back(p.name);
+  for (const TuningParameter& p : tuning.parameters) parameter_columns_.push_back(p.name);
   for (int j = 1; j <= tuning.study.num_joints(); ++j)
     rms_columns_.push_back("rms_q" + std::to_string(j) + "_rad");
   // Read only, before anything is written: another program's file or another tuning's is
@@ -212,7 +212,7 @@ TuneResult TuneVariant(const TuningFile& tuning, Variant variant, int threads,
     if (database && !replayed) database->Insert(variant, latest);
     if (on_evaluation) on_evaluation(TuningProgress{latest, replayed, result});
   };
-  return Tune(tuning.parameters, objective, tuning.options, on_record);
+  return Tune(tuning.SearchSpace(), objective, tuning.options, on_record);
 }
 
 std::vector<TuningRun> ValidateCandidate(const TuningFile& tuning, Variant variant,

@@ -50,7 +50,7 @@ set_tests_properties(reproduce_paper_cli PROPERTIES LABELS "examples" TIMEOUT 30
 blocksim_add_test(bench_tests SOURCES bench/fused_baseline_test.cc LIBS blocksim_fused_baseline LABELS unit)
 target_sources(diagrams_tests PRIVATE diagrams/reference_test.cc diagrams/determinism_test.cc diagrams/robot_test.cc
                                      diagrams/sensors_test.cc diagrams/study_test.cc diagrams/params_file_test.cc
-                                     diagrams/loop_analysis_test.cc)
+                                     diagrams/loop_analysis_test.cc diagrams/tuning_test.cc)
 target_link_libraries(diagrams_tests PRIVATE blocksim_study SQLite::SQLite3)
 target_compile_definitions(diagrams_tests PRIVATE BLOCKSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 

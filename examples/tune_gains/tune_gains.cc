@@ -105,7 +105,7 @@ bool WriteConvergence(const fs::path& out, const TuningFile& tuning, Variant var
   std::ostringstream data;
   data.precision(17);
   data << "evaluation,stage";
-  for (const TuneParameter& p : tuning.parameters) data << ',' << CsvField(p.name);
+  for (const TuningParameter& p : tuning.parameters) data << ',' << CsvField(p.name);
   data << ",objective,constraint,feasible,best_so_far,note\n";
   double best = NAN;
   for (const TuneRecord& r : result.records) {

@@ -1,0 +1,331 @@
+// Gain tuning of the experiment: the tuning file's errors with their line and key, the
+// objective's statistics and constraint by hand, a candidate's runs independent of the threads
+// and on the same plant in every scenario, the gains file read back as the very values, the
+// validation bound, and the SQLite store (round trip, another tuning refused, a resumed search
+// replaying what it stored).
+#include "diagrams/tuning.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "diagrams/params_files.h"
+#include "diagrams/tuning_database.h"
+
+namespace blocksim {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Line numbers matter: the errors below name them.
+const char* kTuning =
+    "variants: [AF_DSC]\n"                                                        // 1
+    "scenarios: [sine]\n"                                                         // 2
+    "samples_per_cell: 2\n"                                                       // 3
+    "seed: 5\n"                                                                   // 4
+    "sensors: realistic\n"                                                        // 5
+    "database: unused.sqlite\n"                                                   // 6
+    "uncertainty: {link_mass: {uniform_percent: 10}}\n"                           // 7
+    "parameters:\n"                                                               // 8
+    "  - {name: controller.tau2, lower: 0.002, upper: 0.02, log: true}\n"         // 9
+    "  - {name: \"controller.k1[1]\", lower: 10, upper: 300}\n"  // 10: [ needs quotes
+    "global: {algorithm: direct_l, evaluations: 4}\n"                             // 11
+    "local: {algorithm: cobyla, evaluations: 3}\n";                               // 12
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+void ExpectTuningError(const std::string& text, const std::string& message) {
+  try {
+    ParseTuningFile(text, "bad.yaml");
+    ADD_FAILURE() << "no error, expected: " << message;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr(message));
+  }
+}
+
+TEST(Tuning, ReadsItsSettings) {
+  const TuningFile t = ParseTuningFile(kTuning, "t.yaml");
+  EXPECT_EQ(t.study.variants, std::vector<Variant>{Variant::kAfDsc});
+  EXPECT_EQ(t.study.sensors, "realistic");
+  ASSERT_EQ(t.parameters.size(), 2u);
+  EXPECT_EQ(t.parameters[0].name, "controller.tau2");
+  EXPECT_TRUE(t.parameters[0].log_scale);
+  EXPECT_EQ(t.parameters[1].upper, 300);
+  EXPECT_FALSE(t.parameters[1].log_scale);
+  EXPECT_EQ(t.options.global.evaluations, 4);
+  EXPECT_EQ(t.options.local.algorithm, TuneAlgorithm::kCobyla);
+  EXPECT_EQ(t.options.seed, 5u);
+  EXPECT_EQ(t.metric, TuneMetric::kRms);
+  EXPECT_EQ(t.statistic.Name(), "mean");
+  EXPECT_EQ(t.validate_scenarios.size(), AllScenarios().size());  // every scenario by default
+  EXPECT_EQ(t.GainsFileName(Variant::kAfDsc), "realistic_AF_DSC.yaml");
+  // The candidate's values land in the fields they name, a per-joint field whole or one entry.
+  SampledPlant sampled;
+  const ExperimentOptions o = CandidateOptions(t, {0.005, 42}, 9, &sampled);
+  EXPECT_EQ(o.controller.tau2, Vector::Constant(2, 0.005));
+  EXPECT_EQ(o.controller.k1[0], ControllerParams::Paper().k1[0]);
+  EXPECT_EQ(o.controller.k1[1], 42);
+  EXPECT_TRUE(o.sensors.encoders);
+  EXPECT_NE(o.plant.arm.links[0].mass_kg, ScorbotParams::Paper().arm.links[0].mass_kg);
+}
+
+// A relative parameter multiplies each entry of the controller's value, keeping its sign.
+TEST(Tuning, ARelativeParameterScalesTheFieldsOwnValues) {
+  const std::string text = Replace(
+      kTuning, "  - {name: \"controller.k1[1]\", lower: 10, upper: 300}\n",
+      "  - {name: controller.c1, lower: 0.25, upper: 4, log: true, relative: true}\n"
+      "  - {name: controller.laws.sigma0.gain, lower: 1.0e-4, upper: 1, relative: true}\n"
+      "  - {name: \"controller.c2[1]\", lower: 0.5, upper: 2, relative: true}\n");
+  const TuningFile t = ParseTuningFile(text, "t.yaml");
+  EXPECT_TRUE(t.parameters[1].relative);
+  SampledPlant sampled;
+  const ExperimentOptions o = CandidateOptions(t, {0.005, 0.5, 0.01, 2}, 3, &sampled);
+  const ControllerParams paper = ControllerParams::Paper();
+  EXPECT_EQ(o.controller.c1, paper.c1 * 0.5);                  // [60, 40]
+  EXPECT_EQ(o.controller.laws.sigma0.gain, paper.laws.sigma0.gain * 0.01);  // −1e4: still negative
+  EXPECT_EQ(o.controller.c2[0], paper.c2[0]);
+  EXPECT_EQ(o.controller.c2[1], paper.c2[1] * 2);
+  ExpectTuningError(Replace(text, "lower: 0.25, upper: 4, log: true", "lower: -1, upper: 4"),
+                    "bad.yaml:10: key 'parameters[1].lower': controller.c1[0] = -120, must be > 0");
+}
+
+TEST(Tuning, BadFilesStopNamingTheFileTheLineAndTheKey) {
+  const std::string t = kTuning;
+  ExpectTuningError(Replace(t, "controller.tau2", "controller.tua2"),
+                    "bad.yaml:9: key 'parameters[0].name': no number field 'controller.tua2'");
+  ExpectTuningError(Replace(t, "lower: 10, upper: 300", "lower: 300, upper: 10"),
+                    "bad.yaml:10: key 'parameters[1]': tuning parameter 'controller.k1[1]': lower "
+                    "300 must be below upper 10");
+  ExpectTuningError(Replace(t, "lower: 10, upper: 300}", "lower: 0, upper: 300, log: true}"),
+                    "bad.yaml:10: key 'parameters[1]': tuning parameter 'controller.k1[1]': a log "
+                    "scale needs a positive range");
+  ExpectTuningError(Replace(t, "lower: 10, upper: 300}", "lower: -5, upper: 300}"),
+                    "bad.yaml:10: key 'parameters[1].lower': controller.k1[1] = -5, must be > 0");
+  ExpectTuningError(Replace(t, "scenarios: [sine]", "scenarios: []"),
+                    "bad.yaml:2: key 'scenarios': must be a non-empty list");
+  ExpectTuningError(Replace(t, "samples_per_cell: 2", "samples_per_cell: 0"),
+                    "bad.yaml:3: key 'samples_per_cell': must be >= 1");
+  ExpectTuningError(Replace(t, "controller.k1[1]", "plant.arm.links[0].mass_kg"),
+                    "bad.yaml:10: key 'parameters[1].name': 'plant.arm.links[0].mass_kg': only the "
+                    "controller's and the chain's fields are tuned");
+  ExpectTuningError(Replace(t, "controller.k1[1]", "controller.tau2"),
+                    "bad.yaml:10: key 'parameters[1].name': 'controller.tau2' is listed twice");
+  ExpectTuningError(Replace(t, "algorithm: direct_l", "algorithm: simplex"),
+                    "bad.yaml:11: key 'global.algorithm': unknown algorithm 'simplex'");
+  ExpectTuningError(Replace(t, "algorithm: cobyla", "algorithm: crs2"),
+                    "bad.yaml:12: key 'local.algorithm': 'crs2' is a global algorithm");
+  ExpectTuningError(Replace(t, "evaluations: 4", "evaluations: -1"),
+                    "bad.yaml:11: key 'global.evaluations': must be >= 0");
+  ExpectTuningError(t + "objective: {statistic: p100}\n",
+                    "bad.yaml:13: key 'objective.statistic': unknown statistic 'p100'");
+  ExpectTuningError(t + "objective: {metric: rmse}\n",
+                    "bad.yaml:13: key 'objective.metric': unknown metric 'rmse'");
+  ExpectTuningError(t + "validate: {scenarios: [sine, square]}\n",
+                    "bad.yaml:13: key 'validate.scenarios': unknown scenario 'square'");
+  ExpectTuningError(t + "paramters: []\n", "bad.yaml:13: key 'paramters': unknown key");
+  ExpectTuningError(Replace(t, "sensors: realistic", "sensors: sonar"),
+                    "bad.yaml:5: key 'sensors': unknown");
+  ExpectTuningError(Replace(t, "parameters:\n", "parameterz:\n"), "key 'parameterz': unknown key");
+  ExpectTuningError(std::string(kTuning).substr(0, std::string(kTuning).find("parameters:")),
+                    "bad.yaml: key 'parameters': missing");
+}
+
+TEST(Tuning, StatisticsOfTheRunsByHand) {
+  const std::vector<double> v = {4, 1, 3, 2};
+  EXPECT_EQ(TuneStatistic::Parse("mean").Of(v), 2.5);
+  EXPECT_EQ(TuneStatistic::Parse("max").Of(v), 4);
+  EXPECT_DOUBLE_EQ(TuneStatistic::Parse("p50").Of(v), 2.5);   // between 2 and 3
+  EXPECT_DOUBLE_EQ(TuneStatistic::Parse("p90").Of(v), 3.7);   // 0.9·3 = 2.7: 3 + 0.7·(4 − 3)
+  EXPECT_TRUE(std::isnan(TuneStatistic::Parse("mean").Of({1, NAN})));
+  EXPECT_THROW(TuneStatistic::Parse("p0"), std::invalid_argument);
+  EXPECT_THROW(TuneStatistic::Parse("median"), std::invalid_argument);
+}
+
+TuningRun MadeRun(std::string scenario, double rms1, double rms2, double max_error, bool diverged,
+              double stop_s) {
+  TuningRun r;
+  r.scenario = std::move(scenario);
+  r.rms_rad = (Vector(2) << rms1, rms2).finished();
+  r.max_abs_error_rad = max_error;
+  r.diverged = diverged;
+  r.stop_time_s = stop_s;
+  r.reason = diverged ? "|e1| > 0.5" : "";
+  return r;
+}
+
+// Constraint: a completed run's largest error over the 0.5 rad threshold, minus one; a diverged
+// one the fraction of (pre-roll + T) it did not reach.
+TEST(Tuning, ScoresTheObjectiveAndTheConstraintByHand) {
+  TuningFile t = ParseTuningFile(kTuning, "t.yaml");
+  const std::vector<TuningRun> fine = {MadeRun("sine", 1e-4, 3e-4, 0.01, false, 20),
+                                       MadeRun("circle", 2e-4, 2e-4, 0.05, false, 20)};
+  TuneEvaluation e = Score(t, fine);
+  EXPECT_DOUBLE_EQ(e.objective, (2e-4 + 2e-4) / 2);
+  EXPECT_DOUBLE_EQ(e.constraint, 0.05 / 0.5 - 1);
+  EXPECT_TRUE(e.Feasible());
+  t.metric = TuneMetric::kMaxError;
+  t.statistic = TuneStatistic::Parse("max");
+  EXPECT_EQ(Score(t, fine).objective, 0.05);
+  t.metric = TuneMetric::kLogRms;
+  t.statistic = TuneStatistic::Parse("mean");
+  EXPECT_NEAR(Score(t, fine).objective, (std::log10(1e-4) + std::log10(3e-4) + 2 * std::log10(2e-4)) / 4, 1e-12);
+
+  std::vector<TuningRun> one_diverged = fine;
+  one_diverged.push_back(MadeRun("sine", 1e-5, 1e-5, 0.6, true, 11));  // stopped at t = 11 s of 20
+  e = Score(t, one_diverged);
+  EXPECT_DOUBLE_EQ(e.constraint, (20.0 - 11.0) / (20.0 + 2.0));
+  EXPECT_FALSE(e.Feasible());
+  EXPECT_THAT(e.note, HasSubstr("sine sample 0: |e1| > 0.5"));
+}
+
+// Sample i's plant is the same in every scenario, and the runs do not depend on the threads.
+TEST(Tuning, ACandidatesRunsAreTheSameOnOneAndTwoThreads) {
+  TuningFile t = ParseTuningFile(kTuning, "t.yaml");
+  // Gains that track under the chain (CONTROL.md's diverge there in the pre-roll).
+  t.study.controller.tau3.setConstant(0.0011);
+  t.study.controller.laws.rho3.gain.setConstant(2841);
+  t.study.controller.eta_w2.setConstant(50);
+  const std::vector<double> values = {0.0018, 375};
+  const auto one = RunCandidate(t, Variant::kAfDsc, values, {"sine", "circle"}, 2, 11, 1);
+  const auto two = RunCandidate(t, Variant::kAfDsc, values, {"sine", "circle"}, 2, 11, 2);
+  ASSERT_EQ(one.size(), 4u);
+  ASSERT_EQ(two.size(), 4u);
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    EXPECT_EQ(one[k].scenario, two[k].scenario);
+    EXPECT_EQ(one[k].rms_rad, two[k].rms_rad) << k;
+    EXPECT_EQ(one[k].max_abs_error_rad, two[k].max_abs_error_rad);
+    EXPECT_EQ(one[k].diverged, two[k].diverged);
+  }
+  EXPECT_EQ(one[0].scenario, "sine");
+  EXPECT_EQ(one[2].scenario, "circle");
+  EXPECT_EQ(one[0].seed, one[2].seed);  // sample 0: one plant, one chain seed
+  EXPECT_NE(one[0].seed, one[1].seed);
+  EXPECT_NE(one[0].rms_rad, one[1].rms_rad);  // and another for sample 1
+  for (const TuningRun& r : one) EXPECT_FALSE(r.diverged) << r.scenario << " " << r.reason;
+}
+
+TEST(Tuning, TheGainsFileReadsBackAsTheVeryValuesEvaluated) {
+  const TuningFile t = ParseTuningFile(kTuning, "t.yaml");
+  const std::vector<double> values = {0.1 / 3, 100.0 / 7};  // not short in decimal
+  const std::string yaml = GainsYaml(t, values, "tuned for a test\nsecond line");
+  EXPECT_THAT(yaml, HasSubstr("# tuned for a test\n# second line\n"));
+  const std::string path = ::testing::TempDir() + "gains_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(path) << yaml;
+  ExperimentOptions read;
+  ReadExperimentParams(path, &read);
+  std::filesystem::remove(path);
+  EXPECT_EQ(read.controller.tau2, Vector::Constant(2, values[0]));
+  EXPECT_EQ(read.controller.k1[1], values[1]);
+  EXPECT_EQ(read.controller.k1[0], ControllerParams::Paper().k1[0]);  // the field is written whole
+  EXPECT_EQ(read.controller.c1, ControllerParams::Paper().c1);        // untuned fields stay
+}
+
+// (1 − ε)^N ≤ β: for ε = β = 1 %, N = 459 is the first that earns it.
+TEST(Tuning, TheValidationBoundIsTheClosedForm) {
+  EXPECT_LE(FailureBound(459, 0.01), 0.01);
+  EXPECT_GT(FailureBound(458, 0.01), 0.01);
+  EXPECT_NEAR(std::pow(1 - FailureBound(100, 0.05), 100), 0.05, 1e-12);
+}
+
+class TuningDatabaseTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = ::testing::TempDir() + "tuning_" + std::to_string(getpid()) + ".sqlite";
+    std::filesystem::remove(path_);
+  }
+  void TearDown() override {
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path_ + suffix);
+  }
+  std::string path_;
+};
+
+TEST_F(TuningDatabaseTest, StoresEvaluationsExactlyAndRefusesAnotherTuning) {
+  const TuningFile t = ParseTuningFile(kTuning, "t.yaml");
+  StoredEvaluation e;
+  e.record.index = 0;
+  e.record.stage = 1;
+  e.record.values = {0.1 / 3, 17.25};
+  e.record.evaluation = {1.0 / 7, -0.75, "a note"};
+  e.runs = {MadeRun("sine", 1.0 / 3, NAN, 0.01, false, 20), MadeRun("sine", 1, 2, 0.6, true, -1.5)};
+  e.runs[1].sample_index = 1;
+  e.runs[1].seed = 0xfedcba9876543210ull;  // all 64 bits
+  e.wall_s = 2.5;
+  {
+    TuningDatabase db(path_, t);
+    db.Insert(Variant::kAfDsc, e);
+    EXPECT_THROW(db.Insert(Variant::kAfDsc, e), std::runtime_error);  // never stored twice
+    EXPECT_THROW(TuningDatabase(path_, t), std::runtime_error);       // one holder at a time
+  }
+  TuningDatabase db(path_, t);
+  const auto stored = db.Evaluations(Variant::kAfDsc);
+  ASSERT_EQ(stored.size(), 1u);
+  const StoredEvaluation& back = stored.at(0);
+  EXPECT_EQ(back.record.values, e.record.values);
+  EXPECT_EQ(back.record.stage, 1);
+  EXPECT_EQ(back.record.evaluation.objective, e.record.evaluation.objective);
+  EXPECT_EQ(back.record.evaluation.constraint, -0.75);
+  EXPECT_EQ(back.record.evaluation.note, "a note");
+  ASSERT_EQ(back.runs.size(), 2u);
+  EXPECT_EQ(back.runs[0].rms_rad[0], 1.0 / 3);
+  EXPECT_TRUE(std::isnan(back.runs[0].rms_rad[1]));
+  EXPECT_EQ(back.runs[1].seed, 0xfedcba9876543210ull);
+  EXPECT_TRUE(back.runs[1].diverged);
+  EXPECT_EQ(back.runs[1].stop_time_s, -1.5);
+  EXPECT_TRUE(db.Evaluations(Variant::kAfDsmc).empty());
+
+}
+
+TEST_F(TuningDatabaseTest, RefusesAnotherTuningsDatabaseNamingWhatDiffers) {
+  const TuningFile t = ParseTuningFile(kTuning, "t.yaml");
+  { TuningDatabase db(path_, t); }
+  TuningFile other = t;
+  other.parameters[1].upper = 200;
+  try {
+    TuningDatabase db(path_, other);
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("holds another tuning's evaluations"));
+    EXPECT_THAT(e.what(), HasSubstr("parameters: database 'controller.tau2 [0.002, 0.02] log; "
+                                    "controller.k1[1] [10, 300]; '"));
+  }
+}
+
+// A search that stored its evaluations replays them: the same records, none run again.
+TEST_F(TuningDatabaseTest, AResumedSearchReadsBackWhatItStored) {
+  TuningFile t = ParseTuningFile(kTuning, "t.yaml");
+  t.study.samples_per_cell = 1;
+  t.study.controller.laws.rho3.gain.setConstant(2841);  // some candidates track
+  t.options.global.evaluations = 3;
+  t.options.local.evaluations = 2;
+  TuneResult first;
+  {
+    TuningDatabase db(path_, t);
+    first = TuneVariant(t, Variant::kAfDsc, 2, &db);
+  }
+  TuningDatabase db(path_, t);
+  int replayed = 0, ran = 0;
+  const TuneResult second = TuneVariant(t, Variant::kAfDsc, 2, &db, [&](const TuningProgress& p) {
+    (p.replayed ? replayed : ran)++;
+  });
+  EXPECT_EQ(ran, 0);
+  EXPECT_EQ(replayed, static_cast<int>(first.records.size()));
+  ASSERT_EQ(second.records.size(), first.records.size());
+  for (std::size_t k = 0; k < first.records.size(); ++k) {
+    EXPECT_EQ(second.records[k].values, first.records[k].values);
+    const double a = first.records[k].evaluation.objective, b = second.records[k].evaluation.objective;
+    EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << k;  // NaN: no objective either time
+  }
+  EXPECT_EQ(second.best, first.best);
+  EXPECT_EQ(db.Evaluations(Variant::kAfDsc).size(), first.records.size());
+}
+
+}  // namespace
+}  // namespace blocksim
