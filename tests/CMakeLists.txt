@@ -65,6 +65,9 @@ set_tests_properties(urdf_cli PROPERTIES LABELS "examples" TIMEOUT 300)
 add_test(NAME robustness_study_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/robustness_study_cli.sh
                                                $<TARGET_FILE:robustness_study>)
 set_tests_properties(robustness_study_cli PROPERTIES LABELS "examples" TIMEOUT 600)
+add_test(NAME tune_gains_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/tune_gains_cli.sh
+                                          $<TARGET_FILE:tune_gains>)
+set_tests_properties(tune_gains_cli PROPERTIES LABELS "examples" TIMEOUT 900)
 add_test(NAME loop_analysis_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/loop_analysis_cli.sh
                                              $<TARGET_FILE:loop_analysis>)
 set_tests_properties(loop_analysis_cli PROPERTIES LABELS "examples" TIMEOUT 300)

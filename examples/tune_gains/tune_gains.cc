@@ -127,7 +127,7 @@ bool WriteConvergence(const fs::path& out, const TuningFile& tuning, Variant var
      << tuning.statistic.Name() << " [rad]'\nset title '" << name << ": " << tuning.study.sensors
      << " chain, " << result.records.size() << " evaluations'\n"
      << "plot '" << csv.string() << "' skip 1 using 1:($" << feasible << " == 1 ? $" << objective
-     << " : 1/0) with points pointtype 7 pointsize 0.6 title 'feasible', '' skip 1 using 1:$"
+     << " : 1/0) with points pointtype 7 pointsize 0.6 title 'feasible', '' skip 1 using 1:"
      << best_column << " with steps linewidth 2 title 'best so far'\n";
   WriteFileAtomically(script, gp.str());
   return DrawFigure(script, png);
@@ -257,11 +257,11 @@ int main(int argc, char** argv) {
     tuning = LoadTuningFile(s.tuning_file);
     if (s.db.empty()) s.db = tuning.study.database;
     std::error_code ec;
+    if (const fs::path parent = fs::path(s.db).parent_path(); !parent.empty())
+      fs::create_directories(parent, ec);  // out/ on a fresh checkout; a failure: the open's
+    db = std::make_unique<TuningDatabase>(s.db, tuning);
     fs::create_directories(s.out, ec);
     if (ec) throw std::runtime_error("cannot create output folder '" + s.out + "': " + ec.message());
-    if (const fs::path parent = fs::path(s.db).parent_path(); !parent.empty())
-      fs::create_directories(parent, ec);
-    db = std::make_unique<TuningDatabase>(s.db, tuning);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

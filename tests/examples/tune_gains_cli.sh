@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# tune_gains end to end: bad input (exit 2, no database), a tuning on 2 threads and on 1 giving
+# the same evaluations and gains file byte for byte, a tuning killed with SIGKILL and resumed
+# (nothing run twice, nothing lost, the same gains as the uninterrupted one), another tuning
+# refused on the same database, and the outputs (gains, evaluations, figure, validation).
+set -u
+bin=$1
+scratch=$(mktemp -d)
+trap 'kill -9 "${pid:-}" 2>/dev/null; rm -rf "$scratch"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+command -v sqlite3 >/dev/null || fail "sqlite3 is not installed (scripts/setup.sh installs it)"
+
+# Gains that track under the chain around the two tuned (CONTROL.md's diverge there).
+tuning="$scratch/tuning.yaml"
+cat >"$tuning" <<'YAML'
+variants: [AF_DSC]
+scenarios: [sine]
+samples_per_cell: 2
+seed: 3
+plant: analytic
+sensors: realistic
+database: unused.sqlite
+controller: {tau3: [0.0011, 0.0011], eta_w2: [50, 50], laws: {rho3: {gain: [2841, 2841]}}}
+uncertainty:
+  link_mass: {uniform_percent: 10}
+parameters:
+  - {name: controller.tau2, lower: 0.001, upper: 0.01, log: true}
+  - {name: controller.k1, lower: 100, upper: 1000, log: true}
+global: {algorithm: direct_l, evaluations: 6}
+local: {algorithm: cobyla, evaluations: 4}
+validate: {scenarios: [circle]}
+YAML
+
+expect_error() {  # expect_error PATTERN ARGS...
+  local pattern=$1; shift
+  local err rc
+  err=$("$bin" "$@" 2>&1 >/dev/null); rc=$?
+  [ "$rc" -eq 2 ] || fail "$* exited $rc, expected 2 ($err)"
+  printf '%s\n' "$err" | grep -q -- "$pattern" || fail "$*: '$err' does not name '$pattern'"
+}
+expect_error "--jobs 0: must be >= 1" "$tuning" --jobs 0 --db "$scratch/a.sqlite" --out "$scratch/a"
+expect_error "--validate -1: must be >= 0" "$tuning" --validate -1 --db "$scratch/b.sqlite" --out "$scratch/b"
+expect_error "cannot open tuning file" "$scratch/missing.yaml" --db "$scratch/c.sqlite" --out "$scratch/c"
+sed 's/upper: 0.01, log/upper: 0.0001, log/' "$tuning" >"$scratch/reversed.yaml"
+expect_error "reversed.yaml:12: key 'parameters\[0\]': tuning parameter 'controller.tau2': lower 0.001 must be below upper 1e-04" \
+  "$scratch/reversed.yaml" --db "$scratch/d.sqlite" --out "$scratch/d"
+sed 's/controller.k1/controller.kone/' "$tuning" >"$scratch/unknown.yaml"
+expect_error "unknown.yaml:13: key 'parameters\[1\].name': no number field 'controller.kone'" \
+  "$scratch/unknown.yaml" --db "$scratch/e.sqlite" --out "$scratch/e"
+for f in a b c d e; do
+  [ ! -e "$scratch/$f.sqlite" ] && [ ! -e "$scratch/$f" ] || fail "something was written for bad input ($f)"
+done
+
+evaluations() { sqlite3 "$1" "SELECT count(*) FROM evaluations"; }
+# Every evaluation and run, all columns but the wall times, in one text (REALs as %.17g).
+dump() {
+  sqlite3 "$1" "SELECT variant, evaluation, stage, printf('%.17g %.17g', \"controller.tau2\", \"controller.k1\"),
+                       printf('%.17g', objective), printf('%.17g', \"constraint\"), feasible, note
+                FROM evaluations ORDER BY variant, evaluation;
+                SELECT variant, evaluation, scenario, sample_index, seed, printf('%.17g %.17g %.17g', rms_q1_rad,
+                       rms_q2_rad, max_abs_error_rad), diverged, reason FROM runs ORDER BY 1, 2, 3, 4;"
+}
+
+# Uninterrupted, on 2 threads, with a validation.
+"$bin" "$tuning" --jobs 2 --db "$scratch/two.sqlite" --out "$scratch/two" --validate 3 >"$scratch/two.txt" 2>&1 \
+  || fail "the tuning exited $? ($(tail -3 "$scratch/two.txt"))"
+total=$(evaluations "$scratch/two.sqlite")  # the budget, less a local start answered from the records
+[ "$total" -ge 7 ] && [ "$total" -le 10 ] || fail "expected 7 to 10 evaluations, found $total"
+gains="$scratch/two/realistic_AF_DSC.yaml"
+[ -s "$gains" ] || fail "no gains file"
+grep -q "^  tau2: \[" "$gains" && grep -q "^  k1: \[" "$gains" || fail "the gains file lacks the tuned fields: $(cat "$gains")"
+[ -s "$scratch/two/AF_DSC_evaluations.csv" ] && [ -s "$scratch/two/AF_DSC_best_runs.csv" ] || fail "no evaluations or best runs CSV"
+[ "$(wc -l <"$scratch/two/AF_DSC_validation.csv")" -eq 4 ] || fail "expected 3 validation runs"
+grep -q "Validation on 3 fresh plants" "$scratch/two/summary.md" || fail "no validation in the summary"
+if command -v gnuplot >/dev/null; then
+  [ -s "$scratch/two/AF_DSC_convergence.png" ] || fail "no convergence figure"
+fi
+
+# On 1 thread: the same search, number for number, and the same gains file byte for byte.
+"$bin" "$tuning" --jobs 1 --db "$scratch/one.sqlite" --out "$scratch/one" >/dev/null 2>&1 || fail "the 1-thread tuning failed"
+[ "$(dump "$scratch/one.sqlite")" = "$(dump "$scratch/two.sqlite")" ] || fail "1 and 2 threads stored different evaluations"
+cmp -s "$gains" "$scratch/one/realistic_AF_DSC.yaml" || fail "1 and 2 threads wrote different gains"
+
+# Killed with SIGKILL after 3 evaluations, then resumed.
+"$bin" "$tuning" --jobs 2 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 600); do
+  n=$(sqlite3 "$scratch/killed.sqlite" "SELECT count(*) FROM evaluations" 2>/dev/null || echo 0)
+  [ "${n:-0}" -ge 3 ] && break
+  sleep 0.1
+done
+kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+stored=$(evaluations "$scratch/killed.sqlite")
+[ "$stored" -ge 3 ] && [ "$stored" -lt "$total" ] || fail "the kill came at $stored evaluations (expected 3 to $((total - 1)))"
+[ "$(sqlite3 "$scratch/killed.sqlite" "PRAGMA integrity_check")" = ok ] || fail "the killed database is corrupt"
+"$bin" "$tuning" --jobs 2 --db "$scratch/killed.sqlite" --out "$scratch/killed" >"$scratch/resumed.txt" 2>&1 \
+  || fail "the resumed tuning exited $? ($(tail -3 "$scratch/resumed.txt"))"
+grep -q "$stored read back" "$scratch/resumed.txt" || fail "the resumed tuning did not read back the $stored stored: $(cat "$scratch/resumed.txt")"
+[ "$(dump "$scratch/killed.sqlite")" = "$(dump "$scratch/one.sqlite")" ] || fail "the resumed tuning differs from the uninterrupted one"
+[ "$(sqlite3 "$scratch/killed.sqlite" "SELECT count(*) FROM (SELECT DISTINCT variant, evaluation FROM evaluations)")" -eq "$total" ] \
+  || fail "an evaluation was stored twice or lost"
+cmp -s "$gains" "$scratch/killed/realistic_AF_DSC.yaml" || fail "the resumed tuning wrote other gains"
+
+# Another tuning on that database is refused, naming what differs; the database is left as it is.
+sed 's/evaluations: 4/evaluations: 5/' "$tuning" >"$scratch/other.yaml"
+expect_error "holds another tuning's evaluations; it differs in:" "$scratch/other.yaml" --db "$scratch/killed.sqlite" --out "$scratch/other"
+[ "$(evaluations "$scratch/killed.sqlite")" -eq "$total" ] || fail "the refused tuning changed the database"
+echo "tune_gains CLI: all checks passed"
