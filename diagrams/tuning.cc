@@ -84,8 +84,12 @@ std::vector<std::pair<std::string, std::string>> TuningFile::Identity() const {
   return identity;
 }
 
+std::string TunedGainsFileName(const std::string& sensors, Variant variant) {
+  return sensors + "_" + VariantName(variant) + ".yaml";
+}
+
 std::string TuningFile::GainsFileName(Variant variant) const {
-  return study.sensors + "_" + VariantName(variant) + ".yaml";
+  return TunedGainsFileName(study.sensors, variant);
 }
 
 std::vector<TuneParameter> TuningFile::SearchSpace() const {

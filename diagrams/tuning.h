@@ -69,6 +69,9 @@ struct TuningFile {
   std::vector<TuneParameter> SearchSpace() const;
 };
 
+/// "SENSORS_VARIANT.yaml": the gains file of a variant tuned for a chain.
+std::string TunedGainsFileName(const std::string& sensors, Variant variant);
+
 /// Reads a tuning file. Unknown keys, wrong types, an unknown parameter, bounds reversed or
 /// outside the field's limits, a log scale over a non-positive range, a parameter listed twice,
 /// an empty evaluation set: std::invalid_argument "FILE:LINE: key 'KEY': what is wrong".

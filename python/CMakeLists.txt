@@ -38,7 +38,7 @@ endif()
 
 pybind11_add_module(_blocksim NO_EXTRAS  # no LTO: it would double the link time for nothing measurable
   src/module.cc src/framework_py.cc src/leaf_system_py.cc src/blocks_py.cc src/multibody_py.cc src/diagrams_py.cc
-  src/analysis_py.cc)
+  src/analysis_py.cc src/tuning_py.cc)
 target_link_libraries(_blocksim PRIVATE blocksim blocksim_study blocksim_warnings)
 # File by file: each binding source is a heavy unit of its own (pybind11), and both cores work
 # on them only while they are apart.

@@ -48,40 +48,58 @@ std::string Diverged(const RunResult& r) {
   return text;
 }
 
-std::string PaperTableMarkdown(const Runs& runs, const std::string& sensors,
+// With tuned gains the table shows, per cell: the run with the variant's gains for the chain,
+// the chain with CONTROL.md's gains, ideal, and the paper — and how far ours lands from it.
+std::string PaperTableMarkdown(const Runs& runs, const std::string& sensors, bool tuned,
                                const PaperTable& table) {
   const PaperRow& reference = table.rows.front();
-  const RunResult* ref = runs.Find(sensors, reference.scenario, reference.variant);
+  const RunResult* ref = runs.Find(sensors, reference.scenario, reference.variant, tuned);
   const bool beside_ideal = sensors != "ideal";
   std::ostringstream md;
-  md << "### " << table.title << (beside_ideal ? ", sensors `" + sensors + "`" : "") << "\n\n"
+  md << "### " << table.title << (beside_ideal ? ", sensors `" + sensors + "`" : "")
+     << (tuned ? ", gains tuned for the chain" : "") << "\n\n"
      << "| Control system | Link1 (rad) | Link2 (rad) | Link1 (%) | Link2 (%) | "
+     << (tuned ? "CONTROL.md gains Link1 (rad) | CONTROL.md gains Link2 (rad) | " : "")
      << (beside_ideal ? "ideal Link1 (rad) | ideal Link2 (rad) | " : "")
-     << "paper Link1 (rad) | paper Link2 (rad) | paper Link1 (%) | paper Link2 (%) |\n"
-     << (beside_ideal ? "|---|---|---|---|---|---|---|---|---|---|---|\n"
-                      : "|---|---|---|---|---|---|---|---|---|\n");
+     << "paper Link1 (rad) | paper Link2 (rad) | paper Link1 (%) | paper Link2 (%) |"
+     << (tuned ? " ours/paper Link1 | ours/paper Link2 |" : "") << "\n|---|";
+  const int columns = 8 + (beside_ideal ? 2 : 0) + (tuned ? 4 : 0);
+  for (int c = 0; c < columns; ++c) md << "---|";
+  md << "\n";
+  auto pair = [&](const RunResult* r) {
+    for (int j = 0; j < 2; ++j) md << " | " << (r ? Sci(r->rms_rad[j]) : "");
+  };
   bool any = false;
   for (const PaperRow& row : table.rows) {
-    const RunResult* r = runs.Find(sensors, row.scenario, row.variant);
+    const RunResult* r = runs.Find(sensors, row.scenario, row.variant, tuned);
     if (!r) continue;
     any = true;
     const std::string label = row.variant + (row.scenario == "circle_dist" ? " (disturbance)" : "");
     md << "| " << label << (r->diverged ? " (" + Diverged(*r) + ")" : "");
-    for (int j = 0; j < 2; ++j) md << " | " << Sci(r->rms_rad[j]);
+    pair(r);
     for (int j = 0; j < 2; ++j)
       md << " | "
          << (ref && ref->rms_rad[j] > 0 ? OneDecimal(100 * r->rms_rad[j] / ref->rms_rad[j]) : "");
-    if (beside_ideal) {
-      const RunResult* ideal = runs.Find("ideal", row.scenario, row.variant);
-      for (int j = 0; j < 2; ++j) md << " | " << (ideal ? Sci(ideal->rms_rad[j]) : "");
+    if (tuned) {
+      const RunResult* untuned = runs.Find(sensors, row.scenario, row.variant);
+      md << " | " << (untuned && untuned->diverged ? Diverged(*untuned) : (untuned ? Sci(untuned->rms_rad[0]) : ""))
+         << " | " << (untuned && !untuned->diverged ? Sci(untuned->rms_rad[1]) : "");
     }
+    if (beside_ideal) pair(runs.Find("ideal", row.scenario, row.variant));
     for (int j = 0; j < 2; ++j) md << " | " << Sci(row.rms_rad[j]);
     for (int j = 0; j < 2; ++j)
       md << " | " << OneDecimal(100 * row.rms_rad[j] / reference.rms_rad[j]);
+    if (tuned) {
+      for (int j = 0; j < 2; ++j) {
+        char ratio[32];
+        std::snprintf(ratio, sizeof ratio, "%.2f", r->rms_rad[j] / row.rms_rad[j]);
+        md << " | " << (r->diverged ? "" : ratio);
+      }
+    }
     md << " |\n";
   }
   md << "\n% columns are relative to " << reference.variant << " on " << reference.scenario
-     << (beside_ideal ? " with the same sensors" : "") << ".";
+     << (beside_ideal ? " with the same sensors" : "") << (tuned ? " and tuned gains" : "") << ".";
   if (beside_ideal) md << " A diverged run's RMS is over the samples before it stopped.";
   md << "\n\n";
   return any ? md.str() : "";
@@ -99,7 +117,7 @@ std::string ExtraTable(const Runs& runs, const std::vector<Job>& jobs, const std
   for (const Job& job : jobs) {
     const std::string variant = VariantName(job.variant);
     if (!job.main || PaperRms(job.scenario->name, variant)) continue;
-    const RunResult& r = *runs.Find(job.sensors, job.scenario->name, variant);
+    const RunResult& r = *runs.Find(job.sensors, job.scenario->name, variant, job.tuned);
     any = true;
     md << "| " << r.scenario << " | " << r.variant << " | " << Sci(r.rms_rad[0]) << " | "
        << Sci(r.rms_rad[1]) << " | ";
@@ -146,9 +164,9 @@ std::string AblationTable(const Runs& runs, std::uint64_t seed) {
 }  // namespace
 
 std::string ResultTables(const Runs& runs, const std::vector<Job>& jobs, const std::string& sensors,
-                         std::uint64_t seed) {
+                         std::uint64_t seed, bool tuned) {
   std::string md;
-  for (const PaperTable& table : PaperTables()) md += PaperTableMarkdown(runs, sensors, table);
+  for (const PaperTable& table : PaperTables()) md += PaperTableMarkdown(runs, sensors, tuned, table);
   md += ExtraTable(runs, jobs, sensors);
   if (sensors != "ideal") md += AblationTable(runs, seed);
   return md;

@@ -18,8 +18,10 @@ Log ReportLog(const RunResult& r, const TwoLinkKinematics& kinematics, int every
 /// Tables 3 and 4 (paper_tables.h's rows): our RMS and the paper's, each also in % of the
 /// table's first row; with a measurement chain other than ideal, the ideal run's RMS beside it.
 /// Then the runs the paper does not report, and with a chain the ablation (noise seed `seed`).
+/// `tuned`: the tables' runs are those with gains for the chain, and the chain's runs with
+/// CONTROL.md's gains and ours over the paper's are beside them.
 std::string ResultTables(const Runs& runs, const std::vector<Job>& jobs, const std::string& sensors,
-                         std::uint64_t seed);
+                         std::uint64_t seed, bool tuned = false);
 
 /// summary.csv: one row per run of the tables, and how it ended.
 std::string SummaryCsv(const std::vector<Job>& jobs, const std::vector<RunResult>& results);

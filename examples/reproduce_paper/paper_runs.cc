@@ -25,17 +25,20 @@ const std::vector<std::string>& AblationVariants() {
 }
 
 namespace {
-// Each run of the tables also ideal, and the sine's ablation variants with every chain.
+// Each run of the tables also ideal, and the sine's ablation variants with every chain, with
+// the gains in force (with tuned runs of the tables, their chain is one of those).
 void AddComparisons(std::vector<Job>& jobs) {
   auto has = [&](const Job& job) {
     return std::any_of(jobs.begin(), jobs.end(), [&](const Job& j) {
-      return j.scenario == job.scenario && j.variant == job.variant && j.sensors == job.sensors;
+      return j.scenario == job.scenario && j.variant == job.variant && j.sensors == job.sensors &&
+             j.tuned == job.tuned;
     });
   };
   const std::vector<std::string>& ablated = AblationVariants();
   const std::size_t num_main = jobs.size();
   for (std::size_t k = 0; k < num_main; ++k) {
     std::vector<std::string> chains{"ideal"};
+    if (jobs[k].tuned) chains.push_back(jobs[k].sensors);
     const std::string variant = VariantName(jobs[k].variant);
     if (jobs[k].scenario->name == "sine" && std::count(ablated.begin(), ablated.end(), variant)) {
       for (const auto& [chain, label] : AblationChains()) chains.push_back(chain);
@@ -48,7 +51,7 @@ void AddComparisons(std::vector<Job>& jobs) {
 }
 }  // namespace
 
-std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors) {
+std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors, bool tuned) {
   std::vector<Job> jobs;
   std::string scenario_name = only, variant_name;
   if (const auto comma = only.find(','); comma != std::string::npos) {
@@ -61,7 +64,7 @@ std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors)
   for (const Scenario& s : AllScenarios()) {
     if (picked && picked != &s) continue;
     for (Variant v : AllVariants()) {
-      if (!one_variant || v == chosen) jobs.push_back({&s, v, sensors});
+      if (!one_variant || v == chosen) jobs.push_back({&s, v, sensors, true, tuned});
     }
   }
   if (sensors != "ideal") AddComparisons(jobs);
@@ -74,12 +77,13 @@ std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors)
 
 Runs::Runs(const std::vector<Job>& jobs, const std::vector<RunResult>& results) {
   for (std::size_t k = 0; k < jobs.size(); ++k)
-    runs_[{jobs[k].sensors, jobs[k].scenario->name, VariantName(jobs[k].variant)}] = &results[k];
+    runs_[{jobs[k].sensors, jobs[k].tuned, jobs[k].scenario->name, VariantName(jobs[k].variant)}] =
+        &results[k];
 }
 
 const RunResult* Runs::Find(const std::string& sensors, const std::string& scenario,
-                            const std::string& variant) const {
-  const auto found = runs_.find({sensors, scenario, variant});
+                            const std::string& variant, bool tuned) const {
+  const auto found = runs_.find({sensors, tuned, scenario, variant});
   return found == runs_.end() ? nullptr : found->second;
 }
 

@@ -16,6 +16,7 @@ struct Job {
   Variant variant;
   std::string sensors;  // its measurement chain, a SensorOptions::ByName name
   bool main = true;     // a run of the tables; else a comparison (ideal, ablation) of them
+  bool tuned = false;   // with its variant's gains for the chain (--tuned-gains), else those in force
   /// The run's name in logs/ and the figures: SCENARIO_VARIANT, under SENSORS/ for a comparison.
   std::string Name() const;
 };
@@ -28,8 +29,10 @@ const std::vector<std::string>& AblationVariants();
 
 /// The runs --only selects: "SCENARIO" or "SCENARIO,VARIANT"; empty selects all 20. With a
 /// measurement chain other than ideal, each is also run ideal (the tables show both), and the
-/// sine's ablation variants with each effect alone and all together. Longest runs first.
-std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors);
+/// sine's ablation variants with each effect alone and all together. `tuned`: the runs of the
+/// tables have their variants' gains for the chain, and each is also run on the chain with the
+/// gains in force (CONTROL.md's), as are the ideal and ablation runs. Longest runs first.
+std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors, bool tuned = false);
 
 /// The finished runs, by measurement chain, scenario and variant.
 class Runs {
@@ -37,10 +40,10 @@ class Runs {
   Runs(const std::vector<Job>& jobs, const std::vector<RunResult>& results);
   /// The run, or null if it was not made.
   const RunResult* Find(const std::string& sensors, const std::string& scenario,
-                        const std::string& variant) const;
+                        const std::string& variant, bool tuned = false) const;
 
  private:
-  std::map<std::tuple<std::string, std::string, std::string>, const RunResult*> runs_;
+  std::map<std::tuple<std::string, bool, std::string, std::string>, const RunResult*> runs_;
 };
 
 }  // namespace blocksim

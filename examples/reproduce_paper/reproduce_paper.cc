@@ -10,11 +10,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "diagrams/params_files.h"
+#include "diagrams/tuning.h"
 #include "examples/common/command_line.h"
 #include "examples/common/external_tools.h"
 #include "examples/common/text_output.h"
@@ -40,6 +42,7 @@ struct Settings {
   std::string sensors = "ideal";  // the measurement chain (diagrams/measurement_chain.h)
   std::uint64_t seed = 0;         // the sensor noise's
   std::string params;             // a params file (diagrams/params_files.h)
+  std::string tuned_gains;        // a folder of SENSORS_VARIANT.yaml (examples/tune_gains)
   bool print_params = false;
 };
 
@@ -98,6 +101,10 @@ void AddOptions(CLI::App& app, Settings& s) {
       "--params", s.params,
       "a params file (YAML, as --print-params writes): the experiment's values in place of "
       "CONTROL.md's; options given here still win");
+  app.add_option("--tuned-gains", s.tuned_gains,
+                 "a folder of gains tuned for the chain (tune_gains' SENSORS_VARIANT.yaml, e.g. "
+                 "studies/gains): each variant runs the tables with its own, beside the chain with "
+                 "the gains in force");
   app.add_flag("--print-params", s.print_params,
                "write the values in force as YAML to stdout and exit");
 }
@@ -124,7 +131,8 @@ std::vector<fs::path> WriteDiagramSources(const fs::path& out, const ControllerP
 // Runs every job on the pool; the thread that finishes the last run of a figure writes its data
 // and queues it to gnuplot, which draws it while the threads go on. The job after the last run
 // lays out the controller diagrams (Graphviz), on the first thread without a run left.
-void RunAll(const Settings& s, const ExperimentOptions& options, const std::vector<Job>& jobs,
+void RunAll(const Settings& s, const ExperimentOptions& options,
+            const std::map<Variant, ExperimentOptions>& tuned, const std::vector<Job>& jobs,
             const std::vector<Figure>& figures, const std::vector<fs::path>& dots, Results& r) {
   const fs::path out(s.out);
   const ArmModel& arm = options.plant.arm;
@@ -152,14 +160,15 @@ void RunAll(const Settings& s, const ExperimentOptions& options, const std::vect
       return;
     }
     try {
-      ExperimentOptions job_options = options;
+      ExperimentOptions job_options = jobs[k].tuned ? tuned.at(jobs[k].variant) : options;
       job_options.sensors = options.sensors.SwitchedTo(jobs[k].sensors);
       r.runs[k] = RunExperiment(*jobs[k].scenario, jobs[k].variant, job_options);
       const RunResult& run = r.runs[k];
       r.report_logs[k] = ReportLog(run, kinematics, s.log_every);
       WriteCsv((out / "logs" / (jobs[k].Name() + ".csv")).string(), {&r.report_logs[k]});
       std::lock_guard<std::mutex> lock(print);
-      const std::string chain = jobs[k].main ? "" : " (" + jobs[k].sensors + ")";
+      const std::string chain = jobs[k].main ? (jobs[k].tuned ? " (tuned gains)" : "")
+                                             : " (" + jobs[k].sensors + ")";
       std::fprintf(stderr,
                    "[%2zu/%zu] %-11s %-10s%s simulated %5.1f s in %6.2f s wall, %lld derivative "
                    "evaluations%s\n",
@@ -184,6 +193,25 @@ void RunAll(const Settings& s, const ExperimentOptions& options, const std::vect
 }
 
 // summary.csv, report.md and the tables on stdout; warnings for what could not be drawn.
+// The options of each variant's runs with tuned gains: its gains file over the options in force.
+std::map<Variant, ExperimentOptions> TunedOptions(const Settings& s, const ExperimentOptions& options) {
+  std::map<Variant, ExperimentOptions> tuned;
+  if (s.tuned_gains.empty()) return tuned;
+  if (!fs::is_directory(s.tuned_gains))
+    throw std::invalid_argument("--tuned-gains '" + s.tuned_gains + "': not a folder");
+  for (Variant v : AllVariants()) {
+    const fs::path file = fs::path(s.tuned_gains) / TunedGainsFileName(s.sensors, v);
+    if (!fs::exists(file)) {
+      throw std::invalid_argument("--tuned-gains: no " + file.string() + " (tune_gains writes one per "
+                                  "variant and chain; is --sensors the chain they were tuned for?)");
+    }
+    ExperimentOptions o = options;
+    ReadExperimentParams(file.string(), &o);
+    tuned[v] = o;
+  }
+  return tuned;
+}
+
 void WriteOutputs(const Settings& s, const ExperimentOptions& options, const std::vector<Job>& jobs,
                   const std::vector<Figure>& figures, const Results& r, double total_s) {
   const fs::path out(s.out);
@@ -202,7 +230,7 @@ void WriteOutputs(const Settings& s, const ExperimentOptions& options, const std
               << "' -o '" << svg.string() << "')\n";
   }
   const Runs runs(jobs, r.runs);
-  const std::string tables = ResultTables(runs, jobs, s.sensors, s.seed);
+  const std::string tables = ResultTables(runs, jobs, s.sensors, s.seed, !s.tuned_gains.empty());
   ReportSettings report{s.plant, s.sensors, s.integrator, "", "", s.seed};
   std::ostringstream detail;
   if (options.simulator.scheme == IntegrationScheme::kRk45) {
@@ -213,6 +241,11 @@ void WriteOutputs(const Settings& s, const ExperimentOptions& options, const std
   report.integrator_detail = detail.str();
   report.controller = s.params.empty() ? "`ControllerParams::Paper()` (CONTROL.md 4.10)"
                                        : "from `" + s.params + "`";
+  if (!s.tuned_gains.empty()) {
+    report.controller = "per variant tuned for the chain (`" + s.tuned_gains + "/" + s.sensors +
+                        "_VARIANT.yaml` over " + report.controller + ", which the comparison "
+                        "runs keep)";
+  }
   report.period_s = options.controller.period_s;
   report.preroll_s = options.preroll_s;
   report.runs = r.runs.size();
@@ -238,6 +271,7 @@ int main(int argc, char** argv) {
 
   std::vector<Job> jobs;
   ExperimentOptions options;
+  std::map<Variant, ExperimentOptions> tuned;
   std::vector<fs::path> dots;
   try {  // every argument is checked before anything is written
     if (s.jobs < 1)
@@ -249,7 +283,8 @@ int main(int argc, char** argv) {
       std::fputs(ExperimentParamsYaml(options).c_str(), stdout);
       return 0;
     }
-    jobs = SelectJobs(s.only, s.sensors);
+    tuned = TunedOptions(s, options);
+    jobs = SelectJobs(s.only, s.sensors, !tuned.empty());
     const fs::path out(s.out);
     try {
       for (const char* sub : {"logs", "figures", "diagrams"}) fs::create_directories(out / sub);
@@ -267,7 +302,7 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Figure> figures = PlanFigures(jobs, options.controller.friction);
   Results results;
-  RunAll(s, options, jobs, figures, dots, results);
+  RunAll(s, options, tuned, jobs, figures, dots, results);
   for (const std::string& e : results.errors) {
     if (e.empty()) continue;
     std::cerr << "error: " << e << "\n";

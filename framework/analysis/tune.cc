@@ -116,7 +116,7 @@ class Search {
   }
 
   // The record of the candidate at u, evaluating it unless it was; null once the stage's
-  // budget is spent (DIRECT finishes its sweep past NLopt's maxeval: the budget is ours).
+  // budget is spent (DIRECT would finish its sweep past NLopt's maxeval: the budget is ours).
   const TuneRecord* At(const double* u) {
     std::vector<double> x = Values(u);
     if (const auto known = seen_.find(x); known != seen_.end()) return &result_.records[known->second];
@@ -140,39 +140,36 @@ class Search {
   // The objective an infeasible candidate without one shows the optimizer.
   double Placeholder() const { return std::isfinite(worst_finite_) ? worst_finite_ : 0.0; }
 
-  // What the optimizer sees; an exception or the end of the budget stops it (the exception is
-  // kept for Run).
-  double Objective(const double* u, nlopt_opt opt) {
-    try {
-      const TuneRecord* r = At(u);
-      if (r == nullptr) {
-        nlopt_force_stop(opt);
-        return Placeholder();
+  // At(u), or null once the stage stops (its budget spent, or the objective threw: kept for Run).
+  const TuneRecord* Evaluate(const double* u, nlopt_opt opt) {
+    const TuneRecord* r = nullptr;
+    if (!stopping_) {
+      try {
+        r = At(u);
+      } catch (...) {
+        error_ = std::current_exception();
       }
-      const TuneEvaluation& e = r->evaluation;
-      return std::isfinite(e.objective) ? e.objective : Placeholder();
-    } catch (...) {
-      error_ = std::current_exception();
-      nlopt_force_stop(opt);
-      return 0;
+      stopping_ = r == nullptr;
     }
+    if (stopping_ && can_force_stop_) nlopt_force_stop(opt);
+    return r;
+  }
+
+  // What the optimizer sees. An exception or the end of the budget stops the stage: later
+  // calls evaluate nothing, and the optimizer is told to stop — except DIRECT, which NLopt 2.7
+  // crashes on when stopped at its first point: it is left to finish its sweep of placeholders.
+  double Objective(const double* u, nlopt_opt opt) {
+    const TuneRecord* r = Evaluate(u, opt);
+    if (r == nullptr || !std::isfinite(r->evaluation.objective)) return Placeholder();
+    return r->evaluation.objective;
   }
   double Constraint(const double* u, nlopt_opt opt) {
-    try {
-      const TuneRecord* r = At(u);
-      if (r == nullptr) {
-        nlopt_force_stop(opt);
-        return 1;
-      }
-      const TuneEvaluation& e = r->evaluation;
-      if (std::isnan(e.constraint)) return 1;
-      if (e.constraint <= 0 && !std::isfinite(e.objective)) return 1;  // no objective: infeasible
-      return e.constraint;
-    } catch (...) {
-      error_ = std::current_exception();
-      nlopt_force_stop(opt);
-      return 0;
-    }
+    const TuneRecord* r = Evaluate(u, opt);
+    if (r == nullptr) return 1;
+    const TuneEvaluation& e = r->evaluation;
+    if (std::isnan(e.constraint)) return 1;
+    if (e.constraint <= 0 && !std::isfinite(e.objective)) return 1;  // no objective: infeasible
+    return e.constraint;
   }
 
   // One stage from u (in and out: where it ended).
@@ -180,6 +177,8 @@ class Search {
     stage_ = stage;
     stage_evaluations_ = 0;
     budget_ = s.evaluations;
+    stopping_ = false;
+    can_force_stop_ = s.algorithm != TuneAlgorithm::kDirectL;
     const unsigned n = static_cast<unsigned>(u.size());
     nlopt_opt opt = nlopt_create(NloptAlgorithm(s.algorithm), n);
     nlopt_opt outer = nullptr;  // AUGLAG around an algorithm that takes no constraint
@@ -234,6 +233,7 @@ class Search {
   std::map<std::vector<double>, int> seen_;
   double worst_finite_ = -std::numeric_limits<double>::infinity();
   int stage_ = 0, stage_evaluations_ = 0, budget_ = 0;
+  bool stopping_ = false, can_force_stop_ = true;
   std::exception_ptr error_;
 };
 

@@ -46,5 +46,6 @@ void BindControl(py::module_& m);
 void BindTrajectories(py::module_& m);
 void BindDiagrams(py::module_& m);
 void BindAnalysis(py::module_& m);
+void BindTuning(py::module_& m);
 
 }  // namespace blocksim::python

@@ -13,4 +13,5 @@ PYBIND11_MODULE(_blocksim, m) {
   BindTrajectories(m);
   BindDiagrams(m);
   BindAnalysis(m);
+  BindTuning(m);
 }

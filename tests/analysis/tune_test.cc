@@ -188,6 +188,14 @@ TEST(Tune, AnObjectivesExceptionStopsTheSearchAfterReportingWhatItHad) {
     EXPECT_STREQ(e.what(), "run 7 failed");
   }
   EXPECT_EQ(reported, 7u);
+  // At the very first candidate too, in either stage.
+  for (const TuneOptions& o : {Stages(TuneAlgorithm::kDirectL, 10, TuneAlgorithm::kCobyla, 5),
+                               Stages(TuneAlgorithm::kCrs2, 0, TuneAlgorithm::kSbplx, 5)}) {
+    const TuneObjective first = [](int, const std::vector<double>&) -> TuneEvaluation {
+      throw std::runtime_error("run 0 failed");
+    };
+    EXPECT_THROW(Tune({{"x", -1, 1}}, first, o), std::runtime_error);
+  }
 }
 
 TEST(Tune, RefusesBadParametersAndStagesNamingThem) {
