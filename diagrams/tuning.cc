@@ -53,13 +53,7 @@ double TuneStatistic::Of(std::vector<double> values) const {
     case Kind::kMean:
       return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
     case Kind::kMax: return *std::max_element(values.begin(), values.end());
-    case Kind::kPercentile: {
-      std::sort(values.begin(), values.end());
-      const double at = percentile / 100 * static_cast<double>(values.size() - 1);
-      const auto below = static_cast<std::size_t>(std::floor(at));
-      const std::size_t above = std::min(below + 1, values.size() - 1);
-      return values[below] + (at - static_cast<double>(below)) * (values[above] - values[below]);
-    }
+    case Kind::kPercentile: return Quantile(std::move(values), percentile / 100);
   }
   return std::numeric_limits<double>::quiet_NaN();
 }

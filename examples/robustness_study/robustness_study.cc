@@ -34,16 +34,6 @@ using namespace blocksim;
 
 namespace {
 
-// Linear interpolation between order statistics (the "type 7" quantile); NaN if empty.
-double Quantile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double h = (static_cast<double>(v.size()) - 1) * p;
-  const std::size_t lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
 struct CellSummary {
   std::string cell;
   int samples = 0, diverged = 0;

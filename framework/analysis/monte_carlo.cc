@@ -1,6 +1,8 @@
 #include "framework/analysis/monte_carlo.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <stdexcept>
 
@@ -11,6 +13,15 @@ namespace blocksim {
 
 std::uint64_t SampleSeed(std::uint64_t base_seed, std::int64_t index) {
   return Mix64(Mix64(base_seed) ^ Mix64(static_cast<std::uint64_t>(index)));
+}
+
+double Quantile(std::vector<double> values, double p) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const double h = (static_cast<double>(values.size()) - 1) * p;
+  const auto below = static_cast<std::size_t>(std::floor(h));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (h - static_cast<double>(below)) * (values[above] - values[below]);
 }
 
 MonteCarloResult RunSample(const SampleFunction& run, std::int64_t index, std::uint64_t seed) {

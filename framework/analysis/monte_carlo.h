@@ -50,6 +50,10 @@ struct MonteCarloOptions {
 std::vector<MonteCarloResult> RunMonteCarlo(std::int64_t num_samples, const SampleFunction& run,
                                             const MonteCarloOptions& options = {});
 
+/// The p-quantile (0 ≤ p ≤ 1) of `values`, linear between order statistics (the "type 7"
+/// quantile of R and numpy's default); NaN if empty.
+double Quantile(std::vector<double> values, double p);
+
 /// Runs one sample as RunMonteCarlo does (seed, timing, an exception caught into `error`).
 MonteCarloResult RunSample(const SampleFunction& run, std::int64_t index, std::uint64_t seed);
 

@@ -138,4 +138,17 @@ PATH="$fake:$PATH" "$bin" --only sine --plant analytic --integrator rk45 --out "
 grep -q "could not draw fig3_sine_dsc_vs_dsmc" "$scratch/stale.err" || fail "no warning for the undrawn figure"
 [ ! -e "$scratch/stale/figures/fig3_sine_dsc_vs_dsmc.png" ] || fail "the stale PNG was left in place"
 ! grep -q "fig3_sine_dsc_vs_dsmc.png" "$scratch/stale/report.md" || fail "report.md shows an undrawn figure"
+# --tuned-gains: a folder without a variant's file is refused before anything runs; the shipped
+# gains (studies/gains) run each variant with its own on the realistic chain, beside CONTROL.md's.
+gains_dir="$(dirname "$0")/../../studies/gains"
+expect_error "--tuned-gains '$scratch/nowhere': not a folder" --sensors realistic --tuned-gains "$scratch/nowhere" --out "$scratch/t1"
+mkdir "$scratch/some_gains" && cp "$gains_dir/realistic_AF_DSC.yaml" "$scratch/some_gains/"
+expect_error "--tuned-gains: no $scratch/some_gains/realistic_AF_DSMC.yaml" --sensors realistic --tuned-gains "$scratch/some_gains" --out "$scratch/t2"
+expect_error "--tuned-gains: no $gains_dir/ideal_AF_DSC.yaml" --tuned-gains "$gains_dir" --out "$scratch/t3"
+for f in t1 t2 t3; do [ ! -e "$scratch/$f" ] || fail "something was written for bad --tuned-gains ($f)"; done
+"$bin" --plant analytic --sensors realistic --tuned-gains "$gains_dir" --only sine,AF_DSC_DF --out "$scratch/tuned" \
+  >"$scratch/tuned.txt" 2>&1 || fail "the tuned sine run failed: $(tail -3 "$scratch/tuned.txt")"
+grep -q "sine,AF_DSC_DF,.*,completed" "$scratch/tuned/summary.csv" || fail "the tuned run did not complete"
+grep -q "(tuned gains)" "$scratch/tuned.txt" || fail "the run does not say it has tuned gains"
+[ -s "$scratch/tuned/logs/realistic/sine_AF_DSC_DF.csv" ] || fail "no run with CONTROL.md's gains beside the tuned one"
 echo "1 passed, 0 failed"

@@ -31,6 +31,8 @@ def _options(global_evaluations, local, local_evaluations):
     options.global_stage = b.TuneStage(b.TuneAlgorithm.kDirectL, global_evaluations)
     options.local_stage = b.TuneStage(local, local_evaluations)
     options.local_tolerance = 1e-7
+    options.local_step = 0.1
+    options.constrained = local != b.TuneAlgorithm.kBobyqa  # BOBYQA alone on a smooth problem
     options.Validate()
     return options
 
