@@ -12,7 +12,7 @@
 #               the internal asserts on (build-asan/, BLOCKSIM_ASSERTS); any report fails the run
 #   thread    — ThreadSanitizer (build-tsan/) on what runs threads: the determinism tests (runs in
 #               parallel threads), the Monte Carlo tests, reproduce_paper's run threads and figure
-#               pipe, and a small robustness study on 2 threads; any report fails
+#               pipe, a small robustness study and a tuning's runs on 2 threads; any report fails
 #   fuzz      — the libFuzzer targets (clang, build-fuzz/), 60 s each: the CSV reader from the
 #               committed seeds in tests/fuzz/corpus, the URDF loader from models/*.urdf, the
 #               study loader from studies/*.yaml; any crash fails the run
@@ -64,7 +64,7 @@ run_thread() {
   local out
   out=$(mktemp -d)
   export TSAN_OPTIONS=halt_on_error=1
-  build-tsan/tests/diagrams_tests --gtest_filter='Determinism.*'
+  build-tsan/tests/diagrams_tests --gtest_filter='Determinism.*:Tuning.ACandidatesRunsAreTheSameOnOneAndTwoThreads'
   build-tsan/tests/framework_tests --gtest_filter='MonteCarlo.*'
   build-tsan/examples/reproduce_paper --only sine --plant analytic --integrator rk45 --out "$out" >/dev/null
   sed -e 's/samples_per_cell: 200/samples_per_cell: 2/' -e 's/scenarios: .*/scenarios: [circle]/' \
