@@ -140,12 +140,12 @@ std::string ParameterList(const TuningFile& tuning, const std::vector<double>& v
   return text;
 }
 
-// --validate: failures per scenario, and the bound none earns.
+// --validate: failures per scenario, and the bound a scenario without one earns.
 std::string ValidationReport(const TuningFile& tuning, const std::vector<TuningRun>& runs,
                              std::int64_t samples) {
   std::ostringstream md;
-  int total_failures = 0;
-  md << "| scenario | runs | diverged | worst RMS (rad) |\n|---|---|---|---|\n";
+  md << "| scenario | runs | diverged | failure probability | worst RMS (rad) |\n|---|---|---|---|---|\n";
+  const std::string bound = OneDecimal(100 * FailureBound(samples, 0.01));
   for (const std::string& scenario : tuning.validate_scenarios) {
     int failures = 0;
     double worst = 0;
@@ -157,17 +157,13 @@ std::string ValidationReport(const TuningFile& tuning, const std::vector<TuningR
         worst = std::max(worst, r.rms_rad.maxCoeff());
       }
     }
-    total_failures += failures;
-    md << "| " << scenario << " | " << samples << " | " << failures << " | " << Sci(worst) << " |\n";
+    md << "| " << scenario << " | " << samples << " | " << failures << " | "
+       << (failures ? OneDecimal(100.0 * failures / samples) + " % observed"
+                    : "< " + bound + " % with 99 % confidence")
+       << " | " << Sci(worst) << " |\n";
   }
-  const double bound = FailureBound(samples, 0.01);
-  if (total_failures == 0) {
-    md << "\nNo run diverged: per scenario, the probability that a plant and chain drawn as these "
-          "diverge is below "
-       << OneDecimal(100 * bound) << " % with 99 % confidence ((1 - e)^" << samples << " <= 0.01).\n";
-  } else {
-    md << "\n" << total_failures << " of " << runs.size() << " validation runs diverged.\n";
-  }
+  md << "\nWith none of N runs diverged, (1 - e)^N <= 0.01 bounds the failure probability e of a "
+        "plant and chain drawn as these.\n";
   return md.str();
 }
 
