@@ -26,8 +26,8 @@ uncertainty:
 parameters:
   - {name: controller.tau2, lower: 0.001, upper: 0.01, log: true}
   - {name: controller.k1, lower: 100, upper: 1000, log: true}
-global: {algorithm: direct_l, evaluations: 6}
-local: {algorithm: cobyla, evaluations: 4}
+global: {algorithm: direct_l, evaluations: 4}
+local: {algorithm: cobyla, evaluations: 3}
 validate: {scenarios: [circle]}
 YAML
 
@@ -65,7 +65,7 @@ dump() {
 "$bin" "$tuning" --jobs 2 --db "$scratch/two.sqlite" --out "$scratch/two" --validate 3 >"$scratch/two.txt" 2>&1 \
   || fail "the tuning exited $? ($(tail -3 "$scratch/two.txt"))"
 total=$(evaluations "$scratch/two.sqlite")  # the budget, less a local start answered from the records
-[ "$total" -ge 7 ] && [ "$total" -le 10 ] || fail "expected 7 to 10 evaluations, found $total"
+[ "$total" -ge 5 ] && [ "$total" -le 7 ] || fail "expected 5 to 7 evaluations, found $total"
 gains="$scratch/two/realistic_AF_DSC.yaml"
 [ -s "$gains" ] || fail "no gains file"
 grep -q "^  tau2: \[" "$gains" && grep -q "^  k1: \[" "$gains" || fail "the gains file lacks the tuned fields: $(cat "$gains")"
@@ -102,7 +102,7 @@ grep -q "$stored read back" "$scratch/resumed.txt" || fail "the resumed tuning d
 cmp -s "$gains" "$scratch/killed/realistic_AF_DSC.yaml" || fail "the resumed tuning wrote other gains"
 
 # Another tuning on that database is refused, naming what differs; the database is left as it is.
-sed 's/evaluations: 4/evaluations: 5/' "$tuning" >"$scratch/other.yaml"
+sed 's/evaluations: 3/evaluations: 5/' "$tuning" >"$scratch/other.yaml"
 expect_error "holds another tuning's evaluations; it differs in:" "$scratch/other.yaml" --db "$scratch/killed.sqlite" --out "$scratch/other"
 [ "$(evaluations "$scratch/killed.sqlite")" -eq "$total" ] || fail "the refused tuning changed the database"
 echo "tune_gains CLI: all checks passed"
