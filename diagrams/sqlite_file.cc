@@ -136,8 +136,7 @@ std::vector<std::string> SqliteFile::Tables() const {
 
 std::vector<std::string> SqliteFile::ColumnsOf(const std::string& table) const {
   std::vector<std::string> names;
-  SqliteStatement info(db_, "SELECT name FROM pragma_table_info(" + QuotedName(table) + ")",
-                       path_);
+  SqliteStatement info(db_, "SELECT name FROM pragma_table_info(" + QuotedName(table) + ")", path_);
   while (info.Step()) names.push_back(info.Text(0));
   return names;
 }

@@ -289,9 +289,9 @@ Study ReadStudySettings(const YamlFile& file, const std::vector<std::string>& mo
   const StudyReader r(file);
   const YAML::Node& root = file.root();
   const std::string& source = file.source();
-  std::vector<std::string> keys = {"scenarios",  "variants",   "samples_per_cell", "seed",
-                                   "robot",      "plant",      "controller",       "integrator",
-                                   "sensors",    "uncertainty", "database"};
+  std::vector<std::string> keys = {"scenarios", "variants",    "samples_per_cell", "seed",
+                                   "robot",     "plant",       "controller",       "integrator",
+                                   "sensors",   "uncertainty", "database"};
   keys.insert(keys.end(), more_keys.begin(), more_keys.end());
   file.CheckKeys(root, "", keys);
   for (const char* required : {"scenarios", "variants", "samples_per_cell", "database"}) {
@@ -310,7 +310,8 @@ Study ReadStudySettings(const YamlFile& file, const std::vector<std::string>& mo
   if (root["integrator"]) r.ReadIntegrator(root["integrator"], s.simulator);
   if (root["sensors"]) {
     s.sensors = file.Scalar<std::string>(root["sensors"], "sensors", "a chain's name");
-    if (s.on_robot()) file.Fail(root["sensors"], "sensors", "the measurement chain is the paper's arm's");
+    if (s.on_robot())
+      file.Fail(root["sensors"], "sensors", "the measurement chain is the paper's arm's");
     r.ValidateSection(root["sensors"], "sensors", [&] { SensorOptions::ByName(s.sensors); });
   }
   if (root["uncertainty"]) r.ReadUncertainty(root["uncertainty"], s);
@@ -387,7 +388,8 @@ ExperimentOptions StudyRunOptions(const Study& study, std::uint64_t seed, Sample
 SampleOutput RunStudySample(const Study& study, const StudyCell& cell, std::uint64_t seed) {
   if (study.on_robot()) return RunRobotSample(study, cell, seed);
   SampledPlant sampled;
-  const RunResult r = RunExperiment(*cell.scenario, cell.variant, StudyRunOptions(study, seed, &sampled));
+  const RunResult r =
+      RunExperiment(*cell.scenario, cell.variant, StudyRunOptions(study, seed, &sampled));
   SampleOutput out;
   for (const auto& [name, value] : sampled.values) out.values.push_back(value);
   AppendOutcome(r.rms_rad, r.max_abs_error_rad, r.diverged, out);

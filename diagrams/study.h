@@ -4,9 +4,9 @@
 // seed, the plant (`plant: analytic`, or a map of its backend and ScorbotParams' fields over
 // Table 1's), the controller (`controller:`, ControllerParams' fields over CONTROL.md's), the
 // integrator, the measurement chain (`sensors:`, ideal unless given: each sample's chain has a
-// noise seed of its own, derived from the sample's) and the results database. Sample i of every cell runs
-// on the same perturbed plant (SampleSeed(seed, i)), so variants are compared on equal plants;
-// the controller keeps its nominal model. With `robot: FILE.urdf` the study runs that robot
+// noise seed of its own, derived from the sample's) and the results database. Sample i of every
+// cell runs on the same perturbed plant (SampleSeed(seed, i)), so variants are compared on equal
+// plants; the controller keeps its nominal model. With `robot: FILE.urdf` the study runs that robot
 // instead (its parameter file beside it, `plant:` its engine or RobotPlantParams' fields,
 // `controller:` its ControllerParams) on the paper's sine on every joint.
 #include <cstdint>

@@ -19,16 +19,20 @@
 namespace blocksim {
 
 const NameTable<TuneMetric>& TuneMetricNames() {
-  static const NameTable<TuneMetric> names = {
-      {TuneMetric::kRms, "rms"}, {TuneMetric::kLogRms, "log_rms"}, {TuneMetric::kMaxError, "max_error"}};
+  static const NameTable<TuneMetric> names = {{TuneMetric::kRms, "rms"},
+                                              {TuneMetric::kLogRms, "log_rms"},
+                                              {TuneMetric::kMaxError, "max_error"}};
   return names;
 }
 
 std::string TuneStatistic::Name() const {
   switch (kind) {
-    case Kind::kMean: return "mean";
-    case Kind::kMax: return "max";
-    case Kind::kPercentile: return "p" + FormatNumber(percentile);
+    case Kind::kMean:
+      return "mean";
+    case Kind::kMax:
+      return "max";
+    case Kind::kPercentile:
+      return "p" + FormatNumber(percentile);
   }
   return "mean";
 }
@@ -51,9 +55,12 @@ double TuneStatistic::Of(std::vector<double> values) const {
     if (std::isnan(v)) return v;
   switch (kind) {
     case Kind::kMean:
-      return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
-    case Kind::kMax: return *std::max_element(values.begin(), values.end());
-    case Kind::kPercentile: return Quantile(std::move(values), percentile / 100);
+      return std::accumulate(values.begin(), values.end(), 0.0) /
+             static_cast<double>(values.size());
+    case Kind::kMax:
+      return *std::max_element(values.begin(), values.end());
+    case Kind::kPercentile:
+      return Quantile(std::move(values), percentile / 100);
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -71,10 +78,11 @@ std::vector<std::pair<std::string, std::string>> TuningFile::Identity() const {
   };
   identity.emplace_back("parameters", parameters.str());
   identity.emplace_back("global", stage(options.global));
-  identity.emplace_back("local", stage(options.local) + " step " + FormatNumber(options.local_step) +
-                                     " tolerance " + FormatNumber(options.local_tolerance));
-  identity.emplace_back("objective", std::string(NameOf(TuneMetricNames(), metric)) + " " +
-                                         statistic.Name());
+  identity.emplace_back("local", stage(options.local) + " step " +
+                                     FormatNumber(options.local_step) + " tolerance " +
+                                     FormatNumber(options.local_tolerance));
+  identity.emplace_back("objective",
+                        std::string(NameOf(TuneMetricNames(), metric)) + " " + statistic.Name());
   return identity;
 }
 
@@ -137,8 +145,9 @@ class TuningReader {
       p.name = file_.Scalar<std::string>(item["name"], key + ".name", "a field's path");
       if (p.name.rfind("controller.", 0) != 0 && p.name.rfind("sensors.", 0) != 0) {
         file_.Fail(item["name"], key + ".name",
-                   "'" + p.name + "': only the controller's and the chain's fields are tuned "
-                   "(controller.…, sensors.…); the plant is what they must work on");
+                   "'" + p.name +
+                       "': only the controller's and the chain's fields are tuned "
+                       "(controller.…, sensors.…); the plant is what they must work on");
       }
       if (!seen.insert(p.name).second)
         file_.Fail(item["name"], key + ".name", "'" + p.name + "' is listed twice");
@@ -153,7 +162,8 @@ class TuningReader {
         file_.Fail(item, key, e.what());
       }
       // The field exists, and both bounds are values it may take.
-      for (const auto& [bound, value] : {std::pair{"lower", p.lower}, std::pair{"upper", p.upper}}) {
+      for (const auto& [bound, value] :
+           {std::pair{"lower", p.lower}, std::pair{"upper", p.upper}}) {
         try {
           ExperimentOptions probe = nominal;
           Apply(p, value, probe);
@@ -189,12 +199,14 @@ class TuningReader {
       }
     }
     if (node["evaluations"]) {
-      stage.evaluations = file_.Scalar<int>(node["evaluations"], key + ".evaluations", "an integer");
-      if (stage.evaluations < 0) file_.Fail(node["evaluations"], key + ".evaluations", "must be >= 0");
+      stage.evaluations =
+          file_.Scalar<int>(node["evaluations"], key + ".evaluations", "an integer");
+      if (stage.evaluations < 0)
+        file_.Fail(node["evaluations"], key + ".evaluations", "must be >= 0");
     }
     if (!local) return;
-    for (auto [name, value] : {std::pair{"step", &local->local_step},
-                               std::pair{"tolerance", &local->local_tolerance}}) {
+    for (auto [name, value] :
+         {std::pair{"step", &local->local_step}, std::pair{"tolerance", &local->local_tolerance}}) {
       if (!node[name]) continue;
       *value = file_.Number(node[name], key + "." + name);
       if (!(*value > 0 && *value <= 1))
@@ -205,7 +217,8 @@ class TuningReader {
   void Objective(const YAML::Node& node, TuningFile& t) const {
     file_.CheckKeys(node, "objective", {"metric", "statistic"});
     if (node["metric"]) {
-      const std::string name = file_.Scalar<std::string>(node["metric"], "objective.metric", "a name");
+      const std::string name =
+          file_.Scalar<std::string>(node["metric"], "objective.metric", "a name");
       try {
         t.metric = ParseName(TuneMetricNames(), name, "metric");
       } catch (const std::invalid_argument& e) {
@@ -253,7 +266,8 @@ class TuningReader {
 TuningFile ParseTuningFile(const std::string& text, const std::string& source) {
   const YamlFile file = YamlFile::FromText(text, source);
   const YAML::Node& root = file.root();
-  if (!root.IsMap()) throw std::invalid_argument(source + ": a tuning file is a YAML map of settings");
+  if (!root.IsMap())
+    throw std::invalid_argument(source + ": a tuning file is a YAML map of settings");
   TuningFile t;
   t.study = ReadStudySettings(file, {"parameters", "objective", "global", "local", "validate"});
   if (t.study.on_robot())
@@ -296,8 +310,8 @@ ExperimentOptions CandidateOptions(const TuningFile& tuning, const std::vector<d
 
 std::vector<TuningRun> RunCandidate(const TuningFile& tuning, Variant variant,
                                     const std::vector<double>& values,
-                                    const std::vector<std::string>& scenarios,
-                                    std::int64_t samples, std::uint64_t base_seed, int threads,
+                                    const std::vector<std::string>& scenarios, std::int64_t samples,
+                                    std::uint64_t base_seed, int threads,
                                     const std::function<bool(const TuningRun&)>& skip,
                                     const std::function<void(const TuningRun&)>& on_run) {
   const auto num_runs = static_cast<std::int64_t>(scenarios.size()) * samples;
@@ -319,7 +333,8 @@ std::vector<TuningRun> RunCandidate(const TuningFile& tuning, Variant variant,
       r.stop_time_s = result.stop_time_s;
       r.reason = result.stop_reason;
     } catch (const std::exception& e) {  // a value the blocks refuse: diverged before it began
-      r.rms_rad = Vector::Constant(tuning.study.num_joints(), std::numeric_limits<double>::quiet_NaN());
+      r.rms_rad =
+          Vector::Constant(tuning.study.num_joints(), std::numeric_limits<double>::quiet_NaN());
       r.max_abs_error_rad = std::numeric_limits<double>::quiet_NaN();
       r.diverged = true;
       r.stop_time_s = -ExperimentOptions{}.preroll_s;
@@ -358,15 +373,20 @@ TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& run
   for (const TuningRun& r : runs) {
     double metric = 0;
     switch (tuning.metric) {
-      case TuneMetric::kRms: metric = r.rms_rad.mean(); break;
-      case TuneMetric::kLogRms: metric = r.rms_rad.array().log10().mean(); break;
-      case TuneMetric::kMaxError: metric = r.max_abs_error_rad; break;
+      case TuneMetric::kRms:
+        metric = r.rms_rad.mean();
+        break;
+      case TuneMetric::kLogRms:
+        metric = r.rms_rad.array().log10().mean();
+        break;
+      case TuneMetric::kMaxError:
+        metric = r.max_abs_error_rad;
+        break;
     }
     metrics.push_back(metric);
     const double duration = ScenarioByName(r.scenario).duration_s;
-    const double margin =
-        r.diverged ? (duration - r.stop_time_s) / (duration + defaults.preroll_s)
-                   : r.max_abs_error_rad / defaults.divergence_error_rad - 1;
+    const double margin = r.diverged ? (duration - r.stop_time_s) / (duration + defaults.preroll_s)
+                                     : r.max_abs_error_rad / defaults.divergence_error_rad - 1;
     e.constraint = std::max(e.constraint, std::isnan(margin) ? 1.0 : margin);
     if (r.diverged && diverged++ == 0) {
       e.note = r.scenario + " sample " + std::to_string(r.sample_index) + ": " + r.reason;

@@ -102,8 +102,8 @@ ExperimentOptions CandidateOptions(const TuningFile& tuning, const std::vector<d
 /// A run whose values the blocks refuse counts as diverged at its start, the message its reason.
 std::vector<TuningRun> RunCandidate(const TuningFile& tuning, Variant variant,
                                     const std::vector<double>& values,
-                                    const std::vector<std::string>& scenarios,
-                                    std::int64_t samples, std::uint64_t base_seed, int threads,
+                                    const std::vector<std::string>& scenarios, std::int64_t samples,
+                                    std::uint64_t base_seed, int threads,
                                     const std::function<bool(const TuningRun&)>& skip = {},
                                     const std::function<void(const TuningRun&)>& on_run = {});
 /// The evaluation set: the study's scenarios × samples of its seed.

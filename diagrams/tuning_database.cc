@@ -22,14 +22,16 @@ TuningDatabase::TuningDatabase(const std::string& path, const TuningFile& tuning
   file_.Exec("BEGIN");
   const std::vector<std::string> tables = file_.Tables();
   if (!tables.empty()) {
-    if (tables != kTables || file_.ColumnsOf("tuning") != std::vector<std::string>{"key", "value"}) {
+    if (tables != kTables ||
+        file_.ColumnsOf("tuning") != std::vector<std::string>{"key", "value"}) {
       throw std::runtime_error("'" + path + "' is not a blocksim tuning database (its tables: " +
                                JoinList(tables) + "); it was left as it is: use another --db");
     }
     if (const std::string d = file_.SettingsDifferences("tuning", tuning.Identity(), "tuning file");
         !d.empty()) {
-      throw std::runtime_error("database '" + path + "' holds another tuning's evaluations; it differs in:" +
-                               d + "\n(use another --db, or remove the file)");
+      throw std::runtime_error("database '" + path +
+                               "' holds another tuning's evaluations; it differs in:" + d +
+                               "\n(use another --db, or remove the file)");
     }
   }
   file_.Exec("COMMIT");
@@ -46,12 +48,14 @@ void TuningDatabase::CreateTables() {
       ", objective REAL, \"constraint\" REAL NOT NULL, feasible INTEGER NOT NULL, note TEXT NOT "
       "NULL, wall_s REAL NOT NULL, PRIMARY KEY (variant, evaluation))";
   auto runs = [&](const std::string& table, const std::string& key) {
-    std::string sql = "CREATE TABLE " + table + " (variant TEXT NOT NULL, " + key +
-                      "scenario TEXT NOT NULL, sample_index INTEGER NOT NULL, seed INTEGER NOT NULL";
+    std::string sql =
+        "CREATE TABLE " + table + " (variant TEXT NOT NULL, " + key +
+        "scenario TEXT NOT NULL, sample_index INTEGER NOT NULL, seed INTEGER NOT NULL";
     for (const auto& c : rms_columns_) sql += ", " + QuotedName(c) + " REAL";
-    sql += ", max_abs_error_rad REAL, diverged INTEGER NOT NULL, stop_time_s REAL NOT NULL, "
-           "reason TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (variant, " +
-           (key.empty() ? std::string() : "evaluation, ") + "scenario, sample_index))";
+    sql +=
+        ", max_abs_error_rad REAL, diverged INTEGER NOT NULL, stop_time_s REAL NOT NULL, "
+        "reason TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (variant, " +
+        (key.empty() ? std::string() : "evaluation, ") + "scenario, sample_index))";
     return sql;
   };
   file_.Exec("BEGIN IMMEDIATE; " + evaluations + "; " +
@@ -63,8 +67,8 @@ void TuningDatabase::CreateTables() {
 void TuningDatabase::InsertRun(const std::string& table, Variant variant, int evaluation,
                                const TuningRun& r) {
   const bool evaluated = evaluation >= 0;
-  std::string sql = "INSERT INTO " + table + " (variant, " +
-                    (evaluated ? "evaluation, " : "") + "scenario, sample_index, seed";
+  std::string sql = "INSERT INTO " + table + " (variant, " + (evaluated ? "evaluation, " : "") +
+                    "scenario, sample_index, seed";
   for (const auto& c : rms_columns_) sql += ", " + QuotedName(c);
   sql += ", max_abs_error_rad, diverged, stop_time_s, reason, wall_s) VALUES (?, ";
   sql += evaluated ? "?, " : "";
@@ -122,8 +126,7 @@ std::vector<TuningRun> TuningDatabase::ReadRuns(const std::string& table, Varian
   std::string sql = "SELECT scenario, sample_index, seed";
   for (const auto& c : rms_columns_) sql += ", " + QuotedName(c);
   sql += ", max_abs_error_rad, diverged, stop_time_s, reason, wall_s FROM " + table +
-         " WHERE variant = ?" + (evaluation >= 0 ? " AND evaluation = ?" : "") +
-         " ORDER BY rowid";
+         " WHERE variant = ?" + (evaluation >= 0 ? " AND evaluation = ?" : "") + " ORDER BY rowid";
   SqliteStatement read(file_.db(), sql, file_.path());
   read.Bind(1, VariantName(variant));
   if (evaluation >= 0) read.Bind(2, static_cast<std::int64_t>(evaluation));
@@ -158,7 +161,8 @@ std::map<int, StoredEvaluation> TuningDatabase::Evaluations(Variant variant) con
     int c = 0;
     e.record.index = static_cast<int>(read.Int(c++));
     e.record.stage = static_cast<int>(read.Int(c++));
-    for (std::size_t k = 0; k < parameter_columns_.size(); ++k) e.record.values.push_back(read.Real(c++));
+    for (std::size_t k = 0; k < parameter_columns_.size(); ++k)
+      e.record.values.push_back(read.Real(c++));
     e.record.evaluation.objective = read.Real(c++);
     e.record.evaluation.constraint = read.Real(c++);
     e.record.evaluation.note = read.Text(c++);
@@ -219,10 +223,13 @@ std::vector<TuningRun> ValidateCandidate(const TuningFile& tuning, Variant varia
                                          const std::vector<double>& values, std::int64_t samples,
                                          int threads, TuningDatabase* database) {
   if (samples < 1)
-    throw std::invalid_argument("validation samples = " + std::to_string(samples) + ", must be >= 1");
+    throw std::invalid_argument("validation samples = " + std::to_string(samples) +
+                                ", must be >= 1");
   const auto stored = database ? database->ValidationRuns(variant)
                                : std::map<std::pair<std::string, std::int64_t>, TuningRun>{};
-  const auto skip = [&](const TuningRun& r) { return stored.count({r.scenario, r.sample_index}) > 0; };
+  const auto skip = [&](const TuningRun& r) {
+    return stored.count({r.scenario, r.sample_index}) > 0;
+  };
   const auto store = [&](const TuningRun& r) {
     if (database) database->InsertValidation(variant, r);
   };

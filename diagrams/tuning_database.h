@@ -40,7 +40,8 @@ class TuningDatabase {
  private:
   void CreateTables();
   void InsertRun(const std::string& table, Variant variant, int evaluation, const TuningRun& run);
-  std::vector<TuningRun> ReadRuns(const std::string& where_sql, Variant variant, int evaluation) const;
+  std::vector<TuningRun> ReadRuns(const std::string& where_sql, Variant variant,
+                                  int evaluation) const;
 
   SqliteFile file_;
   const TuningFile& tuning_;

@@ -262,7 +262,8 @@ class NumberGetter : public FieldWalker<NumberGetter> {
     const std::string full = Path(name);
     if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> ||
                   std::is_same_v<T, std::uint64_t>) {
-      if (full == path_) found_ = NumberFieldValue{Vector::Constant(1, static_cast<double>(field)), true};
+      if (full == path_)
+        found_ = NumberFieldValue{Vector::Constant(1, static_cast<double>(field)), true};
     } else if constexpr (std::is_same_v<T, Vector>) {
       if (full == path_) found_ = NumberFieldValue{field, false};
     } else if constexpr (!std::is_same_v<T, bool> && !std::is_same_v<T, std::string>) {

@@ -82,7 +82,9 @@ std::string PaperTableMarkdown(const Runs& runs, const std::string& sensors, boo
          << (ref && ref->rms_rad[j] > 0 ? OneDecimal(100 * r->rms_rad[j] / ref->rms_rad[j]) : "");
     if (tuned) {
       const RunResult* untuned = runs.Find(sensors, row.scenario, row.variant);
-      md << " | " << (untuned && untuned->diverged ? Diverged(*untuned) : (untuned ? Sci(untuned->rms_rad[0]) : ""))
+      md << " | "
+         << (untuned && untuned->diverged ? Diverged(*untuned)
+                                          : (untuned ? Sci(untuned->rms_rad[0]) : ""))
          << " | " << (untuned && !untuned->diverged ? Sci(untuned->rms_rad[1]) : "");
     }
     if (beside_ideal) pair(runs.Find("ideal", row.scenario, row.variant));
@@ -166,7 +168,8 @@ std::string AblationTable(const Runs& runs, std::uint64_t seed) {
 std::string ResultTables(const Runs& runs, const std::vector<Job>& jobs, const std::string& sensors,
                          std::uint64_t seed, bool tuned) {
   std::string md;
-  for (const PaperTable& table : PaperTables()) md += PaperTableMarkdown(runs, sensors, tuned, table);
+  for (const PaperTable& table : PaperTables())
+    md += PaperTableMarkdown(runs, sensors, tuned, table);
   md += ExtraTable(runs, jobs, sensors);
   if (sensors != "ideal") md += AblationTable(runs, seed);
   return md;

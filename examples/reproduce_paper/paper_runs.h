@@ -16,7 +16,8 @@ struct Job {
   Variant variant;
   std::string sensors;  // its measurement chain, a SensorOptions::ByName name
   bool main = true;     // a run of the tables; else a comparison (ideal, ablation) of them
-  bool tuned = false;   // with its variant's gains for the chain (--tuned-gains), else those in force
+  bool tuned =
+      false;  // with its variant's gains for the chain (--tuned-gains), else those in force
   /// The run's name in logs/ and the figures: SCENARIO_VARIANT, under SENSORS/ for a comparison.
   std::string Name() const;
 };
@@ -32,7 +33,8 @@ const std::vector<std::string>& AblationVariants();
 /// sine's ablation variants with each effect alone and all together. `tuned`: the runs of the
 /// tables have their variants' gains for the chain, and each is also run on the chain with the
 /// gains in force (CONTROL.md's), as are the ideal and ablation runs. Longest runs first.
-std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors, bool tuned = false);
+std::vector<Job> SelectJobs(const std::string& only, const std::string& sensors,
+                            bool tuned = false);
 
 /// The finished runs, by measurement chain, scenario and variant.
 class Runs {

@@ -167,8 +167,8 @@ void RunAll(const Settings& s, const ExperimentOptions& options,
       r.report_logs[k] = ReportLog(run, kinematics, s.log_every);
       WriteCsv((out / "logs" / (jobs[k].Name() + ".csv")).string(), {&r.report_logs[k]});
       std::lock_guard<std::mutex> lock(print);
-      const std::string chain = jobs[k].main ? (jobs[k].tuned ? " (tuned gains)" : "")
-                                             : " (" + jobs[k].sensors + ")";
+      const std::string chain =
+          jobs[k].main ? (jobs[k].tuned ? " (tuned gains)" : "") : " (" + jobs[k].sensors + ")";
       std::fprintf(stderr,
                    "[%2zu/%zu] %-11s %-10s%s simulated %5.1f s in %6.2f s wall, %lld derivative "
                    "evaluations%s\n",
@@ -194,7 +194,8 @@ void RunAll(const Settings& s, const ExperimentOptions& options,
 
 // summary.csv, report.md and the tables on stdout; warnings for what could not be drawn.
 // The options of each variant's runs with tuned gains: its gains file over the options in force.
-std::map<Variant, ExperimentOptions> TunedOptions(const Settings& s, const ExperimentOptions& options) {
+std::map<Variant, ExperimentOptions> TunedOptions(const Settings& s,
+                                                  const ExperimentOptions& options) {
   std::map<Variant, ExperimentOptions> tuned;
   if (s.tuned_gains.empty()) return tuned;
   if (!fs::is_directory(s.tuned_gains))
@@ -202,8 +203,10 @@ std::map<Variant, ExperimentOptions> TunedOptions(const Settings& s, const Exper
   for (Variant v : AllVariants()) {
     const fs::path file = fs::path(s.tuned_gains) / TunedGainsFileName(s.sensors, v);
     if (!fs::exists(file)) {
-      throw std::invalid_argument("--tuned-gains: no " + file.string() + " (tune_gains writes one per "
-                                  "variant and chain; is --sensors the chain they were tuned for?)");
+      throw std::invalid_argument(
+          "--tuned-gains: no " + file.string() +
+          " (tune_gains writes one per "
+          "variant and chain; is --sensors the chain they were tuned for?)");
     }
     ExperimentOptions o = options;
     ReadExperimentParams(file.string(), &o);
@@ -243,7 +246,8 @@ void WriteOutputs(const Settings& s, const ExperimentOptions& options, const std
                                        : "from `" + s.params + "`";
   if (!s.tuned_gains.empty()) {
     report.controller = "per variant tuned for the chain (`" + s.tuned_gains + "/" + s.sensors +
-                        "_VARIANT.yaml` over " + report.controller + ", which the comparison "
+                        "_VARIANT.yaml` over " + report.controller +
+                        ", which the comparison "
                         "runs keep)";
   }
   report.period_s = options.controller.period_s;

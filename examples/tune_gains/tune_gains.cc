@@ -49,12 +49,14 @@ class TuningLog {
     const double rate = run_ / std::chrono::duration<double>(now - start_).count();
     std::string best = "none feasible yet";
     if (p.result.Found())
-      best = Sci(p.result.Best().evaluation.objective) + " (#" + std::to_string(p.result.best) + ")";
+      best =
+          Sci(p.result.Best().evaluation.objective) + " (#" + std::to_string(p.result.best) + ")";
     std::fprintf(stderr, "[%-10s %4d/%d %-6s] %-10s %s| best %s | %.2f evaluations/s%s\n",
                  variant_.c_str(), rec.index + 1, budget_, rec.stage ? "local" : "global",
                  rec.evaluation.Feasible() ? Sci(rec.evaluation.objective).c_str() : "infeasible",
                  rec.evaluation.Feasible() ? "" : ("(" + rec.evaluation.note + ") ").c_str(),
-                 best.c_str(), rate, replayed_ ? (", " + std::to_string(replayed_) + " read back").c_str() : "");
+                 best.c_str(), rate,
+                 replayed_ ? (", " + std::to_string(replayed_) + " read back").c_str() : "");
   }
 
  private:
@@ -144,7 +146,8 @@ std::string ParameterList(const TuningFile& tuning, const std::vector<double>& v
 std::string ValidationReport(const TuningFile& tuning, const std::vector<TuningRun>& runs,
                              std::int64_t samples) {
   std::ostringstream md;
-  md << "| scenario | runs | diverged | failure probability | worst RMS (rad) |\n|---|---|---|---|---|\n";
+  md << "| scenario | runs | diverged | failure probability | worst RMS (rad) "
+        "|\n|---|---|---|---|---|\n";
   const std::string bound = OneDecimal(100 * FailureBound(samples, 0.01));
   for (const std::string& scenario : tuning.validate_scenarios) {
     int failures = 0;
@@ -194,27 +197,29 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
         result.records.begin(), result.records.end(), [](const TuneRecord& a, const TuneRecord& b) {
           return a.evaluation.constraint < b.evaluation.constraint;
         });
-    md << ", none feasible: every candidate had a run diverge. Nearest (#" << nearest->index
-       << ", " << ParameterList(tuning, nearest->values) << "): " << nearest->evaluation.note << "\n\n";
+    md << ", none feasible: every candidate had a run diverge. Nearest (#" << nearest->index << ", "
+       << ParameterList(tuning, nearest->values) << "): " << nearest->evaluation.note << "\n\n";
     outcome.text = md.str();
     std::cout << outcome.text;
     return outcome;
   }
   const TuneRecord& best = result.Best();
-  md << "; best #" << best.index << " (" << (best.stage ? "local" : "global") << " stage): "
-     << NameOf(TuneMetricNames(), tuning.metric) << " " << tuning.statistic.Name() << " = "
-     << Sci(best.evaluation.objective) << " rad\n\n" << ParameterList(tuning, best.values) << "\n\n";
+  md << "; best #" << best.index << " (" << (best.stage ? "local" : "global")
+     << " stage): " << NameOf(TuneMetricNames(), tuning.metric) << " " << tuning.statistic.Name()
+     << " = " << Sci(best.evaluation.objective) << " rad\n\n"
+     << ParameterList(tuning, best.values) << "\n\n";
   std::ostringstream header;
   header << "Gains of " << name << " for the " << tuning.study.sensors << " chain, tuned by\n"
          << "  tune_gains " << tuning.study.source << "\n"
-         << "best of " << result.records.size() << " evaluations (#" << best.index << "): "
-         << NameOf(TuneMetricNames(), tuning.metric) << " " << tuning.statistic.Name() << " "
-         << Sci(best.evaluation.objective) << " rad over " << runs_per_candidate << " runs.";
+         << "best of " << result.records.size() << " evaluations (#" << best.index
+         << "): " << NameOf(TuneMetricNames(), tuning.metric) << " " << tuning.statistic.Name()
+         << " " << Sci(best.evaluation.objective) << " rad over " << runs_per_candidate << " runs.";
   const fs::path gains = out / tuning.GainsFileName(variant);
   WriteFileAtomically(gains, GainsYaml(tuning, best.values, header.str()));
   const std::vector<TuningRun> best_runs = db.Evaluations(variant).at(best.index).runs;
   WriteRunsCsv(out / (name + "_best_runs.csv"), best_runs, tuning.study.num_joints());
-  md << "Its runs (the evaluation set):\n\n" << RunsTable(best_runs, tuning.study.num_joints()) << "\n";
+  md << "Its runs (the evaluation set):\n\n"
+     << RunsTable(best_runs, tuning.study.num_joints()) << "\n";
   if (s.validate > 0) {
     const std::vector<TuningRun> validation =
         ValidateCandidate(tuning, variant, best.values, s.validate, s.jobs, &db);
@@ -232,8 +237,10 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
 
 int main(int argc, char** argv) {
   Settings s;
-  CLI::App app("Tunes the controller's gains of each variant of a tuning file on its evaluation set");
-  app.add_option("tuning", s.tuning_file, "the tuning file (YAML), e.g. studies/tune_realistic.yaml")
+  CLI::App app(
+      "Tunes the controller's gains of each variant of a tuning file on its evaluation set");
+  app.add_option("tuning", s.tuning_file,
+                 "the tuning file (YAML), e.g. studies/tune_realistic.yaml")
       ->required();
   app.add_option("--db", s.db, "the SQLite database (default: the file's database:)");
   app.add_option("--jobs", s.jobs, "threads per evaluation (default: number of cores)")
@@ -247,7 +254,8 @@ int main(int argc, char** argv) {
   TuningFile tuning;
   std::unique_ptr<TuningDatabase> db;
   try {  // every argument is checked before anything runs
-    if (s.jobs < 1) throw std::invalid_argument("--jobs " + std::to_string(s.jobs) + ": must be >= 1");
+    if (s.jobs < 1)
+      throw std::invalid_argument("--jobs " + std::to_string(s.jobs) + ": must be >= 1");
     if (s.validate < 0)
       throw std::invalid_argument("--validate " + std::to_string(s.validate) + ": must be >= 0");
     tuning = LoadTuningFile(s.tuning_file);
@@ -257,7 +265,8 @@ int main(int argc, char** argv) {
       fs::create_directories(parent, ec);  // out/ on a fresh checkout; a failure: the open's
     db = std::make_unique<TuningDatabase>(s.db, tuning);
     fs::create_directories(s.out, ec);
-    if (ec) throw std::runtime_error("cannot create output folder '" + s.out + "': " + ec.message());
+    if (ec)
+      throw std::runtime_error("cannot create output folder '" + s.out + "': " + ec.message());
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

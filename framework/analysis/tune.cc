@@ -25,12 +25,10 @@ void TuneParameter::Validate() const {
 }
 
 const NameTable<TuneAlgorithm>& TuneAlgorithmNames() {
-  static const NameTable<TuneAlgorithm> names = {{TuneAlgorithm::kDirectL, "direct_l"},
-                                                 {TuneAlgorithm::kCrs2, "crs2"},
-                                                 {TuneAlgorithm::kIsres, "isres"},
-                                                 {TuneAlgorithm::kCobyla, "cobyla"},
-                                                 {TuneAlgorithm::kBobyqa, "bobyqa"},
-                                                 {TuneAlgorithm::kSbplx, "sbplx"}};
+  static const NameTable<TuneAlgorithm> names = {
+      {TuneAlgorithm::kDirectL, "direct_l"}, {TuneAlgorithm::kCrs2, "crs2"},
+      {TuneAlgorithm::kIsres, "isres"},      {TuneAlgorithm::kCobyla, "cobyla"},
+      {TuneAlgorithm::kBobyqa, "bobyqa"},    {TuneAlgorithm::kSbplx, "sbplx"}};
   return names;
 }
 
@@ -76,12 +74,18 @@ namespace {
 
 nlopt_algorithm NloptAlgorithm(TuneAlgorithm a) {
   switch (a) {
-    case TuneAlgorithm::kDirectL: return NLOPT_GN_ORIG_DIRECT_L;  // the original: constraints
-    case TuneAlgorithm::kCrs2: return NLOPT_GN_CRS2_LM;
-    case TuneAlgorithm::kIsres: return NLOPT_GN_ISRES;
-    case TuneAlgorithm::kCobyla: return NLOPT_LN_COBYLA;
-    case TuneAlgorithm::kBobyqa: return NLOPT_LN_BOBYQA;
-    case TuneAlgorithm::kSbplx: return NLOPT_LN_SBPLX;
+    case TuneAlgorithm::kDirectL:
+      return NLOPT_GN_ORIG_DIRECT_L;  // the original: constraints
+    case TuneAlgorithm::kCrs2:
+      return NLOPT_GN_CRS2_LM;
+    case TuneAlgorithm::kIsres:
+      return NLOPT_GN_ISRES;
+    case TuneAlgorithm::kCobyla:
+      return NLOPT_LN_COBYLA;
+    case TuneAlgorithm::kBobyqa:
+      return NLOPT_LN_BOBYQA;
+    case TuneAlgorithm::kSbplx:
+      return NLOPT_LN_SBPLX;
   }
   return NLOPT_LN_COBYLA;
 }
@@ -119,7 +123,8 @@ class Search {
   // budget is spent (DIRECT would finish its sweep past NLopt's maxeval: the budget is ours).
   const TuneRecord* At(const double* u) {
     std::vector<double> x = Values(u);
-    if (const auto known = seen_.find(x); known != seen_.end()) return &result_.records[known->second];
+    if (const auto known = seen_.find(x); known != seen_.end())
+      return &result_.records[known->second];
     if (stage_evaluations_ >= budget_) return nullptr;
     ++stage_evaluations_;
     TuneRecord r;
@@ -204,7 +209,8 @@ class Search {
     }
     if (options.constrained &&
         nlopt_add_inequality_constraint(opt, constraint, &call, 0) != NLOPT_SUCCESS) {
-      // No constraints in CRS2, BOBYQA or Sbplx: an augmented Lagrangian around it (which copies it).
+      // No constraints in CRS2, BOBYQA or Sbplx: an augmented Lagrangian around it (which copies
+      // it).
       nlopt_set_min_objective(opt, objective, &call);
       outer = nlopt_create(NLOPT_AUGLAG, n);
       nlopt_set_lower_bounds(outer, lower.data());
@@ -240,7 +246,8 @@ class Search {
 }  // namespace
 
 TuneResult Tune(const std::vector<TuneParameter>& parameters, const TuneObjective& objective,
-                const TuneOptions& options, const std::function<void(const TuneResult&)>& on_record) {
+                const TuneOptions& options,
+                const std::function<void(const TuneResult&)>& on_record) {
   if (parameters.empty()) throw std::invalid_argument("Tune: no parameters");
   for (const TuneParameter& p : parameters) p.Validate();
   options.Validate();

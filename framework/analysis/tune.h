@@ -2,10 +2,10 @@
 // Tuning: a derivative-free search (NLopt) for the parameter values that minimise an objective
 // subject to one inequality constraint, over a box of named parameters, each searched on a
 // linear or a log scale. A global stage samples the whole box (DIRECT-L, CRS2 or ISRES), then a
-// local stage (COBYLA, BOBYQA or Sbplx) starts from the global stage's best. A candidate is feasible
-// when its constraint is <= 0 and its objective is finite; only a feasible candidate can be the
-// best, whatever its objective. Candidates are evaluated one after the other in an order that
-// depends only on the options and on the values the objective returns, so a caller whose
+// local stage (COBYLA, BOBYQA or Sbplx) starts from the global stage's best. A candidate is
+// feasible when its constraint is <= 0 and its objective is finite; only a feasible candidate can
+// be the best, whatever its objective. Candidates are evaluated one after the other in an order
+// that depends only on the options and on the values the objective returns, so a caller whose
 // objective is deterministic (its runs on fixed plants and seeds, on any number of threads) gets
 // the same search every time, and one that stored the evaluations of an interrupted search
 // replays them in the same order (the objective receives each candidate's index). Nothing here
@@ -83,8 +83,7 @@ struct TuneResult {
 
 /// Evaluates candidate `index` (its values in the parameters' order and units). May throw: the
 /// search stops and Tune rethrows once the optimizer has returned.
-using TuneObjective =
-    std::function<TuneEvaluation(int index, const std::vector<double>& values)>;
+using TuneObjective = std::function<TuneEvaluation(int index, const std::vector<double>& values)>;
 
 /// Searches `parameters` for the feasible candidate of least objective. `on_record` is called
 /// after each evaluation with the result so far. An optimizer asking again for a candidate it

@@ -22,7 +22,8 @@ TuneEvaluation EvaluationOf(const py::object& value) {
   if (py::isinstance<TuneEvaluation>(value)) return value.cast<TuneEvaluation>();
   if (py::isinstance<py::tuple>(value)) {
     const auto t = value.cast<py::tuple>();
-    if (t.size() != 2) throw py::type_error("Tune: an objective's tuple is (objective, constraint)");
+    if (t.size() != 2)
+      throw py::type_error("Tune: an objective's tuple is (objective, constraint)");
     return TuneEvaluation{t[0].cast<double>(), t[1].cast<double>(), ""};
   }
   return TuneEvaluation{value.cast<double>(), 0, ""};
@@ -42,7 +43,8 @@ template <class F>
 py::array_t<double> PerRecord(const TuneResult& r, F f) {
   py::array_t<double> out(static_cast<py::ssize_t>(r.records.size()));
   auto view = out.mutable_unchecked<1>();
-  for (std::size_t k = 0; k < r.records.size(); ++k) view(static_cast<py::ssize_t>(k)) = f(r.records[k]);
+  for (std::size_t k = 0; k < r.records.size(); ++k)
+    view(static_cast<py::ssize_t>(k)) = f(r.records[k]);
   return out;
 }
 
@@ -65,7 +67,9 @@ void BindTune(py::module_& m) {
       .value("kBobyqa", TuneAlgorithm::kBobyqa)
       .value("kSbplx", TuneAlgorithm::kSbplx);
   py::class_<TuneStage>(m, "TuneStage")
-      .def(py::init([](TuneAlgorithm a, int evaluations) { return TuneStage{a, evaluations}; }),
+      .def(py::init([](TuneAlgorithm a, int evaluations) {
+             return TuneStage{a, evaluations};
+           }),
            "algorithm"_a, "evaluations"_a)
       .def_readwrite("algorithm", &TuneStage::algorithm)
       .def_readwrite("evaluations", &TuneStage::evaluations);
@@ -107,7 +111,8 @@ void BindTune(py::module_& m) {
              return PerRecord(r, [](const TuneRecord& x) { return x.evaluation.constraint; });
            })
       .def("feasible", [](const TuneResult& r) {
-        return PerRecord(r, [](const TuneRecord& x) { return x.evaluation.Feasible() ? 1.0 : 0.0; });
+        return PerRecord(r,
+                         [](const TuneRecord& x) { return x.evaluation.Feasible() ? 1.0 : 0.0; });
       });
   m.def("TuneAlgorithmNames", [] {
     std::vector<std::string> names;
@@ -182,14 +187,15 @@ void BindTuningFile(py::module_& m) {
   m.def("LoadTuningFile", &LoadTuningFile, "path"_a);
   m.def("ParseTuningFile", &ParseTuningFile, "text"_a, "source"_a);
   m.def("TunedGainsFileName", &TunedGainsFileName, "sensors"_a, "variant"_a);
-  m.def("CandidateOptions",
-        [](const TuningFile& t, const std::vector<double>& values, std::uint64_t seed) {
-          SampledPlant sampled;
-          return CandidateOptions(t, values, seed, &sampled);
-        },
-        "tuning"_a, "values"_a, "seed"_a);
-  m.def("RunEvaluationSet", &RunEvaluationSet, "tuning"_a, "variant"_a, "values"_a,
-        "threads"_a = 0, py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "CandidateOptions",
+      [](const TuningFile& t, const std::vector<double>& values, std::uint64_t seed) {
+        SampledPlant sampled;
+        return CandidateOptions(t, values, seed, &sampled);
+      },
+      "tuning"_a, "values"_a, "seed"_a);
+  m.def("RunEvaluationSet", &RunEvaluationSet, "tuning"_a, "variant"_a, "values"_a, "threads"_a = 0,
+        py::call_guard<py::gil_scoped_release>());
   m.def("Score", &Score, "tuning"_a, "runs"_a);
   m.def("GainsYaml", &GainsYaml, "tuning"_a, "values"_a, "header"_a = "");
   m.def("FailureBound", &FailureBound, "runs"_a, "beta"_a);

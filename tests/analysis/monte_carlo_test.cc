@@ -143,8 +143,8 @@ TEST(Quantile, InterpolatesBetweenOrderStatisticsByHand) {
   const std::vector<double> v = {7, 1, 5, 3};  // sorted: 1 3 5 7
   EXPECT_EQ(Quantile(v, 0), 1);
   EXPECT_EQ(Quantile(v, 1), 7);
-  EXPECT_DOUBLE_EQ(Quantile(v, 0.5), 4);      // h = 1.5
-  EXPECT_DOUBLE_EQ(Quantile(v, 0.95), 6.7);   // h = 2.85: 5 + 0.85·2
+  EXPECT_DOUBLE_EQ(Quantile(v, 0.5), 4);     // h = 1.5
+  EXPECT_DOUBLE_EQ(Quantile(v, 0.95), 6.7);  // h = 2.85: 5 + 0.85·2
   EXPECT_EQ(Quantile({2.5}, 0.3), 2.5);
   EXPECT_TRUE(std::isnan(Quantile({}, 0.5)));
 }

@@ -92,7 +92,8 @@ TEST(Tune, FindsAConstrainedOptimumOnItsBoundary) {
   for (const Case c : {Case{TuneAlgorithm::kDirectL, TuneAlgorithm::kCobyla, 300, 1e-5},
                        Case{TuneAlgorithm::kCrs2, TuneAlgorithm::kSbplx, 3000, 1e-3},
                        Case{TuneAlgorithm::kIsres, TuneAlgorithm::kCobyla, 300, 1e-5}}) {
-    const TuneResult r = Tune(Box(2, -3, 3), objective, Stages(c.global, 200, c.local, c.local_evaluations));
+    const TuneResult r =
+        Tune(Box(2, -3, 3), objective, Stages(c.global, 200, c.local, c.local_evaluations));
     const std::string name = NameOf(TuneAlgorithmNames(), c.global);
     ASSERT_TRUE(r.Found()) << name;
     EXPECT_NEAR(r.Best().values[0], 1.5, c.tolerance) << name;
@@ -109,8 +110,8 @@ TEST(Tune, AnInfeasibleCandidateIsNeverTheBest) {
     return TuneEvaluation{x < 0 ? std::nan("") : x, 0.25 - x, x < 0.25 ? "diverged" : ""};
   };
   for (TuneAlgorithm local : {TuneAlgorithm::kCobyla, TuneAlgorithm::kSbplx}) {
-    const TuneResult r = Tune({{"x", -1, 1}}, objective,
-                              Stages(TuneAlgorithm::kDirectL, 40, local, 200));
+    const TuneResult r =
+        Tune({{"x", -1, 1}}, objective, Stages(TuneAlgorithm::kDirectL, 40, local, 200));
     ASSERT_TRUE(r.Found());
     EXPECT_TRUE(r.Best().evaluation.Feasible());
     EXPECT_NEAR(r.Best().values[0], 0.25, 1e-3);
@@ -129,8 +130,8 @@ TEST(Tune, WithNothingFeasibleHasNoBest) {
   const TuneObjective objective = [](int, const std::vector<double>& v) {
     return TuneEvaluation{v[0], 1.0 + v[0] * v[0], "diverged"};
   };
-  const TuneResult r =
-      Tune({{"x", -1, 1}}, objective, Stages(TuneAlgorithm::kDirectL, 20, TuneAlgorithm::kCobyla, 20));
+  const TuneResult r = Tune({{"x", -1, 1}}, objective,
+                            Stages(TuneAlgorithm::kDirectL, 20, TuneAlgorithm::kCobyla, 20));
   EXPECT_FALSE(r.Found());
   EXPECT_FALSE(r.records.empty());
   try {
@@ -167,7 +168,8 @@ TEST(Tune, IsRepeatableAndEvaluatesEachCandidateOnce) {
   calls = 0;
   const TuneResult b = Tune(Box(2, -1, 1), objective, options);
   ASSERT_EQ(a.records.size(), b.records.size());
-  for (std::size_t k = 0; k < a.records.size(); ++k) EXPECT_EQ(a.records[k].values, b.records[k].values);
+  for (std::size_t k = 0; k < a.records.size(); ++k)
+    EXPECT_EQ(a.records[k].values, b.records[k].values);
   calls = 0;
   TuneOptions other = options;
   other.seed = 7;  // CRS2's random population
@@ -209,7 +211,8 @@ TEST(Tune, RefusesBadParametersAndStagesNamingThem) {
     return std::string("no error");
   };
   EXPECT_THAT(message({{"k1", 10, 1}}, {}), HasSubstr("'k1': lower 10 must be below upper 1"));
-  EXPECT_THAT(message({{"tau2", 0, 1, true}}, {}), HasSubstr("'tau2': a log scale needs a positive range"));
+  EXPECT_THAT(message({{"tau2", 0, 1, true}}, {}),
+              HasSubstr("'tau2': a log scale needs a positive range"));
   EXPECT_THAT(message({{"x", 0, INFINITY}}, {}), HasSubstr("'x': bounds must be finite"));
   EXPECT_THAT(message({}, {}), HasSubstr("no parameters"));
   EXPECT_THAT(message({{"x", 0, 1}}, Stages(TuneAlgorithm::kCobyla, 5, TuneAlgorithm::kCobyla, 5)),
@@ -235,10 +238,10 @@ double RunCost(double kp, double ki, double x0, double disturbance, double weigh
                  Matrix::Identity(1, 1), Matrix::Zero(1, 2)},
       "plant");
   const Vector inf = Vector::Constant(1, INFINITY);
-  auto& pi = builder.AddSystem<PidController>(
-      PidGains{Vector::Constant(1, kp), Vector::Constant(1, ki), Vector::Zero(1),
-               Vector::Ones(1), -inf, inf},
-      "pi");
+  auto& pi =
+      builder.AddSystem<PidController>(PidGains{Vector::Constant(1, kp), Vector::Constant(1, ki),
+                                                Vector::Zero(1), Vector::Ones(1), -inf, inf},
+                                       "pi");
   auto& error = builder.AddSystem<Gain>(-1, 1, "error");
   auto& dist = builder.AddSystem<ConstantSource>(Vector::Constant(1, disturbance), "d");
   auto& inputs = builder.AddSystem<Multiplexer>(std::vector<int>{1, 1}, "inputs");
@@ -275,7 +278,8 @@ double RunCost(double kp, double ki, double x0, double disturbance, double weigh
 TEST(Tune, APiLoopsGainsLandOnTheClosedFormOptimum) {
   const double ki_opt = kD / std::sqrt(kRho);
   const double c = 1 + 2 * kD * std::sqrt(kRho) / kB;
-  const double kp_opt = (-kRho * kA + std::sqrt(kRho * kRho * kA * kA + kRho * kB * kB * c)) / (kRho * kB);
+  const double kp_opt =
+      (-kRho * kA + std::sqrt(kRho * kRho * kA * kA + kRho * kB * kB * c)) / (kRho * kB);
   // The diagram's cost is the closed form's (so the test's premise holds).
   const auto closed_form = [&](double kp, double ki) {
     return (1 + kRho * (kp * kp + ki / kB) + kD * kD / (kB * ki)) / (2 * (kA + kB * kp));

@@ -23,18 +23,18 @@ using ::testing::HasSubstr;
 
 // Line numbers matter: the errors below name them.
 const char* kTuning =
-    "variants: [AF_DSC]\n"                                                        // 1
-    "scenarios: [sine]\n"                                                         // 2
-    "samples_per_cell: 2\n"                                                       // 3
-    "seed: 5\n"                                                                   // 4
-    "sensors: realistic\n"                                                        // 5
-    "database: unused.sqlite\n"                                                   // 6
-    "uncertainty: {link_mass: {uniform_percent: 10}}\n"                           // 7
-    "parameters:\n"                                                               // 8
-    "  - {name: controller.tau2, lower: 0.002, upper: 0.02, log: true}\n"         // 9
-    "  - {name: \"controller.k1[1]\", lower: 10, upper: 300}\n"  // 10: [ needs quotes
-    "global: {algorithm: direct_l, evaluations: 4}\n"                             // 11
-    "local: {algorithm: cobyla, evaluations: 3}\n";                               // 12
+    "variants: [AF_DSC]\n"                                                 // 1
+    "scenarios: [sine]\n"                                                  // 2
+    "samples_per_cell: 2\n"                                                // 3
+    "seed: 5\n"                                                            // 4
+    "sensors: realistic\n"                                                 // 5
+    "database: unused.sqlite\n"                                            // 6
+    "uncertainty: {link_mass: {uniform_percent: 10}}\n"                    // 7
+    "parameters:\n"                                                        // 8
+    "  - {name: controller.tau2, lower: 0.002, upper: 0.02, log: true}\n"  // 9
+    "  - {name: \"controller.k1[1]\", lower: 10, upper: 300}\n"            // 10: [ needs quotes
+    "global: {algorithm: direct_l, evaluations: 4}\n"                      // 11
+    "local: {algorithm: cobyla, evaluations: 3}\n";                        // 12
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -79,17 +79,17 @@ TEST(Tuning, ReadsItsSettings) {
 
 // A relative parameter multiplies each entry of the controller's value, keeping its sign.
 TEST(Tuning, ARelativeParameterScalesTheFieldsOwnValues) {
-  const std::string text = Replace(
-      kTuning, "  - {name: \"controller.k1[1]\", lower: 10, upper: 300}\n",
-      "  - {name: controller.c1, lower: 0.25, upper: 4, log: true, relative: true}\n"
-      "  - {name: controller.laws.sigma0.gain, lower: 1.0e-4, upper: 1, relative: true}\n"
-      "  - {name: \"controller.c2[1]\", lower: 0.5, upper: 2, relative: true}\n");
+  const std::string text =
+      Replace(kTuning, "  - {name: \"controller.k1[1]\", lower: 10, upper: 300}\n",
+              "  - {name: controller.c1, lower: 0.25, upper: 4, log: true, relative: true}\n"
+              "  - {name: controller.laws.sigma0.gain, lower: 1.0e-4, upper: 1, relative: true}\n"
+              "  - {name: \"controller.c2[1]\", lower: 0.5, upper: 2, relative: true}\n");
   const TuningFile t = ParseTuningFile(text, "t.yaml");
   EXPECT_TRUE(t.parameters[1].relative);
   SampledPlant sampled;
   const ExperimentOptions o = CandidateOptions(t, {0.005, 0.5, 0.01, 2}, 3, &sampled);
   const ControllerParams paper = ControllerParams::Paper();
-  EXPECT_EQ(o.controller.c1, paper.c1 * 0.5);                  // [60, 40]
+  EXPECT_EQ(o.controller.c1, paper.c1 * 0.5);                               // [60, 40]
   EXPECT_EQ(o.controller.laws.sigma0.gain, paper.laws.sigma0.gain * 0.01);  // −1e4: still negative
   EXPECT_EQ(o.controller.c2[0], paper.c2[0]);
   EXPECT_EQ(o.controller.c2[1], paper.c2[1] * 2);
@@ -142,15 +142,15 @@ TEST(Tuning, StatisticsOfTheRunsByHand) {
   const std::vector<double> v = {4, 1, 3, 2};
   EXPECT_EQ(TuneStatistic::Parse("mean").Of(v), 2.5);
   EXPECT_EQ(TuneStatistic::Parse("max").Of(v), 4);
-  EXPECT_DOUBLE_EQ(TuneStatistic::Parse("p50").Of(v), 2.5);   // between 2 and 3
-  EXPECT_DOUBLE_EQ(TuneStatistic::Parse("p90").Of(v), 3.7);   // 0.9·3 = 2.7: 3 + 0.7·(4 − 3)
+  EXPECT_DOUBLE_EQ(TuneStatistic::Parse("p50").Of(v), 2.5);  // between 2 and 3
+  EXPECT_DOUBLE_EQ(TuneStatistic::Parse("p90").Of(v), 3.7);  // 0.9·3 = 2.7: 3 + 0.7·(4 − 3)
   EXPECT_TRUE(std::isnan(TuneStatistic::Parse("mean").Of({1, NAN})));
   EXPECT_THROW(TuneStatistic::Parse("p0"), std::invalid_argument);
   EXPECT_THROW(TuneStatistic::Parse("median"), std::invalid_argument);
 }
 
 TuningRun MadeRun(std::string scenario, double rms1, double rms2, double max_error, bool diverged,
-              double stop_s) {
+                  double stop_s) {
   TuningRun r;
   r.scenario = std::move(scenario);
   r.rms_rad = (Vector(2) << rms1, rms2).finished();
@@ -176,7 +176,8 @@ TEST(Tuning, ScoresTheObjectiveAndTheConstraintByHand) {
   EXPECT_EQ(Score(t, fine).objective, 0.05);
   t.metric = TuneMetric::kLogRms;
   t.statistic = TuneStatistic::Parse("mean");
-  EXPECT_NEAR(Score(t, fine).objective, (std::log10(1e-4) + std::log10(3e-4) + 2 * std::log10(2e-4)) / 4, 1e-12);
+  EXPECT_NEAR(Score(t, fine).objective,
+              (std::log10(1e-4) + std::log10(3e-4) + 2 * std::log10(2e-4)) / 4, 1e-12);
 
   std::vector<TuningRun> one_diverged = fine;
   one_diverged.push_back(MadeRun("sine", 1e-5, 1e-5, 0.6, true, 11));  // stopped at t = 11 s of 20
@@ -280,7 +281,6 @@ TEST_F(TuningDatabaseTest, StoresEvaluationsExactlyAndRefusesAnotherTuning) {
   EXPECT_TRUE(back.runs[1].diverged);
   EXPECT_EQ(back.runs[1].stop_time_s, -1.5);
   EXPECT_TRUE(db.Evaluations(Variant::kAfDsmc).empty());
-
 }
 
 TEST_F(TuningDatabaseTest, RefusesAnotherTuningsDatabaseNamingWhatDiffers) {
@@ -320,7 +320,8 @@ TEST_F(TuningDatabaseTest, AResumedSearchReadsBackWhatItStored) {
   ASSERT_EQ(second.records.size(), first.records.size());
   for (std::size_t k = 0; k < first.records.size(); ++k) {
     EXPECT_EQ(second.records[k].values, first.records[k].values);
-    const double a = first.records[k].evaluation.objective, b = second.records[k].evaluation.objective;
+    const double a = first.records[k].evaluation.objective,
+                 b = second.records[k].evaluation.objective;
     EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << k;  // NaN: no objective either time
   }
   EXPECT_EQ(second.best, first.best);
