@@ -141,8 +141,14 @@ std::vector<std::string> SqliteFile::ColumnsOf(const std::string& table) const {
   return names;
 }
 
-void SqliteFile::UseWriteAheadLog() const {
+std::vector<std::string> SqliteFile::CheckTables(
+    const std::function<void(const std::vector<std::string>&)>& check) const {
+  Exec("BEGIN");
+  const std::vector<std::string> tables = Tables();
+  check(tables);
+  Exec("COMMIT");
   Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  return tables;
 }
 
 std::string SqliteFile::SettingsDifferences(const std::string& table, const Settings& settings,

@@ -4,6 +4,7 @@
 // dies; a second opener is refused naming the process that holds it), statements that throw
 // naming the file, and a table of (key, value) settings that says which study a file holds.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,8 +58,11 @@ class SqliteFile {
   /// The tables there are, by name.
   std::vector<std::string> Tables() const;
   std::vector<std::string> ColumnsOf(const std::string& table) const;
-  /// WAL: a commit is one append, and a killed writer leaves the last committed state.
-  void UseWriteAheadLog() const;
+  /// The tables there are (none: a new file), read before anything is written and shown to
+  /// `check`, which throws to refuse the file as it is; then the journal becomes WAL (a commit is
+  /// one append, and a killed writer leaves the last committed state).
+  std::vector<std::string> CheckTables(
+      const std::function<void(const std::vector<std::string>&)>& check) const;
   /// The settings stored in `table` (key, value) against `settings`: one line per difference
   /// ("\n  key: database 'A', study 'B'"), empty when they agree.
   std::string SettingsDifferences(const std::string& table, const Settings& settings,

@@ -16,11 +16,9 @@ void StudyDatabase::Open(const Study& study) {
   for (const auto& name : study.OutcomeNames()) columns_.push_back(name);
   // Read only, before anything is written: a file that is not ours (not SQLite, or another
   // program's tables) is refused as it is, and so is another study's database.
-  file_.Exec("BEGIN");
-  const std::vector<std::string> tables = file_.Tables();
-  if (!tables.empty()) CheckExisting(study, tables);
-  file_.Exec("COMMIT");
-  file_.UseWriteAheadLog();
+  const std::vector<std::string> tables = file_.CheckTables([&](const auto& found) {
+    if (!found.empty()) CheckExisting(study, found);
+  });
   if (tables.empty()) CreateTables(study);
 }
 

@@ -19,13 +19,11 @@ TuningDatabase::TuningDatabase(const std::string& path, const TuningFile& tuning
     rms_columns_.push_back("rms_q" + std::to_string(j) + "_rad");
   // Read only, before anything is written: another program's file or another tuning's is
   // refused as it is.
-  file_.Exec("BEGIN");
-  const std::vector<std::string> tables = file_.Tables();
-  if (!tables.empty()) {
-    if (tables != kTables ||
-        file_.ColumnsOf("tuning") != std::vector<std::string>{"key", "value"}) {
+  const std::vector<std::string> tables = file_.CheckTables([&](const auto& found) {
+    if (found.empty()) return;
+    if (found != kTables || file_.ColumnsOf("tuning") != std::vector<std::string>{"key", "value"}) {
       throw std::runtime_error("'" + path + "' is not a blocksim tuning database (its tables: " +
-                               JoinList(tables) + "); it was left as it is: use another --db");
+                               JoinList(found) + "); it was left as it is: use another --db");
     }
     if (const std::string d = file_.SettingsDifferences("tuning", tuning.Identity(), "tuning file");
         !d.empty()) {
@@ -33,9 +31,7 @@ TuningDatabase::TuningDatabase(const std::string& path, const TuningFile& tuning
                                "' holds another tuning's evaluations; it differs in:" + d +
                                "\n(use another --db, or remove the file)");
     }
-  }
-  file_.Exec("COMMIT");
-  file_.UseWriteAheadLog();
+  });
   if (tables.empty()) CreateTables();
 }
 

@@ -37,6 +37,7 @@ class TuningLog {
 
   void operator()(const TuningProgress& p) {
     const TuneRecord& rec = p.evaluation.record;
+    if (p.result.best == rec.index) best_runs_ = p.evaluation.runs;
     if (p.replayed) {
       ++replayed_;
       return;
@@ -59,10 +60,14 @@ class TuningLog {
                  replayed_ ? (", " + std::to_string(replayed_) + " read back").c_str() : "");
   }
 
+  /// The runs of the best candidate so far.
+  const std::vector<TuningRun>& best_runs() const { return best_runs_; }
+
  private:
   std::string variant_;
   int budget_;
   int run_ = 0, replayed_ = 0;
+  std::vector<TuningRun> best_runs_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
 };
 
@@ -187,7 +192,7 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
                name.c_str(), tuning.parameters.size(), tuning.options.global.evaluations,
                tuning.options.local.evaluations, static_cast<long long>(runs_per_candidate));
   TuningLog log(variant, budget);
-  const TuneResult result = TuneVariant(tuning, variant, s.jobs, &db, std::ref(log));
+  const TuneResult result = TuneVariant(tuning, variant, s.jobs, &db, std::ref(log));  // it keeps the best runs
   const bool drawn = WriteConvergence(out, tuning, variant, result);
   VariantOutcome outcome{variant, result.Found(), ""};
   std::ostringstream md;
@@ -216,7 +221,7 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
          << " " << Sci(best.evaluation.objective) << " rad over " << runs_per_candidate << " runs.";
   const fs::path gains = out / tuning.GainsFileName(variant);
   WriteFileAtomically(gains, GainsYaml(tuning, best.values, header.str()));
-  const std::vector<TuningRun> best_runs = db.Evaluations(variant).at(best.index).runs;
+  const std::vector<TuningRun>& best_runs = log.best_runs();
   WriteRunsCsv(out / (name + "_best_runs.csv"), best_runs, tuning.study.num_joints());
   md << "Its runs (the evaluation set):\n\n"
      << RunsTable(best_runs, tuning.study.num_joints()) << "\n";

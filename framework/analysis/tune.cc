@@ -171,10 +171,9 @@ class Search {
   double Constraint(const double* u, nlopt_opt opt) {
     const TuneRecord* r = Evaluate(u, opt);
     if (r == nullptr) return 1;
+    // Infeasible without a violated constraint (no objective, a NaN constraint): violated by 1.
     const TuneEvaluation& e = r->evaluation;
-    if (std::isnan(e.constraint)) return 1;
-    if (e.constraint <= 0 && !std::isfinite(e.objective)) return 1;  // no objective: infeasible
-    return e.constraint;
+    return e.Feasible() || e.constraint > 0 ? e.constraint : 1;
   }
 
   // One stage from u (in and out: where it ended).
