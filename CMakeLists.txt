@@ -20,7 +20,7 @@ endif()
 include(cmake/optional_parts.cmake)
 blocksim_optional_part(BLOCKSIM_BUILD_TESTS "the GoogleTest suites" "libgtest-dev libgmock-dev")
 blocksim_optional_part(BLOCKSIM_BUILD_BENCH "the Google Benchmark programs" "libbenchmark-dev")
-blocksim_optional_part(BLOCKSIM_WITH_MPI "robustness_study's MPI ranks" "libopenmpi-dev openmpi-bin")
+blocksim_optional_part(BLOCKSIM_WITH_MPI "MPI ranks for studies and tunings" "libopenmpi-dev openmpi-bin")
 option(BLOCKSIM_BUILD_EXAMPLES "Build the examples" ON)
 # The Python package (python/, pybind11). Not with sanitizers: an instrumented extension cannot
 # be loaded by an uninstrumented interpreter.

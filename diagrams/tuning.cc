@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -308,56 +309,71 @@ ExperimentOptions CandidateOptions(const TuningFile& tuning, const std::vector<d
   return options;
 }
 
-std::vector<TuningRun> RunCandidate(const TuningFile& tuning, Variant variant,
-                                    const std::vector<double>& values,
-                                    const std::vector<std::string>& scenarios, std::int64_t samples,
-                                    std::uint64_t base_seed, int threads,
-                                    const std::function<bool(const TuningRun&)>& skip,
-                                    const std::function<void(const TuningRun&)>& on_run) {
-  const auto num_runs = static_cast<std::int64_t>(scenarios.size()) * samples;
-  std::vector<TuningRun> runs(num_runs);
-  for (std::int64_t k = 0; k < num_runs; ++k) {
-    runs[k].scenario = scenarios[k / samples];
-    runs[k].sample_index = k % samples;
-    runs[k].seed = SampleSeed(base_seed, runs[k].sample_index);  // one plant in every scenario
-  }
-  const SampleFunction run = [&](std::int64_t k, std::uint64_t) {
-    TuningRun& r = runs[k];
-    try {
-      SampledPlant sampled;
-      const RunResult result = RunExperiment(ScenarioByName(r.scenario), variant,
-                                             CandidateOptions(tuning, values, r.seed, &sampled));
-      r.rms_rad = result.rms_rad;
-      r.max_abs_error_rad = result.max_abs_error_rad.maxCoeff();
-      r.diverged = result.diverged;
-      r.stop_time_s = result.stop_time_s;
-      r.reason = result.stop_reason;
-    } catch (const std::exception& e) {  // a value the blocks refuse: diverged before it began
-      r.rms_rad =
-          Vector::Constant(tuning.study.num_joints(), std::numeric_limits<double>::quiet_NaN());
-      r.max_abs_error_rad = std::numeric_limits<double>::quiet_NaN();
-      r.diverged = true;
-      r.stop_time_s = -ExperimentOptions{}.preroll_s;
-      r.reason = std::string("error: ") + e.what();
+std::vector<TuningRun> CandidateRuns::Pending() const {
+  std::vector<TuningRun> runs;
+  for (const std::string& scenario : scenarios) {
+    for (std::int64_t i = 0; i < samples; ++i) {
+      TuningRun& r = runs.emplace_back();
+      r.scenario = scenario;
+      r.sample_index = i;
+      r.seed = SampleSeed(base_seed, i);  // one plant in every scenario
     }
-    return SampleOutput{};
+  }
+  return runs;
+}
+
+CandidateRuns EvaluationSet(const TuningFile& tuning, Variant variant,
+                            const std::vector<double>& values) {
+  return {variant, values, tuning.study.scenarios, tuning.study.samples_per_cell,
+          tuning.study.seed};
+}
+
+void MakeRun(const TuningFile& tuning, const CandidateRuns& candidate, TuningRun& run) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    SampledPlant sampled;
+    const RunResult result =
+        RunExperiment(ScenarioByName(run.scenario), candidate.variant,
+                      CandidateOptions(tuning, candidate.values, run.seed, &sampled));
+    run.rms_rad = result.rms_rad;
+    run.max_abs_error_rad = result.max_abs_error_rad.maxCoeff();
+    run.diverged = result.diverged;
+    run.stop_time_s = result.stop_time_s;
+    run.reason = result.stop_reason;
+  } catch (const std::exception& e) {  // a value the blocks refuse: diverged before it began
+    run.rms_rad =
+        Vector::Constant(tuning.study.num_joints(), std::numeric_limits<double>::quiet_NaN());
+    run.max_abs_error_rad = std::numeric_limits<double>::quiet_NaN();
+    run.diverged = true;
+    run.stop_time_s = -ExperimentOptions{}.preroll_s;
+    run.reason = std::string("error: ") + e.what();
+  }
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+CandidateRunner ThreadsRunner(const TuningFile& tuning, int threads) {
+  return [&tuning, threads](const CandidateRuns& candidate,
+                            const std::function<bool(const TuningRun&)>& skip,
+                            const std::function<void(const TuningRun&)>& on_run) {
+    std::vector<TuningRun> runs = candidate.Pending();
+    const SampleFunction run = [&](std::int64_t k, std::uint64_t) {
+      MakeRun(tuning, candidate, runs[k]);
+      return SampleOutput{};
+    };
+    MonteCarloOptions mc;
+    mc.num_threads = threads;
+    if (skip) mc.skip = [&](std::int64_t k) { return skip(runs[k]); };
+    if (on_run) mc.on_result = [&](const MonteCarloResult& m) { on_run(runs[m.index]); };
+    std::vector<TuningRun> ran;
+    for (const MonteCarloResult& m : RunMonteCarlo(static_cast<std::int64_t>(runs.size()), run, mc))
+      ran.push_back(runs[m.index]);
+    return ran;
   };
-  MonteCarloOptions mc;
-  mc.num_threads = threads;
-  if (skip) mc.skip = [&](std::int64_t k) { return skip(runs[k]); };
-  mc.on_result = [&](const MonteCarloResult& m) {
-    runs[m.index].wall_s = m.wall_s;
-    if (on_run) on_run(runs[m.index]);
-  };
-  std::vector<TuningRun> ran;
-  for (const MonteCarloResult& m : RunMonteCarlo(num_runs, run, mc)) ran.push_back(runs[m.index]);
-  return ran;
 }
 
 std::vector<TuningRun> RunEvaluationSet(const TuningFile& tuning, Variant variant,
                                         const std::vector<double>& values, int threads) {
-  return RunCandidate(tuning, variant, values, tuning.study.scenarios,
-                      tuning.study.samples_per_cell, tuning.study.seed, threads);
+  return ThreadsRunner(tuning, threads)(EvaluationSet(tuning, variant, values), {}, {});
 }
 
 std::uint64_t ValidationSeed(const TuningFile& tuning) {

@@ -95,18 +95,39 @@ struct TuningRun {
 ExperimentOptions CandidateOptions(const TuningFile& tuning, const std::vector<double>& values,
                                    std::uint64_t seed, SampledPlant* sampled);
 
-/// Runs `values` for `variant` on `scenarios` × samples 0 … samples − 1 of `base_seed` (sample
-/// i's plant and chain from SampleSeed(base_seed, i) in every scenario), on `threads` threads
-/// (RunMonteCarlo), less those `skip` says; returns those it ran, scenario-major, and calls
-/// `on_run` as each finishes (one call at a time). The same numbers for any number of threads.
-/// A run whose values the blocks refuse counts as diverged at its start, the message its reason.
-std::vector<TuningRun> RunCandidate(const TuningFile& tuning, Variant variant,
-                                    const std::vector<double>& values,
-                                    const std::vector<std::string>& scenarios, std::int64_t samples,
-                                    std::uint64_t base_seed, int threads,
-                                    const std::function<bool(const TuningRun&)>& skip = {},
-                                    const std::function<void(const TuningRun&)>& on_run = {});
-/// The evaluation set: the study's scenarios × samples of its seed.
+/// A candidate's runs: `variant` with `values` on `scenarios` × samples 0 … samples − 1 of
+/// `base_seed` (sample i's plant and chain from SampleSeed(base_seed, i) in every scenario).
+struct CandidateRuns {
+  Variant variant = Variant::kAfDsmc;
+  std::vector<double> values;
+  std::vector<std::string> scenarios;
+  std::int64_t samples = 0;
+  std::uint64_t base_seed = 0;
+
+  /// The runs to make, scenario-major: scenario, sample index and seed, no results yet.
+  std::vector<TuningRun> Pending() const;
+};
+
+/// The evaluation set of `values`: the study's scenarios × samples of its seed.
+CandidateRuns EvaluationSet(const TuningFile& tuning, Variant variant,
+                            const std::vector<double>& values);
+
+/// Makes `run` (one of candidate.Pending()): its results and wall time. A run whose values the
+/// blocks refuse counts as diverged at its start, the message its reason; nothing is thrown.
+void MakeRun(const TuningFile& tuning, const CandidateRuns& candidate, TuningRun& run);
+
+/// Who makes a candidate's runs — threads of this process (ThreadsRunner) or MPI ranks
+/// (tune_gains under mpirun) — each by MakeRun, so the numbers do not depend on who: those of
+/// candidate.Pending() that `skip` does not name, returned in order, `on_run` called as each
+/// finishes (one call at a time).
+using CandidateRunner = std::function<std::vector<TuningRun>(
+    const CandidateRuns& candidate, const std::function<bool(const TuningRun&)>& skip,
+    const std::function<void(const TuningRun&)>& on_run)>;
+
+/// On `threads` threads (RunMonteCarlo; 0: every core).
+CandidateRunner ThreadsRunner(const TuningFile& tuning, int threads);
+
+/// The evaluation set's runs of `values` on `threads` threads.
 std::vector<TuningRun> RunEvaluationSet(const TuningFile& tuning, Variant variant,
                                         const std::vector<double>& values, int threads);
 /// The base seed of --validate's fresh plants and chains (never the evaluation set's).

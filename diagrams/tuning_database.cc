@@ -181,7 +181,7 @@ void TuningDatabase::InsertValidation(Variant variant, const TuningRun& run) {
   InsertRun("validation", variant, -1, run);  // autocommit: its own transaction
 }
 
-TuneResult TuneVariant(const TuningFile& tuning, Variant variant, int threads,
+TuneResult TuneVariant(const TuningFile& tuning, Variant variant, const CandidateRunner& runner,
                        TuningDatabase* database,
                        const std::function<void(const TuningProgress&)>& on_evaluation) {
   const std::map<int, StoredEvaluation> stored =
@@ -202,7 +202,7 @@ TuneResult TuneVariant(const TuningFile& tuning, Variant variant, int threads,
     }
     const auto start = std::chrono::steady_clock::now();
     latest = StoredEvaluation{};
-    latest.runs = RunEvaluationSet(tuning, variant, values, threads);
+    latest.runs = runner(EvaluationSet(tuning, variant, values), {}, {});
     latest.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     replayed = false;
     return Score(tuning, latest.runs);
@@ -217,7 +217,8 @@ TuneResult TuneVariant(const TuningFile& tuning, Variant variant, int threads,
 
 std::vector<TuningRun> ValidateCandidate(const TuningFile& tuning, Variant variant,
                                          const std::vector<double>& values, std::int64_t samples,
-                                         int threads, TuningDatabase* database) {
+                                         const CandidateRunner& runner,
+                                         TuningDatabase* database) {
   if (samples < 1)
     throw std::invalid_argument("validation samples = " + std::to_string(samples) +
                                 ", must be >= 1");
@@ -229,9 +230,8 @@ std::vector<TuningRun> ValidateCandidate(const TuningFile& tuning, Variant varia
   const auto store = [&](const TuningRun& r) {
     if (database) database->InsertValidation(variant, r);
   };
-  const std::vector<TuningRun> ran =
-      RunCandidate(tuning, variant, values, tuning.validate_scenarios, samples,
-                   ValidationSeed(tuning), threads, skip, store);
+  const std::vector<TuningRun> ran = runner(
+      {variant, values, tuning.validate_scenarios, samples, ValidationSeed(tuning)}, skip, store);
   // Every run, stored or new, scenario-major.
   std::map<std::pair<std::string, std::int64_t>, TuningRun> all = stored;
   for (const TuningRun& r : ran) all[{r.scenario, r.sample_index}] = r;

@@ -56,19 +56,19 @@ struct TuningProgress {
   const TuneResult& result;
 };
 
-/// Tunes `variant`: Tune over the tuning's parameters, each candidate run on the evaluation set
-/// (RunEvaluationSet on `threads` threads) and scored (Score) — or, when `database` holds that
-/// evaluation already, read back from it (refused, naming it, if the stored candidate's values
-/// are not those the search asks for) — each new one stored as it finishes.
-TuneResult TuneVariant(const TuningFile& tuning, Variant variant, int threads,
+/// Tunes `variant`: Tune over the tuning's parameters, each candidate's evaluation set made by
+/// `runner` and scored (Score) — or, when `database` holds that evaluation already, read back
+/// from it (refused, naming it, if the stored candidate's values are not those the search asks
+/// for now) — each new one stored as it finishes.
+TuneResult TuneVariant(const TuningFile& tuning, Variant variant, const CandidateRunner& runner,
                        TuningDatabase* database,
                        const std::function<void(const TuningProgress&)>& on_evaluation = {});
 
 /// --validate: the candidate on the tuning's validation scenarios × `samples` fresh plants and
-/// chain seeds (ValidationSeed), those stored in `database` read back, the others run on
-/// `threads` threads and stored as each finishes. Scenario-major.
+/// chain seeds (ValidationSeed), those stored in `database` read back, the others made by
+/// `runner` and stored as each finishes. Scenario-major.
 std::vector<TuningRun> ValidateCandidate(const TuningFile& tuning, Variant variant,
                                          const std::vector<double>& values, std::int64_t samples,
-                                         int threads, TuningDatabase* database);
+                                         const CandidateRunner& runner, TuningDatabase* database);
 
 }  // namespace blocksim

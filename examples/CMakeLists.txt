@@ -19,24 +19,28 @@ add_executable(reproduce_paper reproduce_paper/reproduce_paper.cc reproduce_pape
 target_link_libraries(reproduce_paper PRIVATE blocksim_example_common blocksim_study Threads::Threads blocksim_warnings)
 add_executable(loop_analysis loop_analysis/loop_analysis.cc loop_analysis/loop_report.cc)
 target_link_libraries(loop_analysis PRIVATE blocksim_example_common blocksim_study Threads::Threads blocksim_warnings)
-add_executable(tune_gains tune_gains/tune_gains.cc)
-target_link_libraries(tune_gains PRIVATE blocksim_example_common blocksim_study Threads::Threads blocksim_warnings)
 add_executable(urdf_info urdf_info/urdf_info.cc)
 target_link_libraries(urdf_info PRIVATE blocksim_example_common blocksim_warnings)
 add_executable(urdf_tracking urdf_tracking/urdf_tracking.cc)
 target_link_libraries(urdf_tracking PRIVATE blocksim_example_common blocksim_study blocksim_warnings)
 
-# Robustness studies: threads always; MPI ranks where MPI is found (BLOCKSIM_WITH_MPI).
+# Work on MPI ranks (common/ranks.h) for robustness studies and tunings: one process of threads
+# always; MPI ranks where MPI is found (BLOCKSIM_WITH_MPI).
 if(BLOCKSIM_WITH_MPI_WANTED)
   find_package(MPI QUIET COMPONENTS CXX)
-  blocksim_resolve_optional_part(BLOCKSIM_WITH_MPI "${MPI_CXX_FOUND}" "robustness_study's MPI ranks"
+  blocksim_resolve_optional_part(BLOCKSIM_WITH_MPI "${MPI_CXX_FOUND}" "MPI ranks for studies and tunings"
                                  "libopenmpi-dev openmpi-bin")
 endif()
-add_executable(robustness_study robustness_study/robustness_study.cc robustness_study/study_runner.cc)
-target_link_libraries(robustness_study PRIVATE blocksim_example_common blocksim_study Threads::Threads blocksim_warnings)
-target_include_directories(robustness_study PRIVATE ${PROJECT_SOURCE_DIR})
+add_library(blocksim_ranks STATIC common/ranks.cc)
+target_include_directories(blocksim_ranks PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(blocksim_ranks PRIVATE blocksim_warnings)
 if(BLOCKSIM_WITH_MPI_ENABLED)
-  target_sources(robustness_study PRIVATE robustness_study/study_mpi.cc)
-  target_compile_definitions(robustness_study PRIVATE BLOCKSIM_HAVE_MPI)
-  target_link_libraries(robustness_study PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(blocksim_ranks PRIVATE BLOCKSIM_HAVE_MPI)
+  target_link_libraries(blocksim_ranks PUBLIC MPI::MPI_CXX)
 endif()
+add_executable(robustness_study robustness_study/robustness_study.cc robustness_study/study_runner.cc)
+target_link_libraries(robustness_study PRIVATE blocksim_example_common blocksim_study blocksim_ranks
+                      Threads::Threads blocksim_warnings)
+add_executable(tune_gains tune_gains/tune_gains.cc tune_gains/tuning_ranks.cc)
+target_link_libraries(tune_gains PRIVATE blocksim_example_common blocksim_study blocksim_ranks
+                      Threads::Threads blocksim_warnings)

@@ -22,12 +22,9 @@
 #include "examples/common/command_line.h"
 #include "examples/common/external_tools.h"
 #include "examples/common/progress.h"
+#include "examples/common/ranks.h"
 #include "examples/common/text_output.h"
 #include "examples/robustness_study/study_runner.h"
-
-#ifdef BLOCKSIM_HAVE_MPI
-#include <mpi.h>
-#endif
 
 namespace fs = std::filesystem;
 using namespace blocksim;
@@ -255,8 +252,8 @@ std::optional<int> ReadArguments(int argc, char** argv, bool owner, Arguments& a
   return std::nullopt;
 }
 
-int Main(int argc, char** argv, bool mpi, int rank, int size) {
-  const bool owner = rank == 0;
+int Main(int argc, char** argv, const Ranks& ranks) {
+  const bool owner = ranks.owner(), mpi = ranks.mpi;
   Arguments args;
   Study study;
   if (const auto exit_code = ReadArguments(argc, argv, owner, args, study)) return *exit_code;
@@ -275,10 +272,7 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
     database = OpenOutputs(study, out);
     status = database ? 0 : 2;
   }
-#ifdef BLOCKSIM_HAVE_MPI
-  if (mpi) MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
-#endif
-  if (status) return status;
+  if ((status = ShareStatus(ranks, status)) != 0) return status;
 
   std::int64_t already = 0;
   if (owner) {
@@ -286,7 +280,7 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
     std::fprintf(stderr, "%s: %zu cells × %lld samples, %lld already in %s, %zu to run on %d %s\n",
                  study_path.c_str(), cells.size(), static_cast<long long>(study.samples_per_cell),
                  static_cast<long long>(already), study.database.c_str(), items.size(),
-                 mpi ? size : threads, mpi ? "ranks" : "threads");
+                 mpi ? ranks.size : threads, mpi ? "ranks" : "threads");
   }
   Progress progress(static_cast<std::int64_t>(cells.size()) * study.samples_per_cell, already);
   const auto start = std::chrono::steady_clock::now();
@@ -300,16 +294,16 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
     progress.Count();
   };
   try {
-#ifdef BLOCKSIM_HAVE_MPI
-    if (mpi) RunStudyOnMpi(study, items, threads, sink);
-#endif
-    if (!mpi) RunStudyOnThreads(study, items, threads, sink);
+    if (!mpi) {
+      RunStudyOnThreads(study, items, threads, sink);
+    } else if (owner) {
+      RunStudyOnRanks(study, items, threads, sink);
+    } else {
+      ServeStudy(study);
+    }
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-#ifdef BLOCKSIM_HAVE_MPI
-    if (mpi) MPI_Abort(MPI_COMM_WORLD, 1);
-#endif
-    return 1;
+    return AbortRanks(ranks, 1);
   }
   if (!owner) return 0;
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -320,7 +314,7 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
     WriteSummaryCsv(fs::path(out) / "summary.csv", summary, study.num_joints());
     const bool drawn = DrawBoxPlots(out, study, summary);
     // What the workers did not spend inside samples: scheduling, the database, idle ends.
-    const int workers = threads * size;
+    const int workers = threads * ranks.size;
     const double machinery = !items.empty() && run_s > 0 ? 1 - sample_s / (workers * run_s) : 0;
     std::fprintf(stderr,
                  "%zu samples in %.1f s on %d workers (%.2f samples/s; database %.2f s; machinery "
@@ -337,20 +331,4 @@ int Main(int argc, char** argv, bool mpi, int rank, int size) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  const bool mpi = LaunchedByMpi();
-  int rank = 0, size = 1;
-#ifdef BLOCKSIM_HAVE_MPI
-  if (mpi) {
-    int provided = 0;
-    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
-  }
-#endif
-  const int status = Main(argc, argv, mpi, rank, size);
-#ifdef BLOCKSIM_HAVE_MPI
-  if (mpi) MPI_Finalize();
-#endif
-  return status;
-}
+int main(int argc, char** argv) { return RunOnRanks(argc, argv, Main); }

@@ -1,8 +1,8 @@
 #pragma once
-// How robustness_study spreads a study's samples: threads in one process, or MPI ranks (when
-// built with MPI and started by mpirun), rank 0 owning the database. Either way sample i of a
-// cell runs as RunSample(the cell's function, i, SampleSeed(seed, i)) — what RunMonteCarlo does
-// — so the stored numbers do not depend on who ran it.
+// How robustness_study spreads a study's samples: threads in one process, or MPI ranks (ranks.h),
+// rank 0 owning the database. Either way sample i of a cell runs as RunSample(the cell's
+// function, i, SampleSeed(seed, i)) — what RunMonteCarlo does — so the stored numbers do not
+// depend on who ran it.
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -26,16 +26,11 @@ SampleFunction CellFunction(const Study& study, const StudyCell& cell);
 void RunStudyOnThreads(const Study& study, const std::vector<StudyItem>& items, int threads,
                        const StudyResultSink& sink);
 
-/// True when this process was started by mpirun and blocksim was built with MPI.
-bool LaunchedByMpi();
-
-#ifdef BLOCKSIM_HAVE_MPI
-/// Under mpirun: rank 0 hands out `items` one at a time to whichever rank asks (a rank that
-/// finishes early takes more), runs `threads` threads of its own beside, and calls `sink` for
-/// every result; the other ranks compute and send theirs. Returns on every rank when all are
-/// done. `items` and `sink` are used on rank 0 only.
-void RunStudyOnMpi(const Study& study, const std::vector<StudyItem>& items, int threads,
-                   const StudyResultSink& sink);
-#endif
+/// Under mpirun, on rank 0: hands out `items` to every rank (RunJobOnRanks, `threads` of its
+/// own beside) and calls `sink` for every result, then releases the other ranks.
+void RunStudyOnRanks(const Study& study, const std::vector<StudyItem>& items, int threads,
+                     const StudyResultSink& sink);
+/// Under mpirun, on every other rank: computes the samples rank 0 hands out, until released.
+void ServeStudy(const Study& study);
 
 }  // namespace blocksim

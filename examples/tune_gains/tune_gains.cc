@@ -3,7 +3,8 @@
 // same database to resume (what is stored is read back, not run). Then, per variant, writes the
 // best candidate as a parameter file (OUT/SENSORS_VARIANT.yaml, for reproduce_paper --params or
 // --tuned-gains), its evaluations (CSV), the convergence figure and a table of its runs, and
-// with --validate N runs it on N fresh plants and chain seeds of the validation scenarios:
+// with --validate N runs it on N fresh plants and chain seeds of the validation scenarios. Under
+// `mpirun -n K` each candidate's runs are spread over the ranks, to the same numbers:
 //   build/examples/tune_gains studies/tune_realistic.yaml --out out/tune --validate 459
 #include <chrono>
 #include <cmath>
@@ -16,7 +17,9 @@
 #include "diagrams/tuning_database.h"
 #include "examples/common/command_line.h"
 #include "examples/common/external_tools.h"
+#include "examples/common/ranks.h"
 #include "examples/common/text_output.h"
+#include "examples/tune_gains/tuning_ranks.h"
 
 namespace fs = std::filesystem;
 using namespace blocksim;
@@ -25,7 +28,7 @@ namespace {
 
 struct Settings {
   std::string tuning_file, db, out = "out/tune_gains";
-  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs = 0;  // threads per process; 0: every core, under mpirun 1
   std::int64_t validate = 0;
 };
 
@@ -182,7 +185,7 @@ struct VariantOutcome {
 };
 
 VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant variant,
-                       TuningDatabase& db) {
+                       const CandidateRunner& runner, TuningDatabase& db) {
   const fs::path out(s.out);
   const std::string name = VariantName(variant);
   const int budget = tuning.options.global.evaluations + tuning.options.local.evaluations;
@@ -192,7 +195,7 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
                name.c_str(), tuning.parameters.size(), tuning.options.global.evaluations,
                tuning.options.local.evaluations, static_cast<long long>(runs_per_candidate));
   TuningLog log(variant, budget);
-  const TuneResult result = TuneVariant(tuning, variant, s.jobs, &db, std::ref(log));  // it keeps the best runs
+  const TuneResult result = TuneVariant(tuning, variant, runner, &db, std::ref(log));  // it keeps the best runs
   const bool drawn = WriteConvergence(out, tuning, variant, result);
   VariantOutcome outcome{variant, result.Found(), ""};
   std::ostringstream md;
@@ -227,7 +230,7 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
      << RunsTable(best_runs, tuning.study.num_joints()) << "\n";
   if (s.validate > 0) {
     const std::vector<TuningRun> validation =
-        ValidateCandidate(tuning, variant, best.values, s.validate, s.jobs, &db);
+        ValidateCandidate(tuning, variant, best.values, s.validate, runner, &db);
     WriteRunsCsv(out / (name + "_validation.csv"), validation, tuning.study.num_joints());
     md << "Validation on " << s.validate << " fresh plants and chain seeds:\n\n"
        << ValidationReport(tuning, validation, s.validate) << "\n";
@@ -238,9 +241,7 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
   return outcome;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv, const Ranks& ranks) {
   Settings s;
   CLI::App app(
       "Tunes the controller's gains of each variant of a tuning file on its evaluation set");
@@ -248,34 +249,50 @@ int main(int argc, char** argv) {
                  "the tuning file (YAML), e.g. studies/tune_realistic.yaml")
       ->required();
   app.add_option("--db", s.db, "the SQLite database (default: the file's database:)");
-  app.add_option("--jobs", s.jobs, "threads per evaluation (default: number of cores)")
-      ->capture_default_str();
+  app.add_option("--jobs", s.jobs, "threads per process (default: every core; under mpirun: 1)");
   app.add_option("--out", s.out, "output folder")->capture_default_str();
   app.add_option("--validate", s.validate,
                  "run each best candidate on N fresh plants and chain seeds of the validation "
                  "scenarios (459 bounds a failure rate of 1 % with 99 % confidence)");
   if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
 
+  // Every rank reads the tuning file; rank 0 alone opens the database and writes.
   TuningFile tuning;
   std::unique_ptr<TuningDatabase> db;
+  int status = 0;
   try {  // every argument is checked before anything runs
-    if (s.jobs < 1)
-      throw std::invalid_argument("--jobs " + std::to_string(s.jobs) + ": must be >= 1");
+    if (s.jobs < 0)
+      throw std::invalid_argument("--jobs " + std::to_string(s.jobs) + ": must be >= 0");
     if (s.validate < 0)
       throw std::invalid_argument("--validate " + std::to_string(s.validate) + ": must be >= 0");
     tuning = LoadTuningFile(s.tuning_file);
     if (s.db.empty()) s.db = tuning.study.database;
-    std::error_code ec;
-    if (const fs::path parent = fs::path(s.db).parent_path(); !parent.empty())
-      fs::create_directories(parent, ec);  // out/ on a fresh checkout; a failure: the open's
-    db = std::make_unique<TuningDatabase>(s.db, tuning);
-    fs::create_directories(s.out, ec);
-    if (ec)
-      throw std::runtime_error("cannot create output folder '" + s.out + "': " + ec.message());
+    if (ranks.owner()) {
+      std::error_code ec;
+      if (const fs::path parent = fs::path(s.db).parent_path(); !parent.empty())
+        fs::create_directories(parent, ec);  // out/ on a fresh checkout; a failure: the open's
+      db = std::make_unique<TuningDatabase>(s.db, tuning);
+      fs::create_directories(s.out, ec);
+      if (ec)
+        throw std::runtime_error("cannot create output folder '" + s.out + "': " + ec.message());
+    }
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    if (ranks.owner()) std::cerr << "error: " << e.what() << "\n";
+    status = 2;
   }
+  if ((status = ShareStatus(ranks, status)) != 0) return status;
+  const int threads = s.jobs > 0    ? s.jobs
+                      : ranks.mpi ? 1
+                                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (!ranks.owner()) {
+    ServeTuning(tuning);
+    return 0;
+  }
+  const CandidateRunner runner =
+      ranks.mpi ? RanksRunner(tuning, threads) : ThreadsRunner(tuning, threads);
+  if (ranks.mpi)
+    std::fprintf(stderr, "%d ranks, %d threads on rank 0 and 1 on each other\n", ranks.size,
+                 threads);
 
   std::ostringstream summary;
   summary << "# Tuning " << s.tuning_file << "\n\nDatabase " << s.db << "; " << tuning.study.sensors
@@ -284,15 +301,20 @@ int main(int argc, char** argv) {
   bool all_found = true;
   try {
     for (Variant v : tuning.study.variants) {
-      const VariantOutcome outcome = TuneOne(s, tuning, v, *db);
+      const VariantOutcome outcome = TuneOne(s, tuning, v, runner, *db);
       summary << outcome.text;
       all_found = all_found && outcome.found;
       WriteFileAtomically(fs::path(s.out) / "summary.md", summary.str());  // what is done so far
     }
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return AbortRanks(ranks, 2);  // the other ranks may be amid a candidate's runs
   }
+  if (ranks.mpi) ReleaseRanks();
   std::printf("wrote %s/summary.md\n", s.out.c_str());
   return all_found ? 0 : 1;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return RunOnRanks(argc, argv, Main); }

@@ -205,7 +205,7 @@ void BindTuningFile(py::module_& m) {
         py::gil_scoped_release release;
         std::unique_ptr<TuningDatabase> db;
         if (!database.empty()) db = std::make_unique<TuningDatabase>(database, tuning);
-        return TuneVariant(tuning, variant, threads, db.get());
+        return TuneVariant(tuning, variant, ThreadsRunner(tuning, threads), db.get());
       },
       "tuning"_a, "variant"_a, "threads"_a = 0, "database"_a = "",
       "the tuning file's search for one variant, its runs in C++ on `threads` threads; with a "
@@ -214,7 +214,8 @@ void BindTuningFile(py::module_& m) {
       "ValidateCandidate",
       [](const TuningFile& tuning, Variant variant, const std::vector<double>& values,
          std::int64_t samples, int threads) {
-        return ValidateCandidate(tuning, variant, values, samples, threads, nullptr);
+        return ValidateCandidate(tuning, variant, values, samples, ThreadsRunner(tuning, threads),
+                                 nullptr);
       },
       "tuning"_a, "variant"_a, "values"_a, "samples"_a, "threads"_a = 0,
       py::call_guard<py::gil_scoped_release>());

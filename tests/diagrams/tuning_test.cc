@@ -195,8 +195,9 @@ TEST(Tuning, ACandidatesRunsAreTheSameOnOneAndTwoThreads) {
   t.study.controller.laws.rho3.gain.setConstant(2841);
   t.study.controller.eta_w2.setConstant(50);
   const std::vector<double> values = {0.0018, 375};
-  const auto one = RunCandidate(t, Variant::kAfDsc, values, {"sine", "circle"}, 2, 11, 1);
-  const auto two = RunCandidate(t, Variant::kAfDsc, values, {"sine", "circle"}, 2, 11, 2);
+  const CandidateRuns candidate{Variant::kAfDsc, values, {"sine", "circle"}, 2, 11};
+  const auto one = ThreadsRunner(t, 1)(candidate, {}, {});
+  const auto two = ThreadsRunner(t, 2)(candidate, {}, {});
   ASSERT_EQ(one.size(), 4u);
   ASSERT_EQ(two.size(), 4u);
   for (std::size_t k = 0; k < one.size(); ++k) {
@@ -308,11 +309,11 @@ TEST_F(TuningDatabaseTest, AResumedSearchReadsBackWhatItStored) {
   TuneResult first;
   {
     TuningDatabase db(path_, t);
-    first = TuneVariant(t, Variant::kAfDsc, 2, &db);
+    first = TuneVariant(t, Variant::kAfDsc, ThreadsRunner(t, 2), &db);
   }
   TuningDatabase db(path_, t);
   int replayed = 0, ran = 0;
-  const TuneResult second = TuneVariant(t, Variant::kAfDsc, 2, &db, [&](const TuningProgress& p) {
+  const TuneResult second = TuneVariant(t, Variant::kAfDsc, ThreadsRunner(t, 2), &db, [&](const TuningProgress& p) {
     (p.replayed ? replayed : ran)++;
   });
   EXPECT_EQ(ran, 0);

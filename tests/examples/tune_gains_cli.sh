@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tune_gains end to end: bad input (exit 2, no database), a tuning on 2 threads and on 1 giving
-# the same evaluations and gains file byte for byte, a tuning killed with SIGKILL and resumed
+# the same evaluations and gains file byte for byte (and on 2 MPI ranks), a tuning killed with SIGKILL and resumed
 # (nothing run twice, nothing lost, the same gains as the uninterrupted one), another tuning
 # refused on the same database, and the outputs (gains, evaluations, figure, validation).
 set -u
@@ -38,7 +38,7 @@ expect_error() {  # expect_error PATTERN ARGS...
   [ "$rc" -eq 2 ] || fail "$* exited $rc, expected 2 ($err)"
   printf '%s\n' "$err" | grep -q -- "$pattern" || fail "$*: '$err' does not name '$pattern'"
 }
-expect_error "--jobs 0: must be >= 1" "$tuning" --jobs 0 --db "$scratch/a.sqlite" --out "$scratch/a"
+expect_error "--jobs -1: must be >= 0" "$tuning" --jobs -1 --db "$scratch/a.sqlite" --out "$scratch/a"
 expect_error "--validate -1: must be >= 0" "$tuning" --validate -1 --db "$scratch/b.sqlite" --out "$scratch/b"
 expect_error "cannot open tuning file" "$scratch/missing.yaml" --db "$scratch/c.sqlite" --out "$scratch/c"
 sed 's/upper: 0.01, log/upper: 0.0001, log/' "$tuning" >"$scratch/reversed.yaml"
@@ -80,6 +80,26 @@ fi
 "$bin" "$tuning" --jobs 1 --db "$scratch/one.sqlite" --out "$scratch/one" >/dev/null 2>&1 || fail "the 1-thread tuning failed"
 [ "$(dump "$scratch/one.sqlite")" = "$(dump "$scratch/two.sqlite")" ] || fail "1 and 2 threads stored different evaluations"
 cmp -s "$gains" "$scratch/one/realistic_AF_DSC.yaml" || fail "1 and 2 threads wrote different gains"
+
+# On 2 MPI ranks (rank 0 with 1 thread, rank 1): the same evaluations, validation and gains.
+# (OpenMPI refuses root unless told; told here only. Its allocations at exit are not ours to
+# report under AddressSanitizer.)
+if command -v mpirun >/dev/null && ldd "$bin" | grep -q libmpi; then
+  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+    mpirun -n 2 --oversubscribe "$bin" "$tuning" --db "$scratch/mpi.sqlite" --out "$scratch/mpi" --validate 3 \
+    >"$scratch/mpi.txt" 2>&1 || fail "mpirun -n 2 failed: $(tail -5 "$scratch/mpi.txt")"
+  grep -q "^2 ranks" "$scratch/mpi.txt" || fail "the MPI tuning did not use 2 ranks: $(cat "$scratch/mpi.txt")"
+  [ "$(dump "$scratch/mpi.sqlite")" = "$(dump "$scratch/two.sqlite")" ] || fail "2 MPI ranks stored other evaluations than threads"
+  validation() {
+    sqlite3 "$1" "SELECT variant, scenario, sample_index, seed, printf('%.17g %.17g %.17g', rms_q1_rad, rms_q2_rad,
+                  max_abs_error_rad), diverged, reason FROM validation ORDER BY 1, 2, 3"
+  }
+  [ "$(validation "$scratch/mpi.sqlite")" = "$(validation "$scratch/two.sqlite")" ] || fail "2 MPI ranks validated otherwise"
+  cmp -s "$gains" "$scratch/mpi/realistic_AF_DSC.yaml" || fail "2 MPI ranks wrote other gains"
+  echo "mpi: 2 ranks agree with threads"
+else
+  echo "mpi: skipped (no mpirun or built without MPI)"
+fi
 
 # Killed with SIGKILL after 3 evaluations, then resumed.
 "$bin" "$tuning" --jobs 2 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>&1 &
