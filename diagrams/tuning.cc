@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "diagrams/loop_analysis.h"
 #include "framework/format.h"
 #include "framework/random.h"
 #include "framework/yaml_fields.h"
@@ -84,7 +85,21 @@ std::vector<std::pair<std::string, std::string>> TuningFile::Identity() const {
                                      FormatNumber(options.local_tolerance));
   identity.emplace_back("objective",
                         std::string(NameOf(TuneMetricNames(), metric)) + " " + statistic.Name());
+  if (loop.Any()) {  // absent without bounds: a tuning without them keeps its identity
+    std::ostringstream bounds;
+    bounds << "at " << FormatNumber(loop.at_s) << " on";
+    for (const std::string& scenario : loop.scenarios) bounds << " " << scenario;
+    bounds << "; spectral radius <= " << FormatNumber(loop.max_spectral_radius)
+           << "; delay margin >= " << FormatNumber(loop.min_delay_margin_s)
+           << "; disk margin >= " << FormatNumber(loop.min_disk_margin);
+    identity.emplace_back("loop", bounds.str());
+  }
   return identity;
+}
+
+bool LoopBounds::Any() const {
+  return !std::isnan(max_spectral_radius) || !std::isnan(min_delay_margin_s) ||
+         !std::isnan(min_disk_margin);
 }
 
 std::string TunedGainsFileName(const std::string& sensors, Variant variant) {
@@ -237,25 +252,63 @@ class TuningReader {
     }
   }
 
-  std::vector<std::string> ValidateScenarios(const YAML::Node& node) const {
-    file_.CheckKeys(node, "validate", {"scenarios"});
-    const YAML::Node list = node["scenarios"];
-    if (!list) file_.Fail(node, "validate.scenarios", "missing");
-    if (!list.IsSequence() || list.size() == 0)
-      file_.Fail(list, "validate.scenarios", "must be a non-empty list");
+  // A non-empty list of scenario names, none twice.
+  std::vector<std::string> Scenarios(const YAML::Node& list, const std::string& key) const {
+    if (!list.IsSequence() || list.size() == 0) file_.Fail(list, key, "must be a non-empty list");
     std::vector<std::string> names;
     for (const auto& item : list) {
-      const std::string name = file_.Scalar<std::string>(item, "validate.scenarios", "a name");
+      const std::string name = file_.Scalar<std::string>(item, key, "a name");
       try {
         ScenarioByName(name);
       } catch (const std::invalid_argument& e) {
-        file_.Fail(item, "validate.scenarios", e.what());
+        file_.Fail(item, key, e.what());
       }
       if (std::find(names.begin(), names.end(), name) != names.end())
-        file_.Fail(item, "validate.scenarios", "'" + name + "' is listed twice");
+        file_.Fail(item, key, "'" + name + "' is listed twice");
       names.push_back(name);
     }
     return names;
+  }
+
+  std::vector<std::string> ValidateScenarios(const YAML::Node& node) const {
+    file_.CheckKeys(node, "validate", {"scenarios"});
+    if (!node["scenarios"]) file_.Fail(node, "validate.scenarios", "missing");
+    return Scenarios(node["scenarios"], "validate.scenarios");
+  }
+
+  // loop: {max_spectral_radius, min_delay_margin, min_disk_margin, scenarios, at}, a bound at
+  // least.
+  LoopBounds Loop(const YAML::Node& node, const Study& study) const {
+    file_.CheckKeys(node, "loop",
+                    {"max_spectral_radius", "min_delay_margin", "min_disk_margin", "scenarios", "at"});
+    LoopBounds loop;
+    for (auto [name, value] : {std::pair{"max_spectral_radius", &loop.max_spectral_radius},
+                               std::pair{"min_delay_margin", &loop.min_delay_margin_s},
+                               std::pair{"min_disk_margin", &loop.min_disk_margin}}) {
+      if (!node[name]) continue;
+      *value = file_.Number(node[name], std::string("loop.") + name);
+      if (!(*value > 0))
+        file_.Fail(node[name], std::string("loop.") + name, "must be > 0");
+    }
+    if (!loop.Any()) {
+      file_.Fail(node, "loop",
+                 "names no bound (max_spectral_radius, min_delay_margin, min_disk_margin)");
+    }
+    if (node["at"]) {
+      loop.at_s = file_.Number(node["at"], "loop.at");
+      if (!(loop.at_s >= 0)) file_.Fail(node["at"], "loop.at", "must be >= 0 (s on the run)");
+    }
+    loop.scenarios = node["scenarios"] ? Scenarios(node["scenarios"], "loop.scenarios")
+                                       : study.scenarios;
+    for (std::size_t i = 0; i < loop.scenarios.size(); ++i) {
+      const double duration = ScenarioByName(loop.scenarios[i]).duration_s;
+      if (loop.at_s >= duration) {
+        file_.Fail(node["at"], "loop.at",
+                   FormatNumber(loop.at_s) + " s is past the end of " + loop.scenarios[i] + " (" +
+                       FormatNumber(duration) + " s)");
+      }
+    }
+    return loop;
   }
 
  private:
@@ -270,7 +323,8 @@ TuningFile ParseTuningFile(const std::string& text, const std::string& source) {
   if (!root.IsMap())
     throw std::invalid_argument(source + ": a tuning file is a YAML map of settings");
   TuningFile t;
-  t.study = ReadStudySettings(file, {"parameters", "objective", "global", "local", "validate"});
+  t.study =
+      ReadStudySettings(file, {"parameters", "objective", "global", "local", "validate", "loop"});
   if (t.study.on_robot())
     file.Fail(root["robot"], "robot", "tuning runs the paper's arm (a robot's study has no chain)");
   if (!root["parameters"]) throw std::invalid_argument(source + ": key 'parameters': missing");
@@ -290,6 +344,7 @@ TuningFile ParseTuningFile(const std::string& text, const std::string& source) {
     for (const Scenario& s : AllScenarios()) all.push_back(s.name);
     return all;
   }();
+  if (root["loop"]) t.loop = r.Loop(root["loop"], t.study);
   return t;
 }
 
@@ -376,11 +431,45 @@ std::vector<TuningRun> RunEvaluationSet(const TuningFile& tuning, Variant varian
   return ThreadsRunner(tuning, threads)(EvaluationSet(tuning, variant, values), {}, {});
 }
 
+std::vector<TuningLoop> AnalyzeCandidateLoops(const TuningFile& tuning, Variant variant,
+                                              const std::vector<double>& values) {
+  std::vector<TuningLoop> loops;
+  if (!tuning.loop.Any()) return loops;
+  SampledPlant sampled;
+  ExperimentOptions options = CandidateOptions(tuning, values, tuning.study.seed, &sampled);
+  options.plant = tuning.study.plant;  // the nominal plant (the parameters are not the plant's)
+  LoopAnalysisOptions analysis;
+  analysis.at_s = tuning.loop.at_s;
+  for (const std::string& scenario : tuning.loop.scenarios) {
+    const auto start = std::chrono::steady_clock::now();
+    TuningLoop& loop = loops.emplace_back();
+    loop.scenario = scenario;
+    try {
+      const LoopAnalysis a = AnalyzeExperimentLoop(ScenarioByName(scenario), variant, options,
+                                                   analysis);
+      loop.loop_radius = a.stability.loop_radius;
+      if (a.stability.stable) {  // margins of an unstable loop are none
+        loop.delay_margin_s = std::numeric_limits<double>::infinity();
+        for (const LoopMargins& j : a.joints)
+          loop.delay_margin_s = std::min(loop.delay_margin_s, j.delay_margin_s);
+        loop.disk_margin = a.mimo.alpha;
+      }
+    } catch (const std::exception& e) {
+      loop.loop_radius = loop.delay_margin_s = loop.disk_margin =
+          std::numeric_limits<double>::quiet_NaN();
+      loop.error = e.what();
+    }
+    loop.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return loops;
+}
+
 std::uint64_t ValidationSeed(const TuningFile& tuning) {
   return Mix64(tuning.study.seed ^ 0x76616c6964617465);  // "validate"
 }
 
-TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& runs) {
+TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& runs,
+                     const std::vector<TuningLoop>& loops) {
   const ExperimentOptions defaults;
   TuneEvaluation e;
   e.constraint = -std::numeric_limits<double>::infinity();
@@ -410,6 +499,31 @@ TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& run
   }
   if (diverged > 1) e.note += " (and " + std::to_string(diverged - 1) + " more)";
   e.objective = tuning.statistic.Of(metrics);
+  const LoopBounds& bounds = tuning.loop;
+  for (const TuningLoop& loop : loops) {
+    std::vector<std::pair<double, std::string>> shortfalls;  // (constraint, what is wrong)
+    if (!loop.error.empty()) shortfalls.emplace_back(1.0, "no loop analysis: " + loop.error);
+    if (loop.error.empty() && !std::isnan(bounds.max_spectral_radius)) {
+      shortfalls.emplace_back(loop.loop_radius / bounds.max_spectral_radius - 1,
+                              "spectral radius " + FormatNumber(loop.loop_radius) + " > " +
+                                  FormatNumber(bounds.max_spectral_radius));
+    }
+    if (loop.error.empty() && !std::isnan(bounds.min_delay_margin_s)) {
+      shortfalls.emplace_back(1 - loop.delay_margin_s / bounds.min_delay_margin_s,
+                              "delay margin " + FormatNumber(loop.delay_margin_s) + " s < " +
+                                  FormatNumber(bounds.min_delay_margin_s) + " s");
+    }
+    if (loop.error.empty() && !std::isnan(bounds.min_disk_margin)) {
+      shortfalls.emplace_back(1 - loop.disk_margin / bounds.min_disk_margin,
+                              "disk margin " + FormatNumber(loop.disk_margin) + " < " +
+                                  FormatNumber(bounds.min_disk_margin));
+    }
+    for (const auto& [shortfall, what] : shortfalls) {
+      e.constraint = std::max(e.constraint, std::isnan(shortfall) ? 1.0 : shortfall);
+      if (shortfall > 0)
+        e.note += (e.note.empty() ? "" : "; ") + loop.scenario + " loop: " + what;
+    }
+  }
   return e;
 }
 

@@ -13,11 +13,15 @@
 //   global: {algorithm: direct_l, evaluations: 60}
 //   local: {algorithm: cobyla, evaluations: 40}
 //   validate: {scenarios: [sine, circle, circle_dist, sine_nograv]}
+//   loop: {min_disk_margin: 0.2, min_delay_margin: 0.003, max_spectral_radius: 0.9999,
+//          scenarios: [sine], at: 0}   # bounds on the loop analysis of the nominal plant
 //
 // A candidate whose run diverges is infeasible (Tune's constraint: how early the first run
-// stopped, or how near its largest error came to the divergence threshold), whatever its RMS.
+// stopped, or how near its largest error came to the divergence threshold), whatever its RMS;
+// so is one outside the `loop` bounds.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -51,6 +55,22 @@ struct TuningParameter : TuneParameter {
   bool relative = false;
 };
 
+/// Bounds on a candidate's loop analysis (diagrams/loop_analysis.h: the nominal plant, each
+/// scenario's loop linearized at `at_s` on the run): outside any of them it is infeasible. NaN:
+/// no bound.
+struct LoopBounds {
+  double at_s = 0;                     // default: the start state
+  std::vector<std::string> scenarios;  // default: the tuning's
+  /// The largest |multiplier| of the closed loop's modes that are not neutral (loop_radius).
+  double max_spectral_radius = std::numeric_limits<double>::quiet_NaN();
+  /// The least delay margin over the joints, each loop broken at its held voltage (s).
+  double min_delay_margin_s = std::numeric_limits<double>::quiet_NaN();
+  /// The MIMO disk margin α (all joints at once).
+  double min_disk_margin = std::numeric_limits<double>::quiet_NaN();
+
+  bool Any() const;
+};
+
 struct TuningFile {
   Study study;  // the evaluation set and the plant, controller and chain around the candidates
   std::vector<TuningParameter> parameters;
@@ -58,6 +78,7 @@ struct TuningFile {
   TuneMetric metric = TuneMetric::kRms;
   TuneStatistic statistic;
   std::vector<std::string> validate_scenarios;  // --validate's; default: every scenario
+  LoopBounds loop;
 
   /// What makes two tunings the same (their stored evaluations reusable): the study's identity,
   /// the parameters, the stages and the objective.
@@ -130,14 +151,31 @@ CandidateRunner ThreadsRunner(const TuningFile& tuning, int threads);
 /// The evaluation set's runs of `values` on `threads` threads.
 std::vector<TuningRun> RunEvaluationSet(const TuningFile& tuning, Variant variant,
                                         const std::vector<double>& values, int threads);
+/// A candidate's loop analysis on one scenario: what the bounds are checked on.
+struct TuningLoop {
+  std::string scenario;
+  double loop_radius = 0;     // Stability::loop_radius
+  double delay_margin_s = 0;  // the least over the joints; 0 if the closed loop is unstable
+  double disk_margin = 0;     // the MIMO α; 0 if the closed loop is unstable
+  std::string error;          // why there is no analysis (the run stopped before `at`, …)
+  double wall_s = 0;
+};
+
+/// The loop analyses the tuning's bounds ask for (none without bounds), on the nominal plant
+/// with the candidate's values, one per loop scenario. Nothing is thrown: a failure is `error`.
+std::vector<TuningLoop> AnalyzeCandidateLoops(const TuningFile& tuning, Variant variant,
+                                              const std::vector<double>& values);
+
 /// The base seed of --validate's fresh plants and chains (never the evaluation set's).
 std::uint64_t ValidationSeed(const TuningFile& tuning);
 
-/// The candidate's objective (the statistic of the metric over the runs) and its constraint:
-/// for a diverged run the fraction of the run it did not reach, (T − t_stop)/(T + pre-roll) > 0;
-/// otherwise its largest error over the divergence threshold, minus one (< 0); the largest over
-/// the runs.
-TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& runs);
+/// The candidate's objective (the statistic of the metric over the runs) and its constraint, the
+/// largest of: for a diverged run the fraction of the run it did not reach, (T − t_stop)/(T +
+/// pre-roll) > 0; for a completed one its largest error over the divergence threshold, minus
+/// one (< 0); for each loop and bound its shortfall relative to the bound (radius/max − 1,
+/// 1 − margin/min; 1 for an analysis that failed).
+TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& runs,
+                     const std::vector<TuningLoop>& loops = {});
 
 /// `values` as a parameter file (ExperimentOptions' YAML, only the fields tuned, each whole),
 /// for reproduce_paper --params or --tuned-gains; `header` comes first as comments.

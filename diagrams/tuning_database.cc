@@ -9,7 +9,7 @@ namespace blocksim {
 
 namespace {
 const char* kInUse = "one tuning at a time per database (wait for it, or use another --db)";
-const std::vector<std::string> kTables = {"evaluations", "runs", "tuning", "validation"};
+const std::vector<std::string> kTables = {"evaluations", "loops", "runs", "tuning", "validation"};
 }  // namespace
 
 TuningDatabase::TuningDatabase(const std::string& path, const TuningFile& tuning)
@@ -54,8 +54,13 @@ void TuningDatabase::CreateTables() {
         (key.empty() ? std::string() : "evaluation, ") + "scenario, sample_index))";
     return sql;
   };
+  const std::string loops =
+      "CREATE TABLE loops (variant TEXT NOT NULL, evaluation INTEGER NOT NULL, scenario TEXT NOT "
+      "NULL, loop_radius REAL, delay_margin_s REAL, disk_margin REAL, error TEXT NOT NULL, wall_s "
+      "REAL NOT NULL, PRIMARY KEY (variant, evaluation, scenario))";
   file_.Exec("BEGIN IMMEDIATE; " + evaluations + "; " +
-             runs("runs", "evaluation INTEGER NOT NULL, ") + "; " + runs("validation", "") + ";");
+             runs("runs", "evaluation INTEGER NOT NULL, ") + "; " + runs("validation", "") + "; " +
+             loops + ";");
   file_.CreateSettings("tuning", tuning_.Identity());
   file_.Exec("COMMIT");
 }
@@ -110,6 +115,23 @@ void TuningDatabase::Insert(Variant variant, const StoredEvaluation& e) {
     insert.Bind(i++, e.wall_s);
     insert.Step();
     for (const TuningRun& r : e.runs) InsertRun("runs", variant, rec.index, r);
+    for (const TuningLoop& l : e.loops) {
+      SqliteStatement loop(file_.db(),
+                           "INSERT INTO loops (variant, evaluation, scenario, loop_radius, "
+                           "delay_margin_s, disk_margin, error, wall_s) VALUES (?, ?, ?, ?, ?, ?, "
+                           "?, ?)",
+                           file_.path());
+      int k = 1;
+      loop.Bind(k++, VariantName(variant));
+      loop.Bind(k++, static_cast<std::int64_t>(rec.index));
+      loop.Bind(k++, l.scenario);
+      loop.Bind(k++, l.loop_radius);
+      loop.Bind(k++, l.delay_margin_s);
+      loop.Bind(k++, l.disk_margin);
+      loop.Bind(k++, l.error);
+      loop.Bind(k++, l.wall_s);
+      loop.Step();
+    }
     file_.Exec("COMMIT");
   } catch (...) {
     file_.Exec("ROLLBACK");
@@ -145,6 +167,26 @@ std::vector<TuningRun> TuningDatabase::ReadRuns(const std::string& table, Varian
   return runs;
 }
 
+std::vector<TuningLoop> TuningDatabase::ReadLoops(Variant variant, int evaluation) const {
+  SqliteStatement read(file_.db(),
+                       "SELECT scenario, loop_radius, delay_margin_s, disk_margin, error, wall_s "
+                       "FROM loops WHERE variant = ? AND evaluation = ? ORDER BY rowid",
+                       file_.path());
+  read.Bind(1, VariantName(variant));
+  read.Bind(2, static_cast<std::int64_t>(evaluation));
+  std::vector<TuningLoop> loops;
+  while (read.Step()) {
+    TuningLoop& l = loops.emplace_back();
+    l.scenario = read.Text(0);
+    l.loop_radius = read.Real(1);
+    l.delay_margin_s = read.Real(2);
+    l.disk_margin = read.Real(3);
+    l.error = read.Text(4);
+    l.wall_s = read.Real(5);
+  }
+  return loops;
+}
+
 std::map<int, StoredEvaluation> TuningDatabase::Evaluations(Variant variant) const {
   std::string sql = "SELECT evaluation, stage";
   for (const auto& c : parameter_columns_) sql += ", " + QuotedName(c);
@@ -165,7 +207,10 @@ std::map<int, StoredEvaluation> TuningDatabase::Evaluations(Variant variant) con
     e.wall_s = read.Real(c++);
     stored[e.record.index] = std::move(e);
   }
-  for (auto& [index, e] : stored) e.runs = ReadRuns("runs", variant, index);
+  for (auto& [index, e] : stored) {
+    e.runs = ReadRuns("runs", variant, index);
+    e.loops = ReadLoops(variant, index);
+  }
   return stored;
 }
 
@@ -203,9 +248,10 @@ TuneResult TuneVariant(const TuningFile& tuning, Variant variant, const Candidat
     const auto start = std::chrono::steady_clock::now();
     latest = StoredEvaluation{};
     latest.runs = runner(EvaluationSet(tuning, variant, values), {}, {});
+    latest.loops = AnalyzeCandidateLoops(tuning, variant, values);
     latest.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     replayed = false;
-    return Score(tuning, latest.runs);
+    return Score(tuning, latest.runs, latest.loops);
   };
   const auto on_record = [&](const TuneResult& result) {
     latest.record = result.records.back();

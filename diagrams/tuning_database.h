@@ -3,7 +3,8 @@
 // (TuningFile::Identity), `evaluations` one row per evaluated candidate of a variant — its index,
 // stage, the parameters' values, objective, constraint, feasibility, note, wall time — and
 // `runs` that candidate's runs (scenario, sample, seed, RMS per joint, largest |e|, diverged,
-// stop time, reason), stored together in one transaction: a tuning killed at any moment keeps
+// stop time, reason) and `loops` its loop analyses (with loop bounds), stored together in one
+// transaction: a tuning killed at any moment keeps
 // every evaluation it finished, and run again replays them (TuneVariant) without running them.
 // `validation` holds --validate's runs of a variant's best candidate, each as it finishes.
 // A database of a tuning with other settings is refused naming what differs; one TuningDatabase
@@ -21,6 +22,7 @@ namespace blocksim {
 struct StoredEvaluation {
   TuneRecord record;
   std::vector<TuningRun> runs;
+  std::vector<TuningLoop> loops;  // with the tuning's loop bounds only
   double wall_s = 0;
 };
 
@@ -42,6 +44,7 @@ class TuningDatabase {
   void InsertRun(const std::string& table, Variant variant, int evaluation, const TuningRun& run);
   std::vector<TuningRun> ReadRuns(const std::string& where_sql, Variant variant,
                                   int evaluation) const;
+  std::vector<TuningLoop> ReadLoops(Variant variant, int evaluation) const;
 
   SqliteFile file_;
   const TuningFile& tuning_;
@@ -57,7 +60,7 @@ struct TuningProgress {
 };
 
 /// Tunes `variant`: Tune over the tuning's parameters, each candidate's evaluation set made by
-/// `runner` and scored (Score) — or, when `database` holds that evaluation already, read back
+/// `runner`, its loops analysed (AnalyzeCandidateLoops) and scored (Score) — or, when `database` holds that evaluation already, read back
 /// from it (refused, naming it, if the stored candidate's values are not those the search asks
 /// for now) — each new one stored as it finishes.
 TuneResult TuneVariant(const TuningFile& tuning, Variant variant, const CandidateRunner& runner,

@@ -170,7 +170,23 @@ void BindTuningFile(py::module_& m) {
       .def_readonly("stop_time_s", &TuningRun::stop_time_s)
       .def_readonly("reason", &TuningRun::reason)
       .def_readonly("wall_s", &TuningRun::wall_s);
+  py::class_<TuningLoop>(m, "TuningLoop")
+      .def_readonly("scenario", &TuningLoop::scenario)
+      .def_readonly("loop_radius", &TuningLoop::loop_radius)
+      .def_readonly("delay_margin_s", &TuningLoop::delay_margin_s)
+      .def_readonly("disk_margin", &TuningLoop::disk_margin)
+      .def_readonly("error", &TuningLoop::error)
+      .def_readonly("wall_s", &TuningLoop::wall_s);
+  py::class_<LoopBounds>(m, "LoopBounds")
+      .def(py::init<>())
+      .def_readwrite("at_s", &LoopBounds::at_s)
+      .def_readwrite("scenarios", &LoopBounds::scenarios)
+      .def_readwrite("max_spectral_radius", &LoopBounds::max_spectral_radius)
+      .def_readwrite("min_delay_margin_s", &LoopBounds::min_delay_margin_s)
+      .def_readwrite("min_disk_margin", &LoopBounds::min_disk_margin)
+      .def("Any", &LoopBounds::Any);
   py::class_<TuningFile>(m, "TuningFile")
+      .def_readwrite("loop", &TuningFile::loop)
       .def_readonly("parameters", &TuningFile::parameters)
       .def_readwrite("options", &TuningFile::options)
       .def_readonly("metric", &TuningFile::metric)
@@ -196,7 +212,9 @@ void BindTuningFile(py::module_& m) {
       "tuning"_a, "values"_a, "seed"_a);
   m.def("RunEvaluationSet", &RunEvaluationSet, "tuning"_a, "variant"_a, "values"_a, "threads"_a = 0,
         py::call_guard<py::gil_scoped_release>());
-  m.def("Score", &Score, "tuning"_a, "runs"_a);
+  m.def("Score", &Score, "tuning"_a, "runs"_a, "loops"_a = std::vector<TuningLoop>{});
+  m.def("AnalyzeCandidateLoops", &AnalyzeCandidateLoops, "tuning"_a, "variant"_a, "values"_a,
+        py::call_guard<py::gil_scoped_release>());
   m.def("GainsYaml", &GainsYaml, "tuning"_a, "values"_a, "header"_a = "");
   m.def("FailureBound", &FailureBound, "runs"_a, "beta"_a);
   m.def(

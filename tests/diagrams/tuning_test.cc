@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "diagrams/loop_analysis.h"
 #include "diagrams/params_files.h"
 #include "diagrams/tuning_database.h"
 
@@ -75,6 +76,23 @@ TEST(Tuning, ReadsItsSettings) {
   EXPECT_EQ(o.controller.k1[1], 42);
   EXPECT_TRUE(o.sensors.encoders);
   EXPECT_NE(o.plant.arm.links[0].mass_kg, ScorbotParams::Paper().arm.links[0].mass_kg);
+  // Loop bounds: none unless asked for, and then part of what makes the tuning the same.
+  EXPECT_FALSE(t.loop.Any());
+  const auto has_loop = [](const TuningFile& f) {
+    for (const auto& [key, value] : f.Identity())
+      if (key == "loop") return true;
+    return false;
+  };
+  EXPECT_FALSE(has_loop(t));
+  const TuningFile bounded = ParseTuningFile(
+      std::string(kTuning) + "loop: {min_disk_margin: 0.2, min_delay_margin: 0.003, at: 1.5}\n",
+      "t.yaml");
+  EXPECT_EQ(bounded.loop.min_disk_margin, 0.2);
+  EXPECT_EQ(bounded.loop.min_delay_margin_s, 0.003);
+  EXPECT_TRUE(std::isnan(bounded.loop.max_spectral_radius));
+  EXPECT_EQ(bounded.loop.at_s, 1.5);
+  EXPECT_EQ(bounded.loop.scenarios, std::vector<std::string>{"sine"});  // the tuning's
+  EXPECT_TRUE(has_loop(bounded));
 }
 
 // A relative parameter multiplies each entry of the controller's value, keeping its sign.
@@ -131,6 +149,16 @@ TEST(Tuning, BadFilesStopNamingTheFileTheLineAndTheKey) {
   ExpectTuningError(t + "validate: {scenarios: [sine, square]}\n",
                     "bad.yaml:13: key 'validate.scenarios': unknown scenario 'square'");
   ExpectTuningError(t + "paramters: []\n", "bad.yaml:13: key 'paramters': unknown key");
+  ExpectTuningError(t + "loop: {scenarios: [sine]}\n",
+                    "bad.yaml:13: key 'loop': names no bound (max_spectral_radius, "
+                    "min_delay_margin, min_disk_margin)");
+  ExpectTuningError(t + "loop: {min_disk_margin: -0.1}\n",
+                    "bad.yaml:13: key 'loop.min_disk_margin': must be > 0");
+  ExpectTuningError(t + "loop: {min_disk_margin: 0.2, at: 30}\n",
+                    "bad.yaml:13: key 'loop.at': 30 s is past the end of sine (20 s)");
+  ExpectTuningError(t + "loop: {min_disk: 0.2}\n", "bad.yaml:13: key 'loop.min_disk': unknown key");
+  ExpectTuningError(t + "loop: {min_disk_margin: 0.2, scenarios: [sine, sine]}\n",
+                    "bad.yaml:13: key 'loop.scenarios': 'sine' is listed twice");
   ExpectTuningError(Replace(t, "sensors: realistic", "sensors: sonar"),
                     "bad.yaml:5: key 'sensors': unknown");
   ExpectTuningError(Replace(t, "parameters:\n", "parameterz:\n"), "key 'parameterz': unknown key");
@@ -185,6 +213,102 @@ TEST(Tuning, ScoresTheObjectiveAndTheConstraintByHand) {
   EXPECT_DOUBLE_EQ(e.constraint, (20.0 - 11.0) / (20.0 + 2.0));
   EXPECT_FALSE(e.Feasible());
   EXPECT_THAT(e.note, HasSubstr("sine sample 0: |e1| > 0.5"));
+}
+
+TuningLoop MadeLoop(std::string scenario, double radius, double delay_margin_s, double disk) {
+  TuningLoop l;
+  l.scenario = std::move(scenario);
+  l.loop_radius = radius;
+  l.delay_margin_s = delay_margin_s;
+  l.disk_margin = disk;
+  return l;
+}
+
+// Each loop bound adds its shortfall relative to the bound: radius/max − 1, 1 − margin/min.
+TEST(Tuning, ScoresTheLoopBoundsByHand) {
+  TuningFile t = ParseTuningFile(kTuning, "t.yaml");
+  t.loop.max_spectral_radius = 0.999;
+  t.loop.min_delay_margin_s = 0.004;
+  t.loop.min_disk_margin = 0.2;
+  const std::vector<TuningRun> fine = {MadeRun("sine", 1e-4, 3e-4, 0.05, false, 20)};
+  const double runs_constraint = 0.05 / 0.5 - 1;  // −0.9
+
+  // Inside every bound: the runs' constraint, or a loop's larger (still negative) one.
+  TuneEvaluation e = Score(t, fine, {MadeLoop("sine", 0.99, 0.04, 0.5)});
+  EXPECT_DOUBLE_EQ(e.constraint, std::max({runs_constraint, 0.99 / 0.999 - 1, 1 - 0.04 / 0.004,
+                                           1 - 0.5 / 0.2}));
+  EXPECT_TRUE(e.Feasible());
+  EXPECT_EQ(e.note, "");
+  // |L| < 1 everywhere: an infinite delay margin is no shortfall.
+  EXPECT_TRUE(Score(t, fine, {MadeLoop("sine", 0.99, INFINITY, 0.5)}).Feasible());
+
+  // The disk margin at half its bound: 1 − 0.1/0.2 = 0.5, named in the note.
+  e = Score(t, fine, {MadeLoop("sine", 0.99, 0.04, 0.5), MadeLoop("circle", 0.99, 0.04, 0.1)});
+  EXPECT_DOUBLE_EQ(e.constraint, 0.5);
+  EXPECT_FALSE(e.Feasible());
+  EXPECT_EQ(e.note, "circle loop: disk margin 0.1 < 0.2");
+  EXPECT_EQ(e.objective, Score(t, fine).objective);  // the loops leave the objective alone
+
+  // A radius just past its bound, and a delay margin short by a quarter.
+  e = Score(t, fine, {MadeLoop("sine", 1.000998, 0.003, 0.5)});
+  EXPECT_NEAR(e.constraint, 0.25, 1e-12);
+  EXPECT_THAT(e.note, HasSubstr("spectral radius 1.000998 > 0.999"));
+  EXPECT_THAT(e.note, HasSubstr("delay margin 0.003 s < 0.004 s"));
+
+  // No analysis (the run stopped before `at`): infeasible, saying why.
+  TuningLoop failed = MadeLoop("sine", NAN, NAN, NAN);
+  failed.error = "the run stopped at t = 0.4 s";
+  e = Score(t, fine, {failed});
+  EXPECT_EQ(e.constraint, 1);
+  EXPECT_EQ(e.note, "sine loop: no loop analysis: the run stopped at t = 0.4 s");
+}
+
+// The candidate's loop is the experiment's loop on the nominal plant with the candidate's values
+// set by hand: the same analysis, number for number; a run that cannot reach `at` is an error.
+TEST(Tuning, AnalysesTheCandidatesLoopOnTheNominalPlant) {
+  TuningFile t = ParseTuningFile(kTuning, "t.yaml");
+  t.study.controller.tau3.setConstant(0.0011);  // gains that track under the chain
+  t.study.controller.laws.rho3.gain.setConstant(2841);
+  t.study.controller.eta_w2.setConstant(50);
+  t.loop.min_disk_margin = 0.1;
+  t.loop.scenarios = {"sine"};
+  const std::vector<double> values = {0.0018, 375};
+  const std::vector<TuningLoop> loops = AnalyzeCandidateLoops(t, Variant::kAfDsc, values);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_EQ(loops[0].error, "");
+
+  SampledPlant sampled;
+  ExperimentOptions by_hand;
+  by_hand.backend = t.study.backend;
+  by_hand.plant = t.study.plant;  // nominal: the uncertainty is not sampled
+  by_hand.simulator = t.study.simulator;
+  // The chain's noise of the evaluation set's seed (the loop is taken after the noisy pre-roll).
+  by_hand.random_seed = CandidateOptions(t, values, t.study.seed, &sampled).random_seed;
+  by_hand.controller = t.study.controller;
+  by_hand.controller.tau2.setConstant(0.0018);
+  by_hand.controller.k1[1] = 375;
+  by_hand.sensors = SensorOptions::ByName("realistic");
+  by_hand.estimates_log_period_s = 0;
+  by_hand.w2_log_period_s = 0;
+  const LoopAnalysis a = AnalyzeExperimentLoop(ScenarioByName("sine"), Variant::kAfDsc, by_hand);
+  ASSERT_TRUE(a.stability.stable);
+  EXPECT_EQ(loops[0].loop_radius, a.stability.loop_radius);
+  EXPECT_EQ(loops[0].disk_margin, a.mimo.alpha);
+  EXPECT_EQ(loops[0].delay_margin_s,
+            std::min(a.joints[0].delay_margin_s, a.joints[1].delay_margin_s));
+  EXPECT_GT(loops[0].disk_margin, 0);
+
+  // CONTROL.md's gains (ς2 = 2 ms, K1 = 300) diverge on the sine under the chain: the run does
+  // not reach a time near its end.
+  TuningFile diverging = ParseTuningFile(kTuning, "t.yaml");
+  diverging.loop = t.loop;
+  diverging.loop.at_s = 19.5;
+  const std::vector<TuningLoop> none =
+      AnalyzeCandidateLoops(diverging, Variant::kAfDsc, {0.002, 300});
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_NE(none[0].error, "");
+  EXPECT_TRUE(std::isnan(none[0].disk_margin));
+  EXPECT_EQ(Score(diverging, {}, none).constraint, 1);
 }
 
 // Sample i's plant is the same in every scenario, and the runs do not depend on the threads.
@@ -259,6 +383,9 @@ TEST_F(TuningDatabaseTest, StoresEvaluationsExactlyAndRefusesAnotherTuning) {
   e.runs = {MadeRun("sine", 1.0 / 3, NAN, 0.01, false, 20), MadeRun("sine", 1, 2, 0.6, true, -1.5)};
   e.runs[1].sample_index = 1;
   e.runs[1].seed = 0xfedcba9876543210ull;  // all 64 bits
+  e.loops = {MadeLoop("sine", 0.9990000000000001, INFINITY, 1.0 / 3),
+             MadeLoop("circle", NAN, NAN, NAN)};
+  e.loops[1].error = "the run stopped";
   e.wall_s = 2.5;
   {
     TuningDatabase db(path_, t);
@@ -281,6 +408,13 @@ TEST_F(TuningDatabaseTest, StoresEvaluationsExactlyAndRefusesAnotherTuning) {
   EXPECT_EQ(back.runs[1].seed, 0xfedcba9876543210ull);
   EXPECT_TRUE(back.runs[1].diverged);
   EXPECT_EQ(back.runs[1].stop_time_s, -1.5);
+  ASSERT_EQ(back.loops.size(), 2u);
+  EXPECT_EQ(back.loops[0].scenario, "sine");
+  EXPECT_EQ(back.loops[0].loop_radius, 0.9990000000000001);
+  EXPECT_EQ(back.loops[0].delay_margin_s, INFINITY);
+  EXPECT_EQ(back.loops[0].disk_margin, 1.0 / 3);
+  EXPECT_TRUE(std::isnan(back.loops[1].disk_margin));
+  EXPECT_EQ(back.loops[1].error, "the run stopped");
   EXPECT_TRUE(db.Evaluations(Variant::kAfDsmc).empty());
 }
 
@@ -299,11 +433,14 @@ TEST_F(TuningDatabaseTest, RefusesAnotherTuningsDatabaseNamingWhatDiffers) {
   }
 }
 
-// A search that stored its evaluations replays them: the same records, none run again.
+// A search that stored its evaluations replays them: the same records, none run again; with
+// loop bounds, each evaluation's score is that of its stored runs and loops.
 TEST_F(TuningDatabaseTest, AResumedSearchReadsBackWhatItStored) {
   TuningFile t = ParseTuningFile(kTuning, "t.yaml");
   t.study.samples_per_cell = 1;
   t.study.controller.laws.rho3.gain.setConstant(2841);  // some candidates track
+  t.loop.min_disk_margin = 0.05;
+  t.loop.scenarios = {"sine"};
   t.options.global.evaluations = 3;
   t.options.local.evaluations = 2;
   TuneResult first;
@@ -326,7 +463,14 @@ TEST_F(TuningDatabaseTest, AResumedSearchReadsBackWhatItStored) {
     EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << k;  // NaN: no objective either time
   }
   EXPECT_EQ(second.best, first.best);
-  EXPECT_EQ(db.Evaluations(Variant::kAfDsc).size(), first.records.size());
+  const auto stored = db.Evaluations(Variant::kAfDsc);
+  EXPECT_EQ(stored.size(), first.records.size());
+  for (const auto& [index, e] : stored) {
+    ASSERT_EQ(e.loops.size(), 1u) << index;
+    const TuneEvaluation again = Score(t, e.runs, e.loops);
+    EXPECT_EQ(again.constraint, e.record.evaluation.constraint) << index;
+    EXPECT_EQ(again.note, e.record.evaluation.note) << index;
+  }
 }
 
 }  // namespace

@@ -143,3 +143,24 @@ def test_the_tuning_file_front_end_runs_in_cpp_and_replays_its_database(tmp_path
     validation = b.ValidateCandidate(t, b.Variant.kAfDsc, first.Best().values, 1, threads=1)
     assert len(validation) == len(t.validate_scenarios)
     assert b.FailureBound(459, 0.01) <= 0.01 < b.FailureBound(458, 0.01)
+
+
+def test_loop_bounds_make_a_candidate_infeasible_by_its_margins():
+    t = b.ParseTuningFile(TUNING + "loop: {min_disk_margin: 0.05, scenarios: [sine]}\n", "t.yaml")
+    assert t.loop.Any() and t.loop.min_disk_margin == 0.05 and t.loop.scenarios == ["sine"]
+    assert math.isnan(t.loop.max_spectral_radius) and math.isnan(t.loop.min_delay_margin_s)
+    assert t.loop.at_s == 0
+    assert "loop" in dict(t.Identity())
+    loops = b.AnalyzeCandidateLoops(t, b.Variant.kAfDsc, [0.002, 400])
+    assert len(loops) == 1 and loops[0].scenario == "sine" and loops[0].error == ""
+    loop = loops[0]
+    assert 0 < loop.loop_radius < 1 and loop.disk_margin > 0 and loop.delay_margin_s > 0
+    assert loop.wall_s > 0
+    runs = b.RunEvaluationSet(t, b.Variant.kAfDsc, [0.002, 400], threads=1)
+    # A bound twice the margin found: short by half of it.
+    t.loop.min_disk_margin = 2 * loop.disk_margin
+    score = b.Score(t, runs, loops)
+    assert score.constraint == pytest.approx(0.5) and not score.Feasible()
+    assert "sine loop: disk margin" in score.note
+    t.loop = b.LoopBounds()  # no bounds: the loops are not asked for
+    assert not t.loop.Any() and b.AnalyzeCandidateLoops(t, b.Variant.kAfDsc, [0.002, 400]) == []
