@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -468,6 +469,14 @@ std::uint64_t ValidationSeed(const TuningFile& tuning) {
   return Mix64(tuning.study.seed ^ 0x76616c6964617465);  // "validate"
 }
 
+namespace {
+std::string Short(double value) {  // six digits: a radius near 1 keeps its distance from it
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+}  // namespace
+
 TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& runs,
                      const std::vector<TuningLoop>& loops) {
   const ExperimentOptions defaults;
@@ -505,18 +514,18 @@ TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& run
     if (!loop.error.empty()) shortfalls.emplace_back(1.0, "no loop analysis: " + loop.error);
     if (loop.error.empty() && !std::isnan(bounds.max_spectral_radius)) {
       shortfalls.emplace_back(loop.loop_radius / bounds.max_spectral_radius - 1,
-                              "spectral radius " + FormatNumber(loop.loop_radius) + " > " +
-                                  FormatNumber(bounds.max_spectral_radius));
+                              "spectral radius " + Short(loop.loop_radius) + " > " +
+                                  Short(bounds.max_spectral_radius));
     }
     if (loop.error.empty() && !std::isnan(bounds.min_delay_margin_s)) {
       shortfalls.emplace_back(1 - loop.delay_margin_s / bounds.min_delay_margin_s,
-                              "delay margin " + FormatNumber(loop.delay_margin_s) + " s < " +
-                                  FormatNumber(bounds.min_delay_margin_s) + " s");
+                              "delay margin " + Short(loop.delay_margin_s) + " s < " +
+                                  Short(bounds.min_delay_margin_s) + " s");
     }
     if (loop.error.empty() && !std::isnan(bounds.min_disk_margin)) {
       shortfalls.emplace_back(1 - loop.disk_margin / bounds.min_disk_margin,
-                              "disk margin " + FormatNumber(loop.disk_margin) + " < " +
-                                  FormatNumber(bounds.min_disk_margin));
+                              "disk margin " + Short(loop.disk_margin) + " < " +
+                                  Short(bounds.min_disk_margin));
     }
     for (const auto& [shortfall, what] : shortfalls) {
       e.constraint = std::max(e.constraint, std::isnan(shortfall) ? 1.0 : shortfall);

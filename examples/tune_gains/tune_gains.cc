@@ -40,7 +40,7 @@ class TuningLog {
 
   void operator()(const TuningProgress& p) {
     const TuneRecord& rec = p.evaluation.record;
-    if (p.result.best == rec.index) best_runs_ = p.evaluation.runs;
+    if (p.result.best == rec.index) best_ = p.evaluation;
     if (p.replayed) {
       ++replayed_;
       return;
@@ -63,16 +63,33 @@ class TuningLog {
                  replayed_ ? (", " + std::to_string(replayed_) + " read back").c_str() : "");
   }
 
-  /// The runs of the best candidate so far.
-  const std::vector<TuningRun>& best_runs() const { return best_runs_; }
+  /// The best candidate so far: its runs and loops.
+  const StoredEvaluation& best() const { return best_; }
 
  private:
   std::string variant_;
   int budget_;
   int run_ = 0, replayed_ = 0;
-  std::vector<TuningRun> best_runs_;
+  StoredEvaluation best_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
 };
+
+std::string LoopsTable(const std::vector<TuningLoop>& loops) {
+  std::ostringstream md;
+  md << "| scenario | spectral radius | delay margin (ms) | disk margin |\n|---|---|---|---|\n";
+  for (const TuningLoop& l : loops) {
+    md << "| " << l.scenario << " | ";
+    if (!l.error.empty()) {
+      md << "no analysis: " << l.error << " | | |\n";
+      continue;
+    }
+    char row[96];
+    std::snprintf(row, sizeof row, "%.6f | %.2f | %.3f |\n", l.loop_radius, 1e3 * l.delay_margin_s,
+                  l.disk_margin);
+    md << row;
+  }
+  return md.str();
+}
 
 std::string RunsTable(const std::vector<TuningRun>& runs, int joints) {
   std::ostringstream md;
@@ -205,7 +222,8 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
         result.records.begin(), result.records.end(), [](const TuneRecord& a, const TuneRecord& b) {
           return a.evaluation.constraint < b.evaluation.constraint;
         });
-    md << ", none feasible: every candidate had a run diverge. Nearest (#" << nearest->index << ", "
+    md << ", none feasible: every candidate had a run diverge"
+       << (tuning.loop.Any() ? " or a loop outside its bounds" : "") << ". Nearest (#" << nearest->index << ", "
        << ParameterList(tuning, nearest->values) << "): " << nearest->evaluation.note << "\n\n";
     outcome.text = md.str();
     std::cout << outcome.text;
@@ -224,10 +242,14 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
          << " " << Sci(best.evaluation.objective) << " rad over " << runs_per_candidate << " runs.";
   const fs::path gains = out / tuning.GainsFileName(variant);
   WriteFileAtomically(gains, GainsYaml(tuning, best.values, header.str()));
-  const std::vector<TuningRun>& best_runs = log.best_runs();
+  const std::vector<TuningRun>& best_runs = log.best().runs;
   WriteRunsCsv(out / (name + "_best_runs.csv"), best_runs, tuning.study.num_joints());
   md << "Its runs (the evaluation set):\n\n"
      << RunsTable(best_runs, tuning.study.num_joints()) << "\n";
+  if (tuning.loop.Any()) {
+    md << "Its loop on the nominal plant at t = " << FormatNumber(tuning.loop.at_s) << " s:\n\n"
+       << LoopsTable(log.best().loops) << "\n";
+  }
   if (s.validate > 0) {
     const std::vector<TuningRun> validation =
         ValidateCandidate(tuning, variant, best.values, s.validate, runner, &db);

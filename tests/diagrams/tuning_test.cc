@@ -250,9 +250,9 @@ TEST(Tuning, ScoresTheLoopBoundsByHand) {
   EXPECT_EQ(e.objective, Score(t, fine).objective);  // the loops leave the objective alone
 
   // A radius just past its bound, and a delay margin short by a quarter.
-  e = Score(t, fine, {MadeLoop("sine", 1.000998, 0.003, 0.5)});
+  e = Score(t, fine, {MadeLoop("sine", 1.00099, 0.003, 0.5)});
   EXPECT_NEAR(e.constraint, 0.25, 1e-12);
-  EXPECT_THAT(e.note, HasSubstr("spectral radius 1.000998 > 0.999"));
+  EXPECT_THAT(e.note, HasSubstr("spectral radius 1.00099 > 0.999"));
   EXPECT_THAT(e.note, HasSubstr("delay margin 0.003 s < 0.004 s"));
 
   // No analysis (the run stopped before `at`): infeasible, saying why.

@@ -2,7 +2,8 @@
 # tune_gains end to end: bad input (exit 2, no database), a tuning on 2 threads and on 1 giving
 # the same evaluations and gains file byte for byte (and on 2 MPI ranks), a tuning killed with SIGKILL and resumed
 # (nothing run twice, nothing lost, the same gains as the uninterrupted one), another tuning
-# refused on the same database, and the outputs (gains, evaluations, figure, validation).
+# refused on the same database, the outputs (gains, evaluations, figure, validation), and loop
+# bounds (the best's loop reported; a bound nobody meets: none feasible, the margin named).
 set -u
 bin=$1
 scratch=$(mktemp -d)
@@ -120,6 +121,21 @@ grep -q "$stored read back" "$scratch/resumed.txt" || fail "the resumed tuning d
 [ "$(sqlite3 "$scratch/killed.sqlite" "SELECT count(*) FROM (SELECT DISTINCT variant, evaluation FROM evaluations)")" -eq "$total" ] \
   || fail "an evaluation was stored twice or lost"
 cmp -s "$gains" "$scratch/killed/realistic_AF_DSC.yaml" || fail "the resumed tuning wrote other gains"
+
+# Loop bounds: the best candidate's loop in the summary; a bound no candidate meets leaves none
+# feasible (exit 1), the summary naming the margin.
+sed 's/^local: .*/local: {algorithm: cobyla, evaluations: 1}/; s/evaluations: 4/evaluations: 2/' "$tuning" >"$scratch/loop.yaml"
+echo "loop: {min_disk_margin: 0.01, scenarios: [sine]}" >>"$scratch/loop.yaml"
+"$bin" "$scratch/loop.yaml" --jobs 2 --db "$scratch/loop.sqlite" --out "$scratch/loop" >"$scratch/loop.txt" 2>&1 \
+  || fail "the loop-bounded tuning exited $? ($(tail -3 "$scratch/loop.txt"))"
+grep -q "Its loop on the nominal plant at t = 0 s" "$scratch/loop/summary.md" || fail "no loop table: $(cat "$scratch/loop/summary.md")"
+[ "$(sqlite3 "$scratch/loop.sqlite" "SELECT count(*) FROM loops WHERE error = '' AND disk_margin > 0")" -eq \
+  "$(evaluations "$scratch/loop.sqlite")" ] || fail "not every evaluation's loop was stored"
+sed 's/min_disk_margin: 0.01/min_disk_margin: 50/' "$scratch/loop.yaml" >"$scratch/unmet.yaml"
+"$bin" "$scratch/unmet.yaml" --jobs 2 --db "$scratch/unmet.sqlite" --out "$scratch/unmet" >"$scratch/unmet.txt" 2>&1
+rc=$?
+[ "$rc" -eq 1 ] || fail "a tuning with an unmet loop bound exited $rc, expected 1"
+grep -q "none feasible.*sine loop: disk margin .* < 50" "$scratch/unmet/summary.md" || fail "the unmet bound is not named: $(cat "$scratch/unmet/summary.md")"
 
 # Another tuning on that database is refused, naming what differs; the database is left as it is.
 sed 's/evaluations: 3/evaluations: 5/' "$tuning" >"$scratch/other.yaml"
