@@ -280,16 +280,16 @@ class TuningReader {
   // loop: {max_spectral_radius, min_delay_margin, min_disk_margin, scenarios, at}, a bound at
   // least.
   LoopBounds Loop(const YAML::Node& node, const Study& study) const {
-    file_.CheckKeys(node, "loop",
-                    {"max_spectral_radius", "min_delay_margin", "min_disk_margin", "scenarios", "at"});
+    file_.CheckKeys(
+        node, "loop",
+        {"max_spectral_radius", "min_delay_margin", "min_disk_margin", "scenarios", "at"});
     LoopBounds loop;
     for (auto [name, value] : {std::pair{"max_spectral_radius", &loop.max_spectral_radius},
                                std::pair{"min_delay_margin", &loop.min_delay_margin_s},
                                std::pair{"min_disk_margin", &loop.min_disk_margin}}) {
       if (!node[name]) continue;
       *value = file_.Number(node[name], std::string("loop.") + name);
-      if (!(*value > 0))
-        file_.Fail(node[name], std::string("loop.") + name, "must be > 0");
+      if (!(*value > 0)) file_.Fail(node[name], std::string("loop.") + name, "must be > 0");
     }
     if (!loop.Any()) {
       file_.Fail(node, "loop",
@@ -299,8 +299,8 @@ class TuningReader {
       loop.at_s = file_.Number(node["at"], "loop.at");
       if (!(loop.at_s >= 0)) file_.Fail(node["at"], "loop.at", "must be >= 0 (s on the run)");
     }
-    loop.scenarios = node["scenarios"] ? Scenarios(node["scenarios"], "loop.scenarios")
-                                       : study.scenarios;
+    loop.scenarios =
+        node["scenarios"] ? Scenarios(node["scenarios"], "loop.scenarios") : study.scenarios;
     for (std::size_t i = 0; i < loop.scenarios.size(); ++i) {
       const double duration = ScenarioByName(loop.scenarios[i]).duration_s;
       if (loop.at_s >= duration) {
@@ -446,8 +446,8 @@ std::vector<TuningLoop> AnalyzeCandidateLoops(const TuningFile& tuning, Variant 
     TuningLoop& loop = loops.emplace_back();
     loop.scenario = scenario;
     try {
-      const LoopAnalysis a = AnalyzeExperimentLoop(ScenarioByName(scenario), variant, options,
-                                                   analysis);
+      const LoopAnalysis a =
+          AnalyzeExperimentLoop(ScenarioByName(scenario), variant, options, analysis);
       loop.loop_radius = a.stability.loop_radius;
       if (a.stability.stable) {  // margins of an unstable loop are none
         loop.delay_margin_s = std::numeric_limits<double>::infinity();
@@ -511,26 +511,28 @@ TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& run
   const LoopBounds& bounds = tuning.loop;
   for (const TuningLoop& loop : loops) {
     std::vector<std::pair<double, std::string>> shortfalls;  // (constraint, what is wrong)
-    if (!loop.error.empty()) shortfalls.emplace_back(1.0, "no loop analysis: " + loop.error);
-    if (loop.error.empty() && !std::isnan(bounds.max_spectral_radius)) {
-      shortfalls.emplace_back(loop.loop_radius / bounds.max_spectral_radius - 1,
-                              "spectral radius " + Short(loop.loop_radius) + " > " +
-                                  Short(bounds.max_spectral_radius));
-    }
-    if (loop.error.empty() && !std::isnan(bounds.min_delay_margin_s)) {
-      shortfalls.emplace_back(1 - loop.delay_margin_s / bounds.min_delay_margin_s,
-                              "delay margin " + Short(loop.delay_margin_s) + " s < " +
-                                  Short(bounds.min_delay_margin_s) + " s");
-    }
-    if (loop.error.empty() && !std::isnan(bounds.min_disk_margin)) {
-      shortfalls.emplace_back(1 - loop.disk_margin / bounds.min_disk_margin,
-                              "disk margin " + Short(loop.disk_margin) + " < " +
-                                  Short(bounds.min_disk_margin));
+    if (!loop.error.empty()) {
+      shortfalls.emplace_back(1.0, "no loop analysis: " + loop.error);
+    } else {
+      if (!std::isnan(bounds.max_spectral_radius)) {
+        shortfalls.emplace_back(loop.loop_radius / bounds.max_spectral_radius - 1,
+                                "spectral radius " + Short(loop.loop_radius) + " > " +
+                                    Short(bounds.max_spectral_radius));
+      }
+      if (!std::isnan(bounds.min_delay_margin_s)) {
+        shortfalls.emplace_back(1 - loop.delay_margin_s / bounds.min_delay_margin_s,
+                                "delay margin " + Short(loop.delay_margin_s) + " s < " +
+                                    Short(bounds.min_delay_margin_s) + " s");
+      }
+      if (!std::isnan(bounds.min_disk_margin)) {
+        shortfalls.emplace_back(
+            1 - loop.disk_margin / bounds.min_disk_margin,
+            "disk margin " + Short(loop.disk_margin) + " < " + Short(bounds.min_disk_margin));
+      }
     }
     for (const auto& [shortfall, what] : shortfalls) {
       e.constraint = std::max(e.constraint, std::isnan(shortfall) ? 1.0 : shortfall);
-      if (shortfall > 0)
-        e.note += (e.note.empty() ? "" : "; ") + loop.scenario + " loop: " + what;
+      if (shortfall > 0) e.note += (e.note.empty() ? "" : "; ") + loop.scenario + " loop: " + what;
     }
   }
   return e;

@@ -263,8 +263,7 @@ TuneResult TuneVariant(const TuningFile& tuning, Variant variant, const Candidat
 
 std::vector<TuningRun> ValidateCandidate(const TuningFile& tuning, Variant variant,
                                          const std::vector<double>& values, std::int64_t samples,
-                                         const CandidateRunner& runner,
-                                         TuningDatabase* database) {
+                                         const CandidateRunner& runner, TuningDatabase* database) {
   if (samples < 1)
     throw std::invalid_argument("validation samples = " + std::to_string(samples) +
                                 ", must be >= 1");

@@ -60,9 +60,9 @@ struct TuningProgress {
 };
 
 /// Tunes `variant`: Tune over the tuning's parameters, each candidate's evaluation set made by
-/// `runner`, its loops analysed (AnalyzeCandidateLoops) and scored (Score) — or, when `database` holds that evaluation already, read back
-/// from it (refused, naming it, if the stored candidate's values are not those the search asks
-/// for now) — each new one stored as it finishes.
+/// `runner`, its loops analysed (AnalyzeCandidateLoops) and scored (Score) — or, when `database`
+/// holds that evaluation already, read back from it (refused, naming it, if the stored candidate's
+/// values are not those the search asks for now) — each new one stored as it finishes.
 TuneResult TuneVariant(const TuningFile& tuning, Variant variant, const CandidateRunner& runner,
                        TuningDatabase* database,
                        const std::function<void(const TuningProgress&)>& on_evaluation = {});

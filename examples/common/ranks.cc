@@ -22,9 +22,10 @@ namespace blocksim {
 
 namespace {
 
-constexpr int kTagRequest = 1;  // rank → 0: the last item and its result (nothing at first); "more?"
-constexpr int kTagItem = 2;     // 0 → rank: an item, or −1: the job is done
-constexpr int kTagJob = 3;      // 0 → rank: a job
+constexpr int kTagRequest =
+    1;                       // rank → 0: the last item and its result (nothing at first); "more?"
+constexpr int kTagItem = 2;  // 0 → rank: an item, or −1: the job is done
+constexpr int kTagJob = 3;   // 0 → rank: a job
 constexpr int kTagRelease = 4;  // 0 → rank: no more jobs
 
 std::string Receive(int source, int tag, int* from = nullptr) {
@@ -48,8 +49,8 @@ void Send(const std::string& message, int destination, int tag) {
 
 int RunOnRanks(int argc, char** argv, const std::function<int(int, char**, const Ranks&)>& body) {
   Ranks ranks;
-  ranks.mpi = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") ||
-              std::getenv("PMIX_RANK");
+  ranks.mpi =
+      std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
   if (ranks.mpi) {
     int provided = 0;
     MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);

@@ -212,7 +212,8 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
                name.c_str(), tuning.parameters.size(), tuning.options.global.evaluations,
                tuning.options.local.evaluations, static_cast<long long>(runs_per_candidate));
   TuningLog log(variant, budget);
-  const TuneResult result = TuneVariant(tuning, variant, runner, &db, std::ref(log));  // it keeps the best runs
+  const TuneResult result =
+      TuneVariant(tuning, variant, runner, &db, std::ref(log));  // it keeps the best runs
   const bool drawn = WriteConvergence(out, tuning, variant, result);
   VariantOutcome outcome{variant, result.Found(), ""};
   std::ostringstream md;
@@ -223,8 +224,9 @@ VariantOutcome TuneOne(const Settings& s, const TuningFile& tuning, Variant vari
           return a.evaluation.constraint < b.evaluation.constraint;
         });
     md << ", none feasible: every candidate had a run diverge"
-       << (tuning.loop.Any() ? " or a loop outside its bounds" : "") << ". Nearest (#" << nearest->index << ", "
-       << ParameterList(tuning, nearest->values) << "): " << nearest->evaluation.note << "\n\n";
+       << (tuning.loop.Any() ? " or a loop outside its bounds" : "") << ". Nearest (#"
+       << nearest->index << ", " << ParameterList(tuning, nearest->values)
+       << "): " << nearest->evaluation.note << "\n\n";
     outcome.text = md.str();
     std::cout << outcome.text;
     return outcome;
@@ -303,9 +305,10 @@ int Main(int argc, char** argv, const Ranks& ranks) {
     status = 2;
   }
   if ((status = ShareStatus(ranks, status)) != 0) return status;
-  const int threads = s.jobs > 0    ? s.jobs
-                      : ranks.mpi ? 1
-                                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = s.jobs > 0 ? s.jobs
+                      : ranks.mpi
+                          ? 1
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!ranks.owner()) {
     ServeTuning(tuning);
     return 0;

@@ -235,8 +235,8 @@ TEST(Tuning, ScoresTheLoopBoundsByHand) {
 
   // Inside every bound: the runs' constraint, or a loop's larger (still negative) one.
   TuneEvaluation e = Score(t, fine, {MadeLoop("sine", 0.99, 0.04, 0.5)});
-  EXPECT_DOUBLE_EQ(e.constraint, std::max({runs_constraint, 0.99 / 0.999 - 1, 1 - 0.04 / 0.004,
-                                           1 - 0.5 / 0.2}));
+  EXPECT_DOUBLE_EQ(e.constraint,
+                   std::max({runs_constraint, 0.99 / 0.999 - 1, 1 - 0.04 / 0.004, 1 - 0.5 / 0.2}));
   EXPECT_TRUE(e.Feasible());
   EXPECT_EQ(e.note, "");
   // |L| < 1 everywhere: an infinite delay margin is no shortfall.
@@ -450,9 +450,9 @@ TEST_F(TuningDatabaseTest, AResumedSearchReadsBackWhatItStored) {
   }
   TuningDatabase db(path_, t);
   int replayed = 0, ran = 0;
-  const TuneResult second = TuneVariant(t, Variant::kAfDsc, ThreadsRunner(t, 2), &db, [&](const TuningProgress& p) {
-    (p.replayed ? replayed : ran)++;
-  });
+  const TuneResult second =
+      TuneVariant(t, Variant::kAfDsc, ThreadsRunner(t, 2), &db,
+                  [&](const TuningProgress& p) { (p.replayed ? replayed : ran)++; });
   EXPECT_EQ(ran, 0);
   EXPECT_EQ(replayed, static_cast<int>(first.records.size()));
   ASSERT_EQ(second.records.size(), first.records.size());
