@@ -151,6 +151,7 @@ CandidateRunner ThreadsRunner(const TuningFile& tuning, int threads);
 /// The evaluation set's runs of `values` on `threads` threads.
 std::vector<TuningRun> RunEvaluationSet(const TuningFile& tuning, Variant variant,
                                         const std::vector<double>& values, int threads);
+
 /// A candidate's loop analysis on one scenario: what the bounds are checked on.
 struct TuningLoop {
   std::string scenario;

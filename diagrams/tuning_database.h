@@ -4,8 +4,8 @@
 // stage, the parameters' values, objective, constraint, feasibility, note, wall time — and
 // `runs` that candidate's runs (scenario, sample, seed, RMS per joint, largest |e|, diverged,
 // stop time, reason) and `loops` its loop analyses (with loop bounds), stored together in one
-// transaction: a tuning killed at any moment keeps
-// every evaluation it finished, and run again replays them (TuneVariant) without running them.
+// transaction: a tuning killed at any moment keeps every evaluation it finished, and run again
+// replays them (TuneVariant) without running them.
 // `validation` holds --validate's runs of a variant's best candidate, each as it finishes.
 // A database of a tuning with other settings is refused naming what differs; one TuningDatabase
 // at a time holds a file.

@@ -63,8 +63,9 @@ int RunOnRanks(int argc, char** argv, const std::function<int(int, char**, const
 }
 
 int ShareStatus(const Ranks& ranks, int status) {
-  if (ranks.mpi) MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  return status;
+  int largest = status;
+  if (ranks.mpi) MPI_Allreduce(&status, &largest, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return largest;
 }
 
 int AbortRanks(const Ranks& ranks, int status) {

@@ -19,12 +19,16 @@ struct Ranks {
   bool mpi = false;  // started by mpirun and built with MPI
   int rank = 0, size = 1;
   bool owner() const { return rank == 0; }
+  /// What starts an error message of this rank: "" on rank 0 (the one that speaks for all),
+  /// "rank N: " on another, whose failure alone would otherwise go unexplained.
+  std::string ErrorPrefix() const { return owner() ? "" : "rank " + std::to_string(rank) + ": "; }
 };
 
 /// `body` as main's: under mpirun (when built with MPI) between MPI's start and end.
 int RunOnRanks(int argc, char** argv, const std::function<int(int, char**, const Ranks&)>& body);
 
-/// Rank 0's `status` on every rank (the others' is ignored): all stop when rank 0 cannot start.
+/// The largest of every rank's `status`, on every rank: all stop when one cannot start (its
+/// tuning file unreadable on its host, rank 0's database in use). Every rank must call it.
 int ShareStatus(const Ranks& ranks, int status);
 
 /// Ends every rank at once (MPI_Abort) after a failure on rank 0 while the others may be at

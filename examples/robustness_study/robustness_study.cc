@@ -227,7 +227,8 @@ struct Arguments {
 };
 
 // The command line and the study file it names; an exit code if the program is to stop.
-std::optional<int> ReadArguments(int argc, char** argv, bool owner, Arguments& a, Study& study) {
+std::optional<int> ReadArguments(int argc, char** argv, const Ranks& ranks, Arguments& a,
+                                 Study& study) {
   CLI::App app("Runs a robustness study: the paper's controllers on perturbed plants");
   app.add_option("study", a.study_path, "the study file (YAML)")->required();
   app.add_option("--samples", a.samples, "samples per cell (overrides the file's)");
@@ -241,12 +242,12 @@ std::optional<int> ReadArguments(int argc, char** argv, bool owner, Arguments& a
     if (a.jobs < 0)
       throw std::invalid_argument("--jobs " + std::to_string(a.jobs) + ": must be >= 0");
     study = LoadStudy(a.study_path);
-    if (owner) PrintWarnings(study.robot.warnings);
+    if (ranks.owner()) PrintWarnings(study.robot.warnings);
     if (a.samples > 0) study.samples_per_cell = a.samples;
     if (!a.db.empty()) study.database = a.db;
     CheckSampleCount(study, study.Cells().size());
   } catch (const std::exception& e) {
-    if (owner) std::cerr << "error: " << e.what() << "\n";
+    std::cerr << ranks.ErrorPrefix() << "error: " << e.what() << "\n";
     return 2;
   }
   return std::nullopt;
@@ -256,23 +257,24 @@ int Main(int argc, char** argv, const Ranks& ranks) {
   const bool owner = ranks.owner(), mpi = ranks.mpi;
   Arguments args;
   Study study;
-  if (const auto exit_code = ReadArguments(argc, argv, owner, args, study)) return *exit_code;
+  // Every rank reads the study; any rank's failure (or --help) stops all of them together.
+  const std::optional<int> exit_code = ReadArguments(argc, argv, ranks, args, study);
   const std::string& out = args.out;
   const std::string& study_path = args.study_path;
   const int jobs = args.jobs;
   const int threads = jobs > 0 ? jobs
                       : mpi    ? 1
                                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::vector<StudyCell> cells = study.Cells();
 
   std::unique_ptr<StudyDatabase> database;
   std::vector<StudyItem> items;
-  int status = 0;
-  if (owner) {
+  int status = exit_code.value_or(0);
+  if (owner && !exit_code) {
     database = OpenOutputs(study, out);
     status = database ? 0 : 2;
   }
-  if ((status = ShareStatus(ranks, status)) != 0) return status;
+  if ((status = ShareStatus(ranks, status)) != 0 || exit_code) return status;
+  const std::vector<StudyCell> cells = study.Cells();
 
   std::int64_t already = 0;
   if (owner) {

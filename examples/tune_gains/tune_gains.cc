@@ -278,9 +278,10 @@ int Main(int argc, char** argv, const Ranks& ranks) {
   app.add_option("--validate", s.validate,
                  "run each best candidate on N fresh plants and chain seeds of the validation "
                  "scenarios (459 bounds a failure rate of 1 % with 99 % confidence)");
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
+  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;  // on all ranks
 
-  // Every rank reads the tuning file; rank 0 alone opens the database and writes.
+  // Every rank reads the tuning file, rank 0 alone opens the database and writes; any rank's
+  // failure stops all of them together.
   TuningFile tuning;
   std::unique_ptr<TuningDatabase> db;
   int status = 0;
@@ -301,7 +302,7 @@ int Main(int argc, char** argv, const Ranks& ranks) {
         throw std::runtime_error("cannot create output folder '" + s.out + "': " + ec.message());
     }
   } catch (const std::exception& e) {
-    if (ranks.owner()) std::cerr << "error: " << e.what() << "\n";
+    std::cerr << ranks.ErrorPrefix() << "error: " << e.what() << "\n";
     status = 2;
   }
   if ((status = ShareStatus(ranks, status)) != 0) return status;

@@ -97,7 +97,15 @@ if command -v mpirun >/dev/null && ldd "$bin" | grep -q libmpi; then
   }
   [ "$(validation "$scratch/mpi.sqlite")" = "$(validation "$scratch/two.sqlite")" ] || fail "2 MPI ranks validated otherwise"
   cmp -s "$gains" "$scratch/mpi/realistic_AF_DSC.yaml" || fail "2 MPI ranks wrote other gains"
-  echo "mpi: 2 ranks agree with threads"
+  # A tuning file that rank 1 alone cannot read stops both ranks at once, rank 1 saying why.
+  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+    timeout 120 mpirun -n 2 --oversubscribe bash -c 'f=$1; [ "$OMPI_COMM_WORLD_RANK" = 1 ] && f=$2/missing.yaml
+    exec "$0" "$f" --db "$2/alone.sqlite" --out "$2/alone"' "$bin" "$tuning" "$scratch" >/dev/null 2>"$scratch/alone.txt"
+  rc=$?
+  [ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] || fail "a tuning rank 1 cannot read exited $rc (124: it hung)"
+  grep -q "rank 1: error: cannot open tuning file" "$scratch/alone.txt" || fail "rank 1's error is not shown: $(cat "$scratch/alone.txt")"
+  [ "$(evaluations "$scratch/alone.sqlite")" -eq 0 ] || fail "a tuning that could not start ran"
+  echo "mpi: 2 ranks agree with threads; a rank that cannot start stops them all"
 else
   echo "mpi: skipped (no mpirun or built without MPI)"
 fi
