@@ -117,21 +117,14 @@ grep -q "$before already in" "$scratch/resume.err" || fail "resume did not skip 
 [ "$after_kill" -eq 32 ] || fail "resumed study has $after_kill samples, expected 32"
 [ "$(differing "$scratch/killed.sqlite" "$scratch/whole.sqlite")" -eq 0 ] || fail "killed and resumed study differs from the uninterrupted one"
 
-# Two MPI ranks: the same database as threads (OpenMPI refuses root unless told; told here only).
-if command -v mpirun >/dev/null && ldd "$bin" | grep -q libmpi; then
-  # (and OpenMPI's own allocations at exit are not ours to report under AddressSanitizer)
-  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-    mpirun -n 2 --oversubscribe "$bin" "$study" --samples 16 --db "$scratch/mpi.sqlite" --out "$scratch/mpi" \
+# Two MPI ranks: the same database as threads; a rank that cannot start stops them all.
+. "$(dirname "$0")/mpi.sh"
+if have_mpi "$bin"; then
+  mpirun2 "$bin" "$study" --samples 16 --db "$scratch/mpi.sqlite" --out "$scratch/mpi" \
     >/dev/null 2>"$scratch/mpi.err" || fail "mpirun -n 2 failed: $(cat "$scratch/mpi.err")"
   grep -q "on 2 ranks" "$scratch/mpi.err" || fail "the MPI run did not use 2 ranks: $(cat "$scratch/mpi.err")"
   [ "$(differing "$scratch/mpi.sqlite" "$scratch/whole.sqlite")" -eq 0 ] || fail "2 MPI ranks differ from threads"
-  # A study file that rank 1 alone cannot read stops both ranks at once, rank 1 saying why.
-  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-    timeout 120 mpirun -n 2 --oversubscribe bash -c 'f=$1; [ "$OMPI_COMM_WORLD_RANK" = 1 ] && f=$2/missing.yaml
-    exec "$0" "$f" --db "$2/alone.sqlite" --out "$2/alone"' "$bin" "$study" "$scratch" >/dev/null 2>"$scratch/alone.err"
-  rc=$?
-  [ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] || fail "a study rank 1 cannot read exited $rc (124: it hung)"
-  grep -q "rank 1: error: cannot open study file" "$scratch/alone.err" || fail "rank 1's error is not shown: $(cat "$scratch/alone.err")"
+  expect_lone_rank_failure "$bin" "$study" "$scratch" "cannot open study file"
   echo "mpi: 2 ranks give the threaded database; a rank that cannot start stops them all"
 else
   echo "mpi: skipped (no mpirun or built without MPI)"

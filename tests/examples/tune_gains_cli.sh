@@ -82,12 +82,11 @@ fi
 [ "$(dump "$scratch/one.sqlite")" = "$(dump "$scratch/two.sqlite")" ] || fail "1 and 2 threads stored different evaluations"
 cmp -s "$gains" "$scratch/one/realistic_AF_DSC.yaml" || fail "1 and 2 threads wrote different gains"
 
-# On 2 MPI ranks (rank 0 with 1 thread, rank 1): the same evaluations, validation and gains.
-# (OpenMPI refuses root unless told; told here only. Its allocations at exit are not ours to
-# report under AddressSanitizer.)
-if command -v mpirun >/dev/null && ldd "$bin" | grep -q libmpi; then
-  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-    mpirun -n 2 --oversubscribe "$bin" "$tuning" --db "$scratch/mpi.sqlite" --out "$scratch/mpi" --validate 3 \
+# On 2 MPI ranks (rank 0 with 1 thread, rank 1): the same evaluations, validation and gains; a
+# rank that cannot start stops them all.
+. "$(dirname "$0")/mpi.sh"
+if have_mpi "$bin"; then
+  mpirun2 "$bin" "$tuning" --db "$scratch/mpi.sqlite" --out "$scratch/mpi" --validate 3 \
     >"$scratch/mpi.txt" 2>&1 || fail "mpirun -n 2 failed: $(tail -5 "$scratch/mpi.txt")"
   grep -q "^2 ranks" "$scratch/mpi.txt" || fail "the MPI tuning did not use 2 ranks: $(cat "$scratch/mpi.txt")"
   [ "$(dump "$scratch/mpi.sqlite")" = "$(dump "$scratch/two.sqlite")" ] || fail "2 MPI ranks stored other evaluations than threads"
@@ -97,13 +96,7 @@ if command -v mpirun >/dev/null && ldd "$bin" | grep -q libmpi; then
   }
   [ "$(validation "$scratch/mpi.sqlite")" = "$(validation "$scratch/two.sqlite")" ] || fail "2 MPI ranks validated otherwise"
   cmp -s "$gains" "$scratch/mpi/realistic_AF_DSC.yaml" || fail "2 MPI ranks wrote other gains"
-  # A tuning file that rank 1 alone cannot read stops both ranks at once, rank 1 saying why.
-  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-    timeout 120 mpirun -n 2 --oversubscribe bash -c 'f=$1; [ "$OMPI_COMM_WORLD_RANK" = 1 ] && f=$2/missing.yaml
-    exec "$0" "$f" --db "$2/alone.sqlite" --out "$2/alone"' "$bin" "$tuning" "$scratch" >/dev/null 2>"$scratch/alone.txt"
-  rc=$?
-  [ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] || fail "a tuning rank 1 cannot read exited $rc (124: it hung)"
-  grep -q "rank 1: error: cannot open tuning file" "$scratch/alone.txt" || fail "rank 1's error is not shown: $(cat "$scratch/alone.txt")"
+  expect_lone_rank_failure "$bin" "$tuning" "$scratch" "cannot open tuning file"
   [ "$(evaluations "$scratch/alone.sqlite")" -eq 0 ] || fail "a tuning that could not start ran"
   echo "mpi: 2 ranks agree with threads; a rank that cannot start stops them all"
 else
