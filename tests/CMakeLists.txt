@@ -62,6 +62,7 @@ set_tests_properties(soak PROPERTIES LABELS "soak" TIMEOUT 1800)
 add_test(NAME urdf_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/urdf_cli.sh $<TARGET_FILE:urdf_info>
                                    $<TARGET_FILE:urdf_tracking> ${PROJECT_SOURCE_DIR}/models)
 set_tests_properties(urdf_cli PROPERTIES LABELS "examples" TIMEOUT 300)
+blocksim_add_test(ranks_tests SOURCES examples/ranks_test.cc LIBS blocksim_ranks LABELS unit)
 add_test(NAME robustness_study_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/robustness_study_cli.sh
                                                $<TARGET_FILE:robustness_study>)
 set_tests_properties(robustness_study_cli PROPERTIES LABELS "examples" TIMEOUT 600)

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace blocksim {
@@ -81,7 +82,7 @@ class ByteWriter {
 
 class ByteReader {
  public:
-  explicit ByteReader(const std::string& bytes) : bytes_(bytes) {}
+  explicit ByteReader(std::string bytes) : bytes_(std::move(bytes)) {}
   template <typename T>
   T Get() {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -115,7 +116,7 @@ class ByteReader {
   [[noreturn]] static void Truncated() {
     throw std::runtime_error("a truncated message between MPI ranks");
   }
-  const std::string& bytes_;
+  std::string bytes_;  // its own copy: a message may be a temporary
   std::size_t at_ = 0;
 };
 
