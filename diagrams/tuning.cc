@@ -70,6 +70,8 @@ double TuneStatistic::Of(std::vector<double> values) const {
 
 std::vector<std::pair<std::string, std::string>> TuningFile::Identity() const {
   std::vector<std::pair<std::string, std::string>> identity = study.Identity();
+  // Unlike a study's, a tuning's evaluation set is fixed: each stored objective is over its runs.
+  identity.emplace_back("samples_per_cell", std::to_string(study.samples_per_cell));
   std::ostringstream parameters;
   for (const TuningParameter& p : this->parameters) {
     parameters << p.name << " [" << FormatNumber(p.lower) << ", " << FormatNumber(p.upper) << "]"

@@ -80,8 +80,8 @@ struct TuningFile {
   std::vector<std::string> validate_scenarios;  // --validate's; default: every scenario
   LoopBounds loop;
 
-  /// What makes two tunings the same (their stored evaluations reusable): the study's identity,
-  /// the parameters, the stages and the objective.
+  /// What makes two tunings the same (their stored evaluations reusable): the study's identity
+  /// and its samples per cell, the parameters, the stages, the objective and the loop bounds.
   std::vector<std::pair<std::string, std::string>> Identity() const;
   /// The file of gains a tuning of `variant` writes and reproduce_paper --tuned-gains reads:
   /// "SENSORS_VARIANT.yaml" (gains are for a chain).

@@ -431,6 +431,15 @@ TEST_F(TuningDatabaseTest, RefusesAnotherTuningsDatabaseNamingWhatDiffers) {
     EXPECT_THAT(e.what(), HasSubstr("parameters: database 'controller.tau2 [0.002, 0.02] log; "
                                     "controller.k1[1] [10, 300]; '"));
   }
+  // More plants per scenario: another evaluation set, so another tuning (a study may grow).
+  TuningFile more = t;
+  more.study.samples_per_cell = 3;
+  try {
+    TuningDatabase db(path_, more);
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("samples_per_cell: database '2'"));
+  }
 }
 
 // A search that stored its evaluations replays them: the same records, none run again; with
