@@ -116,7 +116,8 @@ void RunJobOnRanks(const std::string& job, const std::vector<std::int64_t>& item
       std::lock_guard<std::mutex> lock(mutex);
       stopped = true;
     }
-    for (auto& t : pool) t.join();
+    for (auto& t : pool)
+      if (t.joinable()) t.join();  // a sink may fail after they were joined
   };
   auto drain_local = [&] {
     std::deque<std::pair<std::int64_t, std::string>> ready;
