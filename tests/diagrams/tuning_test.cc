@@ -442,14 +442,11 @@ TEST_F(TuningDatabaseTest, RefusesAnotherTuningsDatabaseNamingWhatDiffers) {
   }
 }
 
-// A search that stored its evaluations replays them: the same records, none run again; with
-// loop bounds, each evaluation's score is that of its stored runs and loops.
+// A search that stored its evaluations replays them: the same records, none run again.
 TEST_F(TuningDatabaseTest, AResumedSearchReadsBackWhatItStored) {
   TuningFile t = ParseTuningFile(kTuning, "t.yaml");
   t.study.samples_per_cell = 1;
   t.study.controller.laws.rho3.gain.setConstant(2841);  // some candidates track
-  t.loop.min_disk_margin = 0.05;
-  t.loop.scenarios = {"sine"};
   t.options.global.evaluations = 3;
   t.options.local.evaluations = 2;
   TuneResult first;
@@ -472,14 +469,7 @@ TEST_F(TuningDatabaseTest, AResumedSearchReadsBackWhatItStored) {
     EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << k;  // NaN: no objective either time
   }
   EXPECT_EQ(second.best, first.best);
-  const auto stored = db.Evaluations(Variant::kAfDsc);
-  EXPECT_EQ(stored.size(), first.records.size());
-  for (const auto& [index, e] : stored) {
-    ASSERT_EQ(e.loops.size(), 1u) << index;
-    const TuneEvaluation again = Score(t, e.runs, e.loops);
-    EXPECT_EQ(again.constraint, e.record.evaluation.constraint) << index;
-    EXPECT_EQ(again.note, e.record.evaluation.note) << index;
-  }
+  EXPECT_EQ(db.Evaluations(Variant::kAfDsc).size(), first.records.size());
 }
 
 }  // namespace

@@ -123,16 +123,25 @@ grep -q "$stored read back" "$scratch/resumed.txt" || fail "the resumed tuning d
   || fail "an evaluation was stored twice or lost"
 cmp -s "$gains" "$scratch/killed/realistic_AF_DSC.yaml" || fail "the resumed tuning wrote other gains"
 
-# Loop bounds: the best candidate's loop in the summary; a bound no candidate meets leaves none
-# feasible (exit 1), the summary naming the margin.
-sed 's/^local: .*/local: {algorithm: cobyla, evaluations: 1}/; s/evaluations: 4/evaluations: 2/' "$tuning" >"$scratch/loop.yaml"
+# Loop bounds (2 evaluations: each loop analysis costs about an evaluation's runs): the best
+# candidate's loop in the summary, every evaluation's loop stored, and all of it read back, not
+# run, by a second run; a bound no candidate meets leaves none feasible (exit 1), the summary
+# naming the margin.
+sed 's/^local: .*/local: {algorithm: cobyla, evaluations: 0}/; s/evaluations: 4/evaluations: 2/' "$tuning" >"$scratch/loop.yaml"
 echo "loop: {min_disk_margin: 0.01, scenarios: [sine]}" >>"$scratch/loop.yaml"
 "$bin" "$scratch/loop.yaml" --jobs 2 --db "$scratch/loop.sqlite" --out "$scratch/loop" >"$scratch/loop.txt" 2>&1 \
   || fail "the loop-bounded tuning exited $? ($(tail -3 "$scratch/loop.txt"))"
 grep -q "Its loop on the nominal plant at t = 0 s" "$scratch/loop/summary.md" || fail "no loop table: $(cat "$scratch/loop/summary.md")"
 [ "$(sqlite3 "$scratch/loop.sqlite" "SELECT count(*) FROM loops WHERE error = '' AND disk_margin > 0")" -eq \
   "$(evaluations "$scratch/loop.sqlite")" ] || fail "not every evaluation's loop was stored"
-sed 's/min_disk_margin: 0.01/min_disk_margin: 50/' "$scratch/loop.yaml" >"$scratch/unmet.yaml"
+cp "$scratch/loop/summary.md" "$scratch/loop_first.md"
+stored_loops() { sqlite3 "$1" "SELECT * FROM evaluations; SELECT * FROM loops"; }  # wall times too
+before=$(stored_loops "$scratch/loop.sqlite")
+"$bin" "$scratch/loop.yaml" --jobs 2 --db "$scratch/loop.sqlite" --out "$scratch/loop" >"$scratch/loop2.txt" 2>&1 \
+  || fail "the replayed loop-bounded tuning exited $? ($(tail -3 "$scratch/loop2.txt"))"
+[ "$(stored_loops "$scratch/loop.sqlite")" = "$before" ] || fail "the replayed loop-bounded tuning changed its database"
+cmp -s "$scratch/loop/summary.md" "$scratch/loop_first.md" || fail "the replayed loop-bounded tuning reports otherwise"
+sed 's/min_disk_margin: 0.01/min_disk_margin: 50/; s/evaluations: 2/evaluations: 1/' "$scratch/loop.yaml" >"$scratch/unmet.yaml"
 "$bin" "$scratch/unmet.yaml" --jobs 2 --db "$scratch/unmet.sqlite" --out "$scratch/unmet" >"$scratch/unmet.txt" 2>&1
 rc=$?
 [ "$rc" -eq 1 ] || fail "a tuning with an unmet loop bound exited $rc, expected 1"
