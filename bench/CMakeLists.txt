@@ -26,7 +26,8 @@ target_link_libraries(robot_runs PRIVATE blocksim blocksim_study blocksim_warnin
 target_compile_definitions(robot_runs PRIVATE BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # RK4 against RK45 over the paper's runs (a timed program, not a Google Benchmark: each row is
-# 20 closed-loop runs).
-find_package(CLI11 REQUIRED)
-add_executable(integrator_study integrator_study.cc)
-target_link_libraries(integrator_study PRIVATE blocksim CLI11::CLI11 blocksim_warnings)
+# 20 closed-loop runs). Its command line is the programs' (examples/common).
+if(TARGET blocksim_example_common)
+  add_executable(integrator_study integrator_study.cc)
+  target_link_libraries(integrator_study PRIVATE blocksim_example_common blocksim_warnings)
+endif()

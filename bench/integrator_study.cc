@@ -112,10 +112,10 @@ Summary Compare(const std::vector<RunResult>& reference, const std::vector<RunRe
 int main(int argc, char** argv) {
   std::string plant = "analytic";
   std::string tolerances = "1e-5:1e-9,1e-6:1e-10,1e-6:1e-12,1e-7:1e-12,1e-8:1e-13";
-  CLI::App app("RK4 against RK45 over the paper's 20 runs");
-  app.add_option("--plant", plant, "simbody | analytic")->capture_default_str();
-  app.add_option("--tolerances", tolerances, "RK45 rtol:atol[:max_step_s], comma-separated")->capture_default_str();
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
+  CommandLine app("RK4 against RK45 over the paper's 20 runs");
+  app.Add("--plant", plant, "simbody | analytic").ShowDefault();
+  app.Add("--tolerances", tolerances, "RK45 rtol:atol[:max_step_s], comma-separated").ShowDefault();
+  if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;
 
   std::vector<Config> configs;
   ArmBackend backend;

@@ -37,6 +37,22 @@ if ((${#missing[@]})); then
   echo "setup: installed ${#missing[@]} packages in $((SECONDS - install_start)) s" >&2
 fi
 
+# The compiler cache, where ccache is installed (the suite installs it; the main job does not:
+# on a fresh machine the cache would be empty). One cache per machine, outside every clone
+# (beside the fresh stage's Debian base), shared by every build folder of every clone: paths are
+# taken relative to the clone (base_dir) and the working directory is left out of the hash, so a
+# second clean clone compiles only what changed. The launcher carries the settings, so a build
+# folder configured here uses the same cache when built by hand. BLOCKSIM_CCACHE=0 turns it off.
+launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=)
+if [ "${BLOCKSIM_CCACHE:-1}" != 0 ] && command -v ccache >/dev/null; then
+  BLOCKSIM_CCACHE_DIR=${BLOCKSIM_CCACHE_DIR:-/var/cache/blocksim/ccache}
+  mkdir -p "$BLOCKSIM_CCACHE_DIR" 2>/dev/null && [ -w "$BLOCKSIM_CCACHE_DIR" ] ||
+    BLOCKSIM_CCACHE_DIR=${XDG_CACHE_HOME:-$HOME/.cache}/blocksim/ccache
+  mkdir -p "$BLOCKSIM_CCACHE_DIR"
+  export BLOCKSIM_CCACHE_DIR
+  launcher=("-DCMAKE_CXX_COMPILER_LAUNCHER=/usr/bin/env;CCACHE_DIR=$BLOCKSIM_CCACHE_DIR;CCACHE_BASEDIR=$PWD;CCACHE_NOHASHDIR=true;CCACHE_MAXSIZE=8G;ccache")
+fi
+
 [ -n "${BLOCKSIM_SKIP_BUILD:-}" ] && return 0
 BUILD_DIR=${BLOCKSIM_BUILD_DIR:-build}
 build_start=$SECONDS
@@ -45,15 +61,15 @@ generator=()
 [ -f "$BUILD_DIR/CMakeCache.txt" ] || generator=(-G Ninja)
 # Release unless BLOCKSIM_CMAKE_ARGS says otherwise (it comes last, so it wins).
 if [ -n "${BLOCKSIM_MAIN_JOB:-}" ]; then
-  cmake -S . -B "$BUILD_DIR" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
+  cmake -S . -B "$BUILD_DIR" "${generator[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
     -DBLOCKSIM_BUILD_BENCH=OFF ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
   cmake --build "$BUILD_DIR" -j "$(nproc)" --target reproduce_paper
 elif [ -n "${BLOCKSIM_PYTHON_JOB:-}" ]; then
-  cmake -S . -B "$BUILD_DIR" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
+  cmake -S . -B "$BUILD_DIR" "${generator[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=OFF \
     -DBLOCKSIM_BUILD_BENCH=OFF ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
   cmake --build "$BUILD_DIR" -j "$(nproc)" --target _blocksim
 else
-  cmake -S . -B "$BUILD_DIR" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=ON \
+  cmake -S . -B "$BUILD_DIR" "${generator[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=Release -DBLOCKSIM_BUILD_TESTS=ON \
     -DBLOCKSIM_BUILD_BENCH=ON ${BLOCKSIM_CMAKE_ARGS:-} >/dev/null
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 fi

@@ -1,66 +1,83 @@
 #pragma once
-// The one command-line front end of every program: CLI11 parses, and the outcome is the same
-// everywhere — --help prints the options and exits 0; a bad argument prints one line naming it
-// on stderr and exits 2, before anything is written.
-#include <CLI/CLI.hpp>
-#include <charconv>
-#include <cmath>
-#include <iostream>
+// The one command-line front end of every program, compiled once (command_line.cc is the only
+// file that sees CLI11, whose templates otherwise cost every program seconds of compile time).
+// The outcome is the same everywhere — --help prints the options and exits 0; a bad argument
+// prints one line naming it on stderr and exits 2, before anything is written.
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
 
 namespace blocksim {
 
-/// Parses argv into `app`. Returns std::nullopt when the program should go on, otherwise the
-/// exit code to return from main (0 after --help, 2 after a bad argument).
-inline std::optional<int> ParseCommandLine(CLI::App& app, int argc, char** argv) {
-  try {
-    app.parse(argc, argv);
-    return std::nullopt;
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help: CLI11 prints it
-    std::cerr << "error: " << e.what() << " (--help lists the options)\n";
-    return 2;
-  }
-}
-
-/// Checks of an option's text, run before CLI11 converts it; each names what it got.
+/// Checks of an option's text, run before it is converted; each names what it got.
 namespace cli {
 
+enum Rule {
+  kFinite,    ///< a finite number
+  kPositive,  ///< a finite number > 0
+  kUnsigned,  ///< a whole number >= 0 without a sign (a plain conversion reads "-1" as 2^64 - 1)
+};
+
 /// "" when `text` is one finite number in C notation, else why not ("abc", "nan", "1e999").
-inline std::string NotFinite(const std::string& text, double* value = nullptr) {
-  double v = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (error == std::errc::result_out_of_range)
-    return "'" + text + "' is out of the range of doubles";
-  if (error != std::errc() || end != text.data() + text.size())
-    return "'" + text + "' is not a number";
-  if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
-  if (value != nullptr) *value = v;
-  return "";
-}
+std::string NotFinite(const std::string& text, double* value = nullptr);
 
-/// A finite number.
-inline const CLI::Validator kFinite([](std::string& text) { return NotFinite(text); }, "NUMBER");
-
-/// A finite number > 0.
-inline const CLI::Validator kPositive(
-    [](std::string& text) {
-      double v = 0;
-      if (std::string why = NotFinite(text, &v); !why.empty()) return why;
-      return v > 0 ? std::string() : "'" + text + "' must be > 0";
-    },
-    "POSITIVE");
-
-/// A whole number >= 0 without a sign: CLI11 alone would read "-1" as 2^64 - 1.
-inline const CLI::Validator kUnsigned(
-    [](std::string& text) {
-      const bool digits =
-          !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-      return digits ? std::string() : "'" + text + "' must be a whole number >= 0";
-    },
-    "UNSIGNED");
+/// "" when `text` passes `rule`, else why not.
+std::string Violation(Rule rule, const std::string& text);
 
 }  // namespace cli
+
+class CommandLine {
+ public:
+  /// One option or positional argument, as declared; its setters chain.
+  class Argument {
+   public:
+    Argument& ShowDefault();        ///< --help shows the value it starts with
+    Argument& Check(cli::Rule rule);
+    Argument& Required();
+    Argument& List(char delimiter);  ///< a list option: "1,2,3" with ','
+    Argument& Count(int n);          ///< exactly n values
+
+   private:
+    friend class CommandLine;
+    explicit Argument(CLI::Option* option) : option_(option) {}
+    CLI::Option* option_;
+  };
+
+  explicit CommandLine(const std::string& description);
+  ~CommandLine();
+  CommandLine(const CommandLine&) = delete;
+  CommandLine& operator=(const CommandLine&) = delete;
+
+  /// An option ("--name") or a positional argument ("name") read into `value`.
+  Argument& Add(const std::string& name, std::string& value, const std::string& help);
+  Argument& Add(const std::string& name, double& value, const std::string& help);
+  Argument& Add(const std::string& name, int& value, const std::string& help);
+  Argument& Add(const std::string& name, std::int64_t& value, const std::string& help);
+  Argument& Add(const std::string& name, std::uint64_t& value, const std::string& help);
+  Argument& Add(const std::string& name, std::vector<double>& value, const std::string& help);
+  Argument& Add(const std::string& name, std::vector<std::string>& value, const std::string& help);
+  /// A flag: `value` becomes true when it is given.
+  Argument& AddFlag(const std::string& name, bool& value, const std::string& help);
+
+  /// Whether `name` was given on the command line.
+  bool Given(const std::string& name) const;
+
+  /// Parses argv. Returns std::nullopt when the program should go on, otherwise the exit code
+  /// to return from main (0 after --help, 2 after a bad argument).
+  std::optional<int> Parse(int argc, char** argv);
+
+ private:
+  Argument& Keep(CLI::Option* option);
+
+  std::unique_ptr<CLI::App> app_;
+  std::vector<std::unique_ptr<Argument>> arguments_;
+};
 
 }  // namespace blocksim

@@ -10,20 +10,19 @@
 namespace blocksim {
 
 int ScenarioMain(int argc, char** argv, const std::string& scenario_name, const std::string& what) {
-  CLI::App app("blocksim: " + what);
+  CommandLine app("blocksim: " + what);
   std::string variant_name = "AF_DSMC_DF", out_dir = "out/" + scenario_name, plant = "simbody",
               integrator = "rk4";
   bool literal = false;
-  app.add_option("--variant", variant_name, JoinNames(VariantNames()))->capture_default_str();
-  app.add_option("--out", out_dir, "output folder")->capture_default_str();
-  app.add_option("--plant", plant, JoinNames(ArmBackendNames()))->capture_default_str();
-  app.add_option("--integrator", integrator, JoinNames(IntegrationSchemeNames()))
-      ->capture_default_str();
-  app.add_flag("--table2-literal", literal, "use Table 2 read literally (CONTROL.md I1-I2: diverges)");
+  app.Add("--variant", variant_name, JoinNames(VariantNames())).ShowDefault();
+  app.Add("--out", out_dir, "output folder").ShowDefault();
+  app.Add("--plant", plant, JoinNames(ArmBackendNames())).ShowDefault();
+  app.Add("--integrator", integrator, JoinNames(IntegrationSchemeNames())).ShowDefault();
+  app.AddFlag("--table2-literal", literal, "use Table 2 read literally (CONTROL.md I1-I2: diverges)");
   std::string reference;
-  app.add_option("--reference", reference,
+  app.Add("--reference", reference,
                  "a joint reference CSV (t, q1, q2[, dq1, dq2]) in place of the built-in trajectory");
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
+  if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;
   try {
     const Variant variant = ParseVariant(variant_name);
     ExperimentOptions options;

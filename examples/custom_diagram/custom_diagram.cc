@@ -94,14 +94,12 @@ const LogSink& AddLog(DiagramBuilder& builder, const Plant& plant, const OutputP
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("blocksim example: PID control of a mass-spring-damper, composed from primitives");
+  CommandLine app("blocksim example: PID control of a mass-spring-damper, composed from primitives");
   std::string out_dir = "out/custom_diagram";
   double t_final = 10.0;
-  app.add_option("--out", out_dir, "output folder")->capture_default_str();
-  app.add_option("--duration", t_final, "simulated time [s]")
-      ->capture_default_str()
-      ->check(cli::kPositive);
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
+  app.Add("--out", out_dir, "output folder").ShowDefault();
+  app.Add("--duration", t_final, "simulated time [s]").ShowDefault().Check(cli::kPositive);
+  if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;
 
   DiagramBuilder builder("pid_mass_spring_damper");
   const Plant plant = AddPlant(builder);

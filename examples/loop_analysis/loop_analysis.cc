@@ -31,11 +31,11 @@ struct Settings {
   bool table2_literal = false;
 };
 
-ExperimentOptions OptionsInForce(Settings& s, const CLI::App& app) {
+ExperimentOptions OptionsInForce(Settings& s, const CommandLine& app) {
   ExperimentOptions options;
   const bool file = !s.params.empty();
   if (file) ReadExperimentParams(s.params, &options);
-  auto given = [&](const char* flag) { return !file || app.get_option(flag)->count() > 0; };
+  auto given = [&](const char* flag) { return !file || app.Given(flag); };
   if (given("--plant")) options.backend = ParseArmBackend(s.plant);
   if (s.table2_literal) options.controller = ControllerParams::Table2Literal();
   if (!given("--sensors")) s.sensors = options.sensors.EffectsName();
@@ -43,38 +43,35 @@ ExperimentOptions OptionsInForce(Settings& s, const CLI::App& app) {
   return options;
 }
 
-void AddOptions(CLI::App& app, Settings& s) {
-  app.add_option("--variant", s.variant, JoinNames(VariantNames()))->capture_default_str();
+void AddOptions(CommandLine& app, Settings& s) {
+  app.Add("--variant", s.variant, JoinNames(VariantNames())).ShowDefault();
   std::string scenarios;
   for (const Scenario& sc : AllScenarios()) scenarios += (scenarios.empty() ? "" : ", ") + sc.name;
-  app.add_option("--scenario", s.scenario, scenarios)->capture_default_str();
-  app.add_option("--sensors", s.sensors,
+  app.Add("--scenario", s.scenario, scenarios).ShowDefault();
+  app.Add("--sensors", s.sensors,
                  "ideal | realistic | a comma-separated list of effects (quantizers are passed "
-                 "through: they have no derivative)")
-      ->capture_default_str();
-  app.add_option("--params", s.params,
+                 "through: they have no derivative)").ShowDefault();
+  app.Add("--params", s.params,
                  "a params file (YAML, as reproduce_paper --print-params writes)");
-  app.add_option("--plant", s.plant, JoinNames(ArmBackendNames()))->capture_default_str();
-  app.add_option("--at", s.at, "the time on the run where the loop is linearized (s)")
-      ->check(cli::kFinite)
-      ->capture_default_str();
-  app.add_flag(
+  app.Add("--plant", s.plant, JoinNames(ArmBackendNames())).ShowDefault();
+  app.Add("--at", s.at, "the time on the run where the loop is linearized (s)").Check(cli::kFinite).ShowDefault();
+  app.AddFlag(
       "--table2-literal", s.table2_literal,
       "the paper's Table 2 read literally (CONTROL.md I1-I2) in place of CONTROL.md's gains");
-  app.add_option("--modes", s.modes, "how many modes to print")->capture_default_str();
-  app.add_option("--sweep", s.sweep,
+  app.Add("--modes", s.modes, "how many modes to print").ShowDefault();
+  app.Add("--sweep", s.sweep,
                  "NAME=LOW:HIGH[:log]:N over one number field of the params (controller.k1, "
                  "controller.k1[0], sensors.velocity_cutoff_hz, ...): a stability map");
-  app.add_option("--out", s.out, "output folder")->capture_default_str();
+  app.Add("--out", s.out, "output folder").ShowDefault();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Linearize the paper's loop over one sample: multipliers, modes, margins"};
+  CommandLine app{"Linearize the paper's loop over one sample: multipliers, modes, margins"};
   Settings s;
   AddOptions(app, s);
-  if (auto code = ParseCommandLine(app, argc, argv)) return *code;
+  if (auto code = app.Parse(argc, argv)) return *code;
   ExperimentOptions options;
   Variant variant{};
   const Scenario* scenario = nullptr;

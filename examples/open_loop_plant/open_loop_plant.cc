@@ -18,30 +18,19 @@
 using namespace blocksim;
 
 int main(int argc, char** argv) {
-  CLI::App app("blocksim example: the Scorbot plant open loop");
+  CommandLine app("blocksim example: the Scorbot plant open loop");
   std::vector<double> voltage, pulse{0, 0}, q0{0, 0};
   double duration = 1.0;
   std::string out_dir = "out/open_loop_plant", plant_name = "simbody", integrator = "rk4";
-  app.add_option("--voltage", voltage,
-                 "constant terminal voltage V1,V2 [V] (default: holding voltage)")
-      ->delimiter(',')
-      ->expected(2)
-      ->check(cli::kFinite);
-  app.add_option("--pulse", pulse, "pulse amplitude V1,V2 [V] added at 0.5 s for 0.2 s")
-      ->delimiter(',')
-      ->expected(2)
-      ->check(cli::kFinite);
-  app.add_option("--q0", q0, "initial joint angles q1,q2 [rad]")
-      ->delimiter(',')
-      ->expected(2)
-      ->check(cli::kFinite);
-  app.add_option("--duration", duration, "simulated time [s]")->check(cli::kPositive);
-  app.add_option("--plant", plant_name, "arm model: " + JoinNames(ArmBackendNames()))
-      ->capture_default_str();
-  app.add_option("--integrator", integrator, JoinNames(IntegrationSchemeNames()))
-      ->capture_default_str();
-  app.add_option("--out", out_dir, "output folder")->capture_default_str();
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
+  app.Add("--voltage", voltage,
+                 "constant terminal voltage V1,V2 [V] (default: holding voltage)").List(',').Count(2).Check(cli::kFinite);
+  app.Add("--pulse", pulse, "pulse amplitude V1,V2 [V] added at 0.5 s for 0.2 s").List(',').Count(2).Check(cli::kFinite);
+  app.Add("--q0", q0, "initial joint angles q1,q2 [rad]").List(',').Count(2).Check(cli::kFinite);
+  app.Add("--duration", duration, "simulated time [s]").Check(cli::kPositive);
+  app.Add("--plant", plant_name, "arm model: " + JoinNames(ArmBackendNames())).ShowDefault();
+  app.Add("--integrator", integrator, JoinNames(IntegrationSchemeNames())).ShowDefault();
+  app.Add("--out", out_dir, "output folder").ShowDefault();
+  if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;
 
   try {
     const ScorbotParams params = ScorbotParams::Paper();

@@ -48,11 +48,11 @@ struct Settings {
 
 // The options in force: the params file's (else CONTROL.md's with this program's defaults),
 // then every value given on the command line.
-ExperimentOptions OptionsInForce(Settings& s, const CLI::App& app) {
+ExperimentOptions OptionsInForce(Settings& s, const CommandLine& app) {
   ExperimentOptions options;
   const bool file = !s.params.empty();
   if (file) ReadExperimentParams(s.params, &options);
-  auto given = [&](const char* flag) { return !file || app.get_option(flag)->count() > 0; };
+  auto given = [&](const char* flag) { return !file || app.Given(flag); };
   if (given("--plant")) options.backend = ParseArmBackend(s.plant);
   s.plant = NameOf(ArmBackendNames(), options.backend);
   if (given("--integrator")) options.simulator.scheme = ParseIntegrationScheme(s.integrator);
@@ -69,43 +69,33 @@ ExperimentOptions OptionsInForce(Settings& s, const CLI::App& app) {
   return options;
 }
 
-void AddOptions(CLI::App& app, Settings& s) {
-  app.add_option("--out", s.out, "output folder")->capture_default_str();
-  app.add_option("--only", s.only, "SCENARIO or SCENARIO,VARIANT (default: all 20 runs)");
-  app.add_option("--jobs", s.jobs, "parallel runs (default: number of cores)")
-      ->capture_default_str();
-  app.add_option("--integrator", s.integrator, JoinNames(IntegrationSchemeNames()))
-      ->capture_default_str();
-  app.add_option("--plant", s.plant, JoinNames(ArmBackendNames()))->capture_default_str();
-  app.add_option("--rtol", s.rtol, "RK45 relative tolerance")
-      ->check(cli::kPositive)
-      ->capture_default_str();
-  app.add_option("--atol", s.atol, "RK45 absolute tolerance")
-      ->check(cli::kPositive)
-      ->capture_default_str();
-  app.add_option("--log-every", s.log_every, "write every Nth 1 kHz sample to logs/")
-      ->capture_default_str();
+void AddOptions(CommandLine& app, Settings& s) {
+  app.Add("--out", s.out, "output folder").ShowDefault();
+  app.Add("--only", s.only, "SCENARIO or SCENARIO,VARIANT (default: all 20 runs)");
+  app.Add("--jobs", s.jobs, "parallel runs (default: number of cores)").ShowDefault();
+  app.Add("--integrator", s.integrator, JoinNames(IntegrationSchemeNames())).ShowDefault();
+  app.Add("--plant", s.plant, JoinNames(ArmBackendNames())).ShowDefault();
+  app.Add("--rtol", s.rtol, "RK45 relative tolerance").Check(cli::kPositive).ShowDefault();
+  app.Add("--atol", s.atol, "RK45 absolute tolerance").Check(cli::kPositive).ShowDefault();
+  app.Add("--log-every", s.log_every, "write every Nth 1 kHz sample to logs/").ShowDefault();
   std::string effects;
   for (const SensorEffect& e : SensorEffects())
     effects += std::string(", ") + e.name + " (" + e.what + ")";
-  app.add_option(
+  app.Add(
          "--sensors", s.sensors,
          "ideal (CONTROL.md: q, qdot, i exact) | realistic (every effect) | a comma-separated "
          "list of effects:" +
-             effects.substr(1))
-      ->capture_default_str();
-  app.add_option("--seed", s.seed, "seed of the sensor noise (0 to 2^64 - 1)")
-      ->check(cli::kUnsigned)
-      ->capture_default_str();
-  app.add_option(
+             effects.substr(1)).ShowDefault();
+  app.Add("--seed", s.seed, "seed of the sensor noise (0 to 2^64 - 1)").Check(cli::kUnsigned).ShowDefault();
+  app.Add(
       "--params", s.params,
       "a params file (YAML, as --print-params writes): the experiment's values in place of "
       "CONTROL.md's; options given here still win");
-  app.add_option("--tuned-gains", s.tuned_gains,
+  app.Add("--tuned-gains", s.tuned_gains,
                  "a folder of gains tuned for the chain (tune_gains' SENSORS_VARIANT.yaml, e.g. "
                  "studies/gains): each variant runs the tables with its own, beside the chain with "
                  "the gains in force");
-  app.add_flag("--print-params", s.print_params,
+  app.AddFlag("--print-params", s.print_params,
                "write the values in force as YAML to stdout and exit");
 }
 
@@ -269,9 +259,9 @@ void WriteOutputs(const Settings& s, const ExperimentOptions& options, const std
 
 int main(int argc, char** argv) {
   Settings s;
-  CLI::App app("Reproduces the paper's Tables 3 and 4 and Figures 3-7 on the simulated Scorbot");
+  CommandLine app("Reproduces the paper's Tables 3 and 4 and Figures 3-7 on the simulated Scorbot");
   AddOptions(app, s);
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
+  if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;
 
   std::vector<Job> jobs;
   ExperimentOptions options;

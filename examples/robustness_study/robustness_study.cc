@@ -229,15 +229,15 @@ struct Arguments {
 // The command line and the study file it names; an exit code if the program is to stop.
 std::optional<int> ReadArguments(int argc, char** argv, const Ranks& ranks, Arguments& a,
                                  Study& study) {
-  CLI::App app("Runs a robustness study: the paper's controllers on perturbed plants");
-  app.add_option("study", a.study_path, "the study file (YAML)")->required();
-  app.add_option("--samples", a.samples, "samples per cell (overrides the file's)");
-  app.add_option("--db", a.db, "the results database (overrides the file's)");
-  app.add_option("--jobs", a.jobs, "threads per process (default: every core; under mpirun: 1)");
-  app.add_option("--out", a.out, "folder for summary.csv and the box plots")->capture_default_str();
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return exit_code;
+  CommandLine app("Runs a robustness study: the paper's controllers on perturbed plants");
+  app.Add("study", a.study_path, "the study file (YAML)").Required();
+  app.Add("--samples", a.samples, "samples per cell (overrides the file's)");
+  app.Add("--db", a.db, "the results database (overrides the file's)");
+  app.Add("--jobs", a.jobs, "threads per process (default: every core; under mpirun: 1)");
+  app.Add("--out", a.out, "folder for summary.csv and the box plots").ShowDefault();
+  if (const auto exit_code = app.Parse(argc, argv)) return exit_code;
   try {
-    if (app.count("--samples") && a.samples < 1)
+    if (app.Given("--samples") && a.samples < 1)
       throw std::invalid_argument("--samples " + std::to_string(a.samples) + ": must be >= 1");
     if (a.jobs < 0)
       throw std::invalid_argument("--jobs " + std::to_string(a.jobs) + ": must be >= 0");

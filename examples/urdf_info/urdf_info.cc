@@ -33,24 +33,16 @@ void PrintRow(const std::string& label, const Eigen::VectorXd& row) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("blocksim example: what a URDF file loads to");
+  CommandLine app("blocksim example: what a URDF file loads to");
   std::string path;
   std::vector<double> q_arg, qdot_arg, gravity_arg{0, 0, -9.81};
   std::string engine = "featherstone";
-  app.add_option("file", path, "URDF file")->required();
-  app.add_option("--q", q_arg, "joint positions q1,q2,... [rad or m] (default zeros)")
-      ->delimiter(',')
-      ->check(cli::kFinite);
-  app.add_option("--qdot", qdot_arg, "joint velocities [rad/s or m/s] (default zeros)")
-      ->delimiter(',')
-      ->check(cli::kFinite);
-  app.add_option("--gravity", gravity_arg, "gravity gx,gy,gz [m/s^2] in the root frame")
-      ->delimiter(',')
-      ->check(cli::kFinite)
-      ->expected(3)
-      ->capture_default_str();
-  app.add_option("--engine", engine, JoinNames(EngineNames()))->capture_default_str();
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
+  app.Add("file", path, "URDF file").Required();
+  app.Add("--q", q_arg, "joint positions q1,q2,... [rad or m] (default zeros)").List(',').Check(cli::kFinite);
+  app.Add("--qdot", qdot_arg, "joint velocities [rad/s or m/s] (default zeros)").List(',').Check(cli::kFinite);
+  app.Add("--gravity", gravity_arg, "gravity gx,gy,gz [m/s^2] in the root frame").List(',').Check(cli::kFinite).Count(3).ShowDefault();
+  app.Add("--engine", engine, JoinNames(EngineNames())).ShowDefault();
+  if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;
 
   try {
     UrdfOptions options;

@@ -101,31 +101,24 @@ struct Settings {
   bool print_params = false;
 };
 
-void AddOptions(CLI::App& app, Settings& s) {
-  app.add_option("--urdf", s.urdf, "the robot (URDF file); gravity along -z")->required();
-  app.add_option("--nominal-urdf", s.nominal_urdf,
+void AddOptions(CommandLine& app, Settings& s) {
+  app.Add("--urdf", s.urdf, "the robot (URDF file); gravity along -z").Required();
+  app.Add("--nominal-urdf", s.nominal_urdf,
                  "the controller's model (default: the plant's file)");
-  app.add_option("--variant", s.variant, JoinNames(VariantNames()))->capture_default_str();
-  app.add_option("--trajectory", s.trajectory,
-                 "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")
-      ->capture_default_str();
-  app.add_option("--duration", s.duration, "simulated time after the 2 s pre-roll [s]")
-      ->check(cli::kPositive)
-      ->capture_default_str();
-  app.add_option("--amplitude", s.amplitude, "sine amplitude, or waypoint step, per joint [rad]")
-      ->check(cli::kFinite)
-      ->capture_default_str();
-  app.add_option("--frequency", s.omega, "sine frequency [rad/s]")
-      ->check(cli::kPositive)
-      ->capture_default_str();
-  app.add_option("--out", s.out, "output folder")->capture_default_str();
-  app.add_option("--engine", s.engine,
+  app.Add("--variant", s.variant, JoinNames(VariantNames())).ShowDefault();
+  app.Add("--trajectory", s.trajectory,
+                 "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])").ShowDefault();
+  app.Add("--duration", s.duration, "simulated time after the 2 s pre-roll [s]").Check(cli::kPositive).ShowDefault();
+  app.Add("--amplitude", s.amplitude, "sine amplitude, or waypoint step, per joint [rad]").Check(cli::kFinite).ShowDefault();
+  app.Add("--frequency", s.omega, "sine frequency [rad/s]").Check(cli::kPositive).ShowDefault();
+  app.Add("--out", s.out, "output folder").ShowDefault();
+  app.Add("--engine", s.engine,
                  "the dynamics of plant and model: " + JoinNames(EngineNames()) +
                      " (default: the params file's plant.engine, else featherstone)");
-  app.add_option("--params", s.params,
+  app.Add("--params", s.params,
                  "the robot's actuators, gains and run options (YAML; default: the .yaml beside "
                  "the URDF file, if there is one)");
-  app.add_flag("--print-params", s.print_params,
+  app.AddFlag("--print-params", s.print_params,
                "write the parameters in force as YAML to stdout and exit");
 }
 
@@ -185,10 +178,10 @@ int Track(const Settings& s, const RobotDescription& robot, const RobotParams& p
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("blocksim example: AF_DSMC tracking on a robot from a URDF file");
+  CommandLine app("blocksim example: AF_DSMC tracking on a robot from a URDF file");
   Settings s;
   AddOptions(app, s);
-  if (const auto exit_code = ParseCommandLine(app, argc, argv)) return *exit_code;
+  if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;
   try {
     ParseVariant(s.variant);  // bad names before anything is loaded or written
     if (!s.engine.empty()) ParseEngine(s.engine);
