@@ -22,8 +22,8 @@ blocksim_optional_part(BLOCKSIM_BUILD_TESTS "the GoogleTest suites" "libgtest-de
 blocksim_optional_part(BLOCKSIM_BUILD_BENCH "the Google Benchmark programs" "libbenchmark-dev")
 blocksim_optional_part(BLOCKSIM_WITH_MPI "MPI ranks for studies and tunings" "libopenmpi-dev openmpi-bin")
 option(BLOCKSIM_BUILD_EXAMPLES "Build the examples" ON)
-# The Python package (python/, pybind11). Not with sanitizers: an instrumented extension cannot
-# be loaded by an uninstrumented interpreter.
+# The Python package (python/, pybind11). Not with ThreadSanitizer; with AddressSanitizer the
+# interpreter needs the sanitizer runtimes preloaded (scripts/test.sh, sanitize stage).
 blocksim_optional_part(BLOCKSIM_BUILD_PYTHON "the Python package"
                        "python3-dev python3-numpy pybind11-dev python3-pybind11")
 set(BLOCKSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH "The interpreter the Python package is built for")
@@ -103,7 +103,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/blocksimConfig.cmake
 if(BLOCKSIM_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
-if(BLOCKSIM_BUILD_PYTHON_WANTED AND NOT BLOCKSIM_SANITIZE)
+if(BLOCKSIM_BUILD_PYTHON_WANTED AND NOT BLOCKSIM_SANITIZE MATCHES "thread")
   add_subdirectory(python)
 endif()
 if(BLOCKSIM_BUILD_TESTS_WANTED)

@@ -4,12 +4,14 @@
 #               pristine Debian 12 (debootstrap minbase, made once and cached in /var/cache/blocksim),
 #               a clean clone of HEAD, nothing else installed, `scripts/run.sh --plant analytic`;
 #               it installs and builds exactly as the main job does, and must exit 0
-#   release   — every test (unit, regression, soak, examples, install) on the Release build
+#   release   — every test (unit, regression, paths, soak, examples, install) on the Release build
 #   python    — the Python package's pytest suite (tests/python) against the Release build, the
 #               examples/python scripts included, and the installed package imported from
 #               outside the checkout
-#   sanitize  — the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer and with
-#               the internal asserts on (build-asan/, BLOCKSIM_ASSERTS); any report fails the run
+#   sanitize  — AddressSanitizer + UndefinedBehaviorSanitizer with the internal asserts on
+#               (build-asan/, BLOCKSIM_ASSERTS): every unit test, the paper's code paths once
+#               (paper_paths, not the 35 full runs of paper_regression), the programs' input
+#               handling (the CLI tests up to their long runs); any report fails the run
 #   thread    — ThreadSanitizer (build-tsan/) on what runs threads: the determinism tests (runs in
 #               parallel threads), the Monte Carlo tests, reproduce_paper's run threads and figure
 #               pipe, a small robustness study and a tuning's runs on 2 threads; any report fails
@@ -17,17 +19,22 @@
 #               committed seeds in tests/fuzz/corpus, the URDF loader from models/*.urdf, the
 #               study loader from studies/*.yaml; any crash fails the run
 # Name stages to run only those: scripts/test.sh release, scripts/test.sh sanitize fuzz.
+# Every stage's packages are installed first, in one apt transaction; then the fresh stage runs
+# beside the release stage (it mostly unpacks packages in its chroot) and the fuzzers beside
+# the thread stage (they fuzz for a fixed time). Compilations go through ccache where it is
+# installed (scripts/setup.sh); the suite prints the cache's hit rate.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+all_stages=(fresh release python sanitize thread fuzz)
 stages=("$@")
-[ ${#stages[@]} -gt 0 ] || stages=(fresh release python sanitize thread fuzz)
+[ ${#stages[@]} -gt 0 ] || stages=("${all_stages[@]}")
 for s in "${stages[@]}"; do
-  case "$s" in fresh|release|python|sanitize|thread|fuzz) ;; *) echo "error: unknown stage '$s' (valid: fresh, release, python, sanitize, thread, fuzz)" >&2; exit 2 ;; esac
+  case "$s" in fresh|release|python|sanitize|thread|fuzz) ;; *) echo "error: unknown stage '$s' (valid: ${all_stages[*]})" >&2; exit 2 ;; esac
 done
 jobs=$(nproc)
+wants() { [[ " ${stages[*]} " == *" $1 "* ]]; }
 
 run_fresh() {
-  BLOCKSIM_EXTRA_PACKAGES="debootstrap git" BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
   bash scripts/fresh_machine.sh scripts/run.sh --plant analytic --out /tmp/blocksim-out >/dev/null
   echo "fresh: 1 passed, 0 failed"
 }
@@ -45,20 +52,32 @@ run_python() {
     "import blocksim, numpy; assert '/build/' not in blocksim.__file__; print('python: installed', blocksim.__file__)")
 }
 
+# The long physics tests of the unit suites: each repeats, several times over, code that a shorter
+# test takes once under the sanitizers (docs/testing.md); the release stage runs them.
+sanitize_skips='PaperLoop\.EveryVariantIsStableOnTheSineAsItsRunIs|PaperLoop\.Table2ReadLiterallyIsUnstableAtTheStartAsItsRunDiverges'
+sanitize_skips+='|Tuning\.AnalysesTheCandidatesLoopOnTheNominalPlant|RobotTracking\.PaperArmFromUrdfReproducesThePaperRuns'
+
 run_sanitize() {
-  # No benchmarks: nothing runs them here.
+  # -O1: a third less compile time than -O2, and the tests here are short. No benchmarks.
   BLOCKSIM_BUILD_DIR=build-asan \
-  BLOCKSIM_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=address,undefined -DBLOCKSIM_ASSERTS=ON -DBLOCKSIM_BUILD_BENCH=OFF" \
+  BLOCKSIM_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -DBLOCKSIM_SANITIZE=address,undefined -DBLOCKSIM_ASSERTS=ON -DBLOCKSIM_BUILD_BENCH=OFF" \
     source scripts/setup.sh
-  # The install test builds an uninstrumented outside project: it stays in the release stage.
+  # The install test builds an uninstrumented outside project; the full paper regression and the
+  # soak are long runs of the code paper_paths takes once: all three stay in the release stage.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
-  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE install
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 BLOCKSIM_CLI_SCOPE=inputs \
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE '^(install|regression|soak)$' -E "$sanitize_skips"
+  # The bindings, instrumented, under Debian's uninstrumented python3: the sanitizer runtimes
+  # preloaded; leaks not checked (the interpreter keeps its own to the end). Not the notebooks:
+  # a loop analysis in a kernel of its own, 2 minutes here, no binding the tests do not call.
+  LD_PRELOAD="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)" \
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  BLOCKSIM_BUILD_DIR=build-asan /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python \
+    --ignore=tests/python/test_notebooks.py
 }
 
 run_thread() {
-  BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
-  cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=thread \
+  cmake -S . -B build-tsan -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=thread \
     -DBLOCKSIM_BUILD_BENCH=OFF >/dev/null
   cmake --build build-tsan -j "$jobs" --target diagrams_tests framework_tests reproduce_paper robustness_study
   local out
@@ -76,8 +95,7 @@ run_thread() {
 }
 
 run_fuzz() {
-  BLOCKSIM_EXTRA_PACKAGES="clang libclang-rt-14-dev" BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh
-  CXX=clang++ cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  CXX=clang++ cmake -S tests/fuzz -B build-fuzz -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
   cmake --build build-fuzz -j "$jobs"
   # The three targets fuzz side by side, 60 s each; each prints its final stats when it ends.
   local target seeds corpus failed=0
@@ -108,11 +126,77 @@ run_fuzz() {
   [ "$failed" -eq 0 ]
 }
 
+# Every stage's packages, in one transaction before any stage starts (two stages side by side
+# must not both run apt). ccache for the suite only: the main job's fresh machine has no cache.
+extra="ccache"
+wants fresh && extra+=" debootstrap git"
+wants fuzz && extra+=" clang libclang-rt-14-dev"
+BLOCKSIM_EXTRA_PACKAGES="$extra" BLOCKSIM_SKIP_BUILD=1 source scripts/setup.sh  # sets launcher
+
+cache_counts() {  # hits misses, from ccache's counters; "0 0" without ccache
+  if [ -n "${BLOCKSIM_CCACHE_DIR:-}" ]; then
+    ccache -d "$BLOCKSIM_CCACHE_DIR" --print-stats | awk '
+      $1 == "direct_cache_hit" || $1 == "preprocessed_cache_hit" { hits += $2 }
+      $1 == "cache_miss" { misses += $2 } END { print hits + 0, misses + 0 }'
+  else
+    echo 0 0
+  fi
+}
+
+# A stage in the foreground prints as it goes (a failure stops the suite); one in the background
+# writes build-logs/STAGE.log, printed when it is waited for, which is always, even after a
+# failure. Each prints its time.
+mkdir -p build-logs
+declare -A bg_pid bg_start
+run_stage() {
+  echo "=== stage: $1" >&2
+  local start=$SECONDS
+  "run_$1"
+  echo "=== stage $1: $((SECONDS - start)) s" >&2
+}
+start_in_background() {
+  echo "=== stage: $1 (in the background: build-logs/$1.log)" >&2
+  bg_start[$1]=$SECONDS
+  ( "run_$1" ) >"build-logs/$1.log" 2>&1 &
+  bg_pid[$1]=$!
+}
+finish_background() {
+  local rc=0
+  wait "${bg_pid[$1]}" || rc=$?
+  unset "bg_pid[$1]"
+  cat "build-logs/$1.log"
+  echo "=== stage $1: $((SECONDS - bg_start[$1])) s$([ "$rc" -eq 0 ] || echo ", FAILED (exit $rc)")" >&2
+  return "$rc"
+}
+finish_all_background() {
+  local s
+  for s in "${!bg_pid[@]}"; do finish_background "$s" || true; done
+}
+trap finish_all_background EXIT
+
 suite_start=$SECONDS
-for s in "${stages[@]}"; do
-  echo "=== stage: $s" >&2
-  stage_start=$SECONDS
-  "run_$s"
-  echo "=== stage $s: $((SECONDS - stage_start)) s" >&2
-done
+read -r hits_before misses_before < <(cache_counts)
+if wants fresh && wants release; then
+  start_in_background fresh
+  run_stage release
+  finish_background fresh
+else
+  ! wants fresh || run_stage fresh
+  ! wants release || run_stage release
+fi
+! wants python || run_stage python
+! wants sanitize || run_stage sanitize
+if wants thread && wants fuzz; then
+  start_in_background fuzz
+  run_stage thread
+  finish_background fuzz
+else
+  ! wants thread || run_stage thread
+  ! wants fuzz || run_stage fuzz
+fi
+read -r hits_after misses_after < <(cache_counts)
+hits=$((hits_after - hits_before)) misses=$((misses_after - misses_before))
+if [ $((hits + misses)) -gt 0 ]; then
+  echo "=== ccache: $hits hits, $misses misses ($((100 * hits / (hits + misses))) % hit rate) in $BLOCKSIM_CCACHE_DIR" >&2
+fi
 echo "=== ${#stages[@]} stages in $((SECONDS - suite_start)) s" >&2

@@ -43,6 +43,12 @@ target_link_libraries(paper_regression_tests PRIVATE blocksim GTest::gtest GTest
                       Threads::Threads blocksim_warnings)
 add_test(NAME paper_regression COMMAND paper_regression_tests)
 set_tests_properties(paper_regression PROPERTIES LABELS "regression" TIMEOUT 1800)
+# Each of its code paths once and short: the sanitizer stage's stand-in for it (docs/testing.md).
+add_executable(paper_paths_tests regression/paper_paths_test.cc)
+target_link_libraries(paper_paths_tests PRIVATE blocksim GTest::gtest GTest::gtest_main
+                      Threads::Threads blocksim_warnings)
+add_test(NAME paper_paths COMMAND paper_paths_tests)
+set_tests_properties(paper_paths PROPERTIES LABELS "paths" TIMEOUT 900)
 
 add_test(NAME reproduce_paper_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/reproduce_paper_cli.sh
                                           $<TARGET_FILE:reproduce_paper>)
@@ -78,3 +84,11 @@ add_test(NAME exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/exit_
          $<TARGET_FILE:disturbance_rejection> $<TARGET_FILE:custom_diagram> $<TARGET_FILE:open_loop_plant>
          $<TARGET_FILE:loop_analysis>)
 set_tests_properties(exit_codes PROPERTIES LABELS "examples" TIMEOUT 120)
+
+# The long tests start first (ctest -j runs the highest COST first; a clean build folder has no
+# timings of its own yet): their rough seconds on this machine kind's Release build.
+set_tests_properties(paper_regression PROPERTIES COST 200)
+set_tests_properties(robustness_study_cli PROPERTIES COST 150)
+set_tests_properties(tune_gains_cli PROPERTIES COST 100)
+set_tests_properties(loop_analysis_cli paper_paths PROPERTIES COST 40)
+set_tests_properties(reproduce_paper_cli urdf_cli soak install_and_find_package PROPERTIES COST 10)

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "framework/types.h"
 
@@ -16,6 +17,16 @@ namespace blocksim::python {
 
 namespace py = pybind11;
 using namespace pybind11::literals;
+
+/// The deleter of a shared_ptr made by SharedKeepingPythonAlive: it only drops a reference to
+/// the Python object that owns the C++ one.
+struct DropPythonOwner {
+  PyObject* owner;
+  void operator()(const void*) const {
+    py::gil_scoped_acquire gil;
+    Py_DECREF(owner);
+  }
+};
 
 /// The C++ object behind `object` as a shared_ptr whose deleter only drops a reference to the
 /// Python object: whoever holds the pointer (a diagram, a controller's parameters) keeps the
@@ -25,11 +36,24 @@ template <class T>
 std::shared_ptr<T> SharedKeepingPythonAlive(const py::object& object, const char* what) {
   if (object.is_none()) throw py::type_error(std::string(what) + ": got None");
   T* raw = object.cast<T*>();
-  PyObject* owner = object.inc_ref().ptr();
-  return std::shared_ptr<T>(raw, [owner](T*) {
-    py::gil_scoped_acquire gil;
-    Py_DECREF(owner);
-  });
+  return std::shared_ptr<T>(raw, DropPythonOwner{object.inc_ref().ptr()});
+}
+
+/// A Python object for what `shared` points to that keeps it alive as long as the Python object
+/// lives, whoever else lets go of it: the Python owner it came from, or else a reference tied to
+/// a copy of `shared`. (A plain reference would dangle once the C++ holder is reassigned:
+/// `p.model = p.model` freed the model it then pointed to.)
+template <class T>
+py::object SharedReference(const std::shared_ptr<T>& shared) {
+  if (!shared) return py::none();
+  if (const auto* python = std::get_deleter<DropPythonOwner>(shared))
+    return py::reinterpret_borrow<py::object>(python->owner);
+  using Mutable = std::remove_const_t<T>;
+  py::object reference = py::cast(const_cast<Mutable*>(shared.get()), py::return_value_policy::reference);
+  py::capsule keeper(new std::shared_ptr<T>(shared),
+                     [](void* p) { delete static_cast<std::shared_ptr<T>*>(p); });
+  py::detail::keep_alive_impl(reference, keeper);
+  return reference;
 }
 
 /// A numpy copy of a vector, safe to keep.

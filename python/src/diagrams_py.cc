@@ -31,11 +31,10 @@ void BindControllerParams(py::module_& m) {
       .def("num_joints", &ControllerParams::num_joints)
       .def("Validate", &ControllerParams::Validate)
       .def_property(
-          "model", [](const ControllerParams& c) { return c.model.get(); },
+          "model", [](const ControllerParams& c) { return SharedReference(c.model); },
           [](ControllerParams& c, py::object model) {
             c.model = SharedKeepingPythonAlive<NominalDynamics>(model, "ControllerParams.model");
           },
-          py::return_value_policy::reference_internal,
           "the nominal dynamics the blocks see (C++ or Python)");
   m.def("GravityWarmStart", &GravityWarmStart, "model"_a, "q"_a);
 }

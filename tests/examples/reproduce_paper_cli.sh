@@ -67,6 +67,10 @@ grep -q "scheme: rk45" "$scratch/reread.yaml" || fail "--integrator did not win 
 [ "$(cut -d, -f3 "$scratch/edited/summary.csv" | sed -n 2p)" != "$(cut -d, -f3 "$scratch/ok/summary.csv" | sed -n 2p)" ] \
   || fail "the edited k1 did not change the run"
 
+# The sanitizer stage stops here (BLOCKSIM_CLI_SCOPE=inputs): what follows are longer runs of
+# code the lines above took already; the release stage runs every line (docs/testing.md).
+[ "${BLOCKSIM_CLI_SCOPE:-all}" = inputs ] && { echo "reproduce_paper cli: input handling checked (scope: inputs)"; exit 0; }
+
 # The sine runs draw Figs 3-5; each figure's data holds what it plots, from t = 0.
 if command -v gnuplot >/dev/null; then
   "$bin" --only sine --plant analytic --integrator rk45 --out "$scratch/sine" >/dev/null 2>&1 || fail "sine runs failed"

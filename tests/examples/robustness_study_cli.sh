@@ -90,6 +90,10 @@ expect_error "more than this machine can list: at most" "$study" --samples 10000
 sed 's/seed: 5/seed: 6/' "$study" >"$scratch/other.yaml"
 expect_error "seed: database '5', study '6'" "$scratch/other.yaml" --db "$scratch/threads.sqlite" --out "$scratch/f"
 
+# The sanitizer stage stops here (BLOCKSIM_CLI_SCOPE=inputs): what follows are longer runs of
+# code the lines above took already; the release stage runs every line (docs/testing.md).
+[ "${BLOCKSIM_CLI_SCOPE:-all}" = inputs ] && { echo "robustness_study cli: input handling checked (scope: inputs)"; exit 0; }
+
 # SIGKILL in the middle of a longer study (16 samples per cell), then resume: nothing finished
 # is lost, the file is intact, and the end result equals an uninterrupted run.
 "$bin" "$study" --samples 16 --db "$scratch/whole.sqlite" --out "$scratch/whole" >/dev/null 2>&1 \

@@ -77,6 +77,15 @@ if command -v gnuplot >/dev/null; then
   [ -s "$scratch/two/AF_DSC_convergence.png" ] || fail "no convergence figure"
 fi
 
+# Another tuning on that database is refused, naming what differs; the database is left as it is.
+sed 's/evaluations: 3/evaluations: 5/' "$tuning" >"$scratch/other.yaml"
+expect_error "holds another tuning's evaluations; it differs in:" "$scratch/other.yaml" --db "$scratch/two.sqlite" --out "$scratch/other"
+[ "$(evaluations "$scratch/two.sqlite")" -eq "$total" ] || fail "the refused tuning changed the database"
+
+# The sanitizer stage stops here (BLOCKSIM_CLI_SCOPE=inputs): what follows are longer runs of
+# code the lines above took already; the release stage runs every line (docs/testing.md).
+[ "${BLOCKSIM_CLI_SCOPE:-all}" = inputs ] && { echo "tune_gains cli: input handling checked (scope: inputs)"; exit 0; }
+
 # On 1 thread: the same search, number for number, and the same gains file byte for byte.
 "$bin" "$tuning" --jobs 1 --db "$scratch/one.sqlite" --out "$scratch/one" >/dev/null 2>&1 || fail "the 1-thread tuning failed"
 [ "$(dump "$scratch/one.sqlite")" = "$(dump "$scratch/two.sqlite")" ] || fail "1 and 2 threads stored different evaluations"
@@ -147,8 +156,4 @@ rc=$?
 [ "$rc" -eq 1 ] || fail "a tuning with an unmet loop bound exited $rc, expected 1"
 grep -q "none feasible.*sine loop: disk margin .* < 50" "$scratch/unmet/summary.md" || fail "the unmet bound is not named: $(cat "$scratch/unmet/summary.md")"
 
-# Another tuning on that database is refused, naming what differs; the database is left as it is.
-sed 's/evaluations: 3/evaluations: 5/' "$tuning" >"$scratch/other.yaml"
-expect_error "holds another tuning's evaluations; it differs in:" "$scratch/other.yaml" --db "$scratch/killed.sqlite" --out "$scratch/other"
-[ "$(evaluations "$scratch/killed.sqlite")" -eq "$total" ] || fail "the refused tuning changed the database"
 echo "tune_gains CLI: all checks passed"

@@ -146,6 +146,14 @@ TEST(LookupTable1d, InterpolatesAndClampsOrExtrapolates) {
           HasSubstr("breakpoints must strictly increase: breakpoints[2] = 1")));
 }
 
+TEST(LookupTable1d, ItsOutputPortLooksUpEachInputEntry) {
+  // The block as a diagram sees it: y[i] = table(u[i]) for every entry, through the port.
+  const LookupTable1d table({0, 1, 3}, {0, 2, 3}, LookupTable1d::Outside::kClamp, 3);
+  auto ctx = table.CreateDefaultContext();
+  ctx->FixInputPort(0, V({0.5, 2.0, 7.0}));
+  EXPECT_EQ(Vector(table.EvalOutput(*ctx, "y")), V({1.0, 2.5, 3.0}));
+}
+
 TEST(DiscreteTimeDelay, IsAShiftRegisterOfSamples) {
   // u = t sampled every 0.1 s; a delay of 3 samples outputs u(t_k−3) over [t_k, t_k+1).
   DiagramBuilder b("delay");

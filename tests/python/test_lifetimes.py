@@ -2,6 +2,7 @@
 Python inside diagrams; and no leak over many builds."""
 import gc
 import math
+import os
 import weakref
 
 import numpy as np
@@ -93,6 +94,26 @@ def resident_kib():
     raise RuntimeError("no VmRSS")
 
 
+def test_a_controllers_model_outlives_every_reassignment():
+    # The model read from one set of parameters stays whole when that set lets go of it:
+    # assigned to itself, or handed to another set whose first owner then takes a new one.
+    q = np.array([0.1, 0.2])
+    p = bs.ControllerParams.Paper()
+    expected = np.array(p.model.MassMatrix(q))
+    p.model = p.model
+    gc.collect()
+    np.testing.assert_array_equal(p.model.MassMatrix(q), expected)
+    a, b = bs.ControllerParams.Paper(), bs.ControllerParams.Paper()
+    b.model = a.model
+    a.model = bs.ControllerParams.Paper().model
+    del a
+    gc.collect()
+    np.testing.assert_array_equal(b.model.MassMatrix(q), expected)
+
+
+@pytest.mark.skipif("libasan" in os.environ.get("LD_PRELOAD", ""),
+                    reason="AddressSanitizer's quarantine keeps freed memory resident; the python "
+                    "stage measures this uninstrumented")
 def test_no_leak_over_a_thousand_builds():
     def build_and_run():
         b, _, _ = decay_with_python_gain()

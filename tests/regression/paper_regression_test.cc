@@ -1,6 +1,7 @@
 // The paper reproduction's physics (issue acceptance): rankings between variants, bounded runs,
 // estimates inside their projection bounds at every sample, and the Simbody and closed-form
-// plants agreeing. Runs all 20 analytic runs and 15 Simbody runs once, on two threads.
+// plants agreeing. Runs all 20 analytic runs and 15 Simbody runs once, on two threads. The
+// sanitizer stage runs paper_paths_test.cc instead: each code path once, short.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -8,6 +9,7 @@
 #include <thread>
 
 #include "diagrams/experiment.h"
+#include "tests/regression/paper_checks.h"
 
 namespace blocksim {
 namespace {
@@ -79,55 +81,13 @@ TEST_F(PaperRegression, DeadzoneCompensationHelpsWithoutGravity) {
 
 TEST_F(PaperRegression, EveryRunIsBoundedAndFinite) {
   for (const auto& [key, r] : *analytic_) {
-    EXPECT_FALSE(r.diverged) << key.first << " " << key.second << ": " << r.stop_reason;
+    ExpectBoundedAndFinite(r, key.first + " " + key.second);
     EXPECT_LT(r.rms_rad.maxCoeff(), 1e-3) << key.first << " " << key.second;
-    for (const Log* log : {&r.tracking, &r.estimates, &r.w2}) {
-      for (std::size_t k = 0; k < log->num_samples(); ++k) {
-        ASSERT_TRUE(log->sample(k).allFinite()) << key.first << " " << key.second << " sample " << k;
-      }
-    }
   }
 }
 
 TEST_F(PaperRegression, EveryEstimateStaysInsideItsProjectionBoundsAtEverySample) {
-  // The bounds of CONTROL.md 4.9, written out here independently of the controller builder.
-  const FrictionParams f = FrictionParams::Paper();
-  struct Bound {
-    std::string column;
-    double lo, hi;
-  };
-  std::vector<Bound> bounds;
-  for (int j = 0; j < 2; ++j) {
-    const std::string n = std::to_string(j + 1);
-    bounds.push_back({"rho2" + n, 0.0, 2.0});
-    bounds.push_back({"rho3" + n, -1e5, 1e5});
-    bounds.push_back({"sigma0" + n, 0.5 * f.sigma0[j], 2 * f.sigma0[j]});
-    bounds.push_back({"sigma1" + n, 0.5 * f.sigma1[j], 2 * f.sigma1[j]});
-    bounds.push_back({"sigma2" + n, 0.5 * f.sigma2[j], 2 * f.sigma2[j]});
-    bounds.push_back({"theta" + n, 0.5 * f.theta[j], std::min(2 * f.theta[j], 1.0)});
-    bounds.push_back({"B_right" + n, 0.0, 0.5});
-    bounds.push_back({"B_left" + n, -0.5, 0.0});
-    bounds.push_back({"m_right" + n, 0.8, 1.2});
-    bounds.push_back({"m_left" + n, 0.8, 1.2});
-  }
-  for (const auto& [key, r] : *analytic_) {
-    for (const Bound& b : bounds) {
-      const int c = r.estimates.ColumnIndex(b.column);
-      for (std::size_t k = 0; k < r.estimates.num_samples(); ++k) {
-        const double v = r.estimates.value(k, c);
-        ASSERT_TRUE(v >= b.lo && v <= b.hi) << key.first << " " << key.second << " " << b.column
-                                            << " = " << v << " at t = " << r.estimates.times[k];
-      }
-    }
-    // W2 stays within ±10 rad/s² of its warm start, the first logged value.
-    for (int c = 0; c < r.w2.width(); ++c) {
-      const double w0 = r.w2.value(0, c);
-      for (std::size_t k = 0; k < r.w2.num_samples(); ++k) {
-        ASSERT_LE(std::abs(r.w2.value(k, c) - w0), 10.0 + 1e-9) << key.first << " " << key.second << " "
-                                                                 << r.w2.column_names[c];
-      }
-    }
-  }
+  for (const auto& [key, r] : *analytic_) ExpectEstimatesInsideTheirBounds(r, key.first + " " + key.second);
 }
 
 TEST_F(PaperRegression, SimbodyAndClosedFormPlantsAgree) {
