@@ -10,7 +10,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # What the library, the examples and the main job need; the suite adds its test, benchmark and
 # MPI packages. BLOCKSIM_MAIN_JOB=1 (scripts/run.sh) installs the first set only, configures
 # without tests and benchmarks and builds reproduce_paper alone: a first run compiles what it runs.
-packages=(build-essential cmake ninja-build libeigen3-dev libsimbody-dev libboost-graph-dev libcli11-dev
+# g++, not build-essential: Ninja builds, so make, dpkg-dev and perl (12 packages) are not needed.
+packages=(g++ cmake ninja-build libeigen3-dev libsimbody-dev libboost-graph-dev libcli11-dev
           liburdfdom-dev libyaml-cpp-dev libsqlite3-dev libnlopt-dev)
 # The figure tools, which nothing needs before a program runs: the main job installs them while
 # it builds (a fresh machine's first run is ~20 s shorter), every other job with the rest.
@@ -22,7 +23,8 @@ python_packages=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3
 if [ -n "${BLOCKSIM_PYTHON_JOB:-}" ]; then
   packages+=("${figure_packages[@]}" "${python_packages[@]}")
 elif [ -z "${BLOCKSIM_MAIN_JOB:-}" ]; then
-  packages+=("${figure_packages[@]}" libgtest-dev libgmock-dev libbenchmark-dev sqlite3 libopenmpi-dev
+  # make: the install test's outside project builds with CMake's default generator.
+  packages+=("${figure_packages[@]}" make libgtest-dev libgmock-dev libbenchmark-dev sqlite3 libopenmpi-dev
              openmpi-bin "${python_packages[@]}")
 fi
 packages+=(${BLOCKSIM_EXTRA_PACKAGES:-})

@@ -58,27 +58,35 @@ sanitize_skips='PaperLoop\.EveryVariantIsStableOnTheSineAsItsRunIs|PaperLoop\.Ta
 sanitize_skips+='|Tuning\.AnalysesTheCandidatesLoopOnTheNominalPlant|RobotTracking\.PaperArmFromUrdfReproducesThePaperRuns'
 
 run_sanitize() {
-  # -O1: a third less compile time than -O2, and the tests here are short. No benchmarks.
+  # -O1: a quarter less compile time than -O2, and the tests here are short. No benchmarks.
   BLOCKSIM_BUILD_DIR=build-asan \
   BLOCKSIM_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -DBLOCKSIM_SANITIZE=address,undefined -DBLOCKSIM_ASSERTS=ON -DBLOCKSIM_BUILD_BENCH=OFF" \
     source scripts/setup.sh
+  # The bindings, instrumented, under Debian's uninstrumented python3: the sanitizer runtimes
+  # preloaded; leaks not checked (the interpreter keeps its own to the end). Not the notebooks:
+  # a loop analysis in a kernel of its own, 2 minutes here, no binding the tests do not call.
+  # pytest is one process: it runs beside ctest's two.
+  LD_PRELOAD="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)" \
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  BLOCKSIM_BUILD_DIR=build-asan /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python \
+    --ignore=tests/python/test_notebooks.py >build-logs/sanitize-pytest.log 2>&1 &
+  local pytest_pid=$! ctest_rc=0 pytest_rc=0
   # The install test builds an uninstrumented outside project; the full paper regression and the
   # soak are long runs of the code paper_paths takes once: all three stay in the release stage.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 BLOCKSIM_CLI_SCOPE=inputs \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE '^(install|regression|soak)$' -E "$sanitize_skips"
-  # The bindings, instrumented, under Debian's uninstrumented python3: the sanitizer runtimes
-  # preloaded; leaks not checked (the interpreter keeps its own to the end). Not the notebooks:
-  # a loop analysis in a kernel of its own, 2 minutes here, no binding the tests do not call.
-  LD_PRELOAD="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)" \
-  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  BLOCKSIM_BUILD_DIR=build-asan /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python \
-    --ignore=tests/python/test_notebooks.py
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE '^(install|regression|soak)$' \
+      -E "$sanitize_skips" || ctest_rc=$?
+  wait "$pytest_pid" || pytest_rc=$?
+  echo "sanitize: pytest on the instrumented bindings:"
+  cat build-logs/sanitize-pytest.log
+  [ "$ctest_rc" -eq 0 ] && [ "$pytest_rc" -eq 0 ]
 }
 
 run_thread() {
-  cmake -S . -B build-tsan -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=thread \
-    -DBLOCKSIM_BUILD_BENCH=OFF >/dev/null
+  # -O1, as the sanitize stage: a quarter less compile time.
+  cmake -S . -B build-tsan -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -DBLOCKSIM_SANITIZE=thread -DBLOCKSIM_BUILD_BENCH=OFF >/dev/null
   cmake --build build-tsan -j "$jobs" --target diagrams_tests framework_tests reproduce_paper robustness_study
   local out
   out=$(mktemp -d)
@@ -95,7 +103,9 @@ run_thread() {
 }
 
 run_fuzz() {
-  CXX=clang++ cmake -S tests/fuzz -B build-fuzz -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  # The library at -O1, as the fuzz targets themselves (tests/fuzz/CMakeLists.txt).
+  CXX=clang++ cmake -S tests/fuzz -B build-fuzz -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 >/dev/null
   cmake --build build-fuzz -j "$jobs"
   # The three targets fuzz side by side, 60 s each; each prints its final stats when it ends.
   local target seeds corpus failed=0
@@ -184,8 +194,15 @@ else
   ! wants fresh || run_stage fresh
   ! wants release || run_stage release
 fi
-! wants python || run_stage python
-! wants sanitize || run_stage sanitize
+# The python stage (one process) runs beside the sanitize stage's build.
+if wants python && wants sanitize; then
+  start_in_background python
+  run_stage sanitize
+  finish_background python
+else
+  ! wants python || run_stage python
+  ! wants sanitize || run_stage sanitize
+fi
 if wants thread && wants fuzz; then
   start_in_background fuzz
   run_stage thread

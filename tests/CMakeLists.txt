@@ -86,9 +86,13 @@ add_test(NAME exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/exit_
 set_tests_properties(exit_codes PROPERTIES LABELS "examples" TIMEOUT 120)
 
 # The long tests start first (ctest -j runs the highest COST first; a clean build folder has no
-# timings of its own yet): their rough seconds on this machine kind's Release build.
-set_tests_properties(paper_regression PROPERTIES COST 200)
-set_tests_properties(robustness_study_cli PROPERTIES COST 150)
-set_tests_properties(tune_gains_cli PROPERTIES COST 100)
-set_tests_properties(loop_analysis_cli paper_paths PROPERTIES COST 40)
-set_tests_properties(reproduce_paper_cli urdf_cli soak install_and_find_package PROPERTIES COST 10)
+# timings of its own yet): their seconds on this machine kind, in the sanitizer build where they
+# run there too (the CLI tests are its longest), else in Release.
+set_tests_properties(paper_regression PROPERTIES COST 70)
+set_tests_properties(robustness_study_cli PROPERTIES COST 16)
+set_tests_properties(tune_gains_cli PROPERTIES COST 21)
+set_tests_properties(loop_analysis_cli PROPERTIES COST 17)
+set_tests_properties(urdf_cli PROPERTIES COST 13)
+set_tests_properties(reproduce_paper_cli PROPERTIES COST 8)
+set_tests_properties(paper_paths PROPERTIES COST 8)
+set_tests_properties(install_and_find_package soak PROPERTIES COST 6)
