@@ -49,6 +49,9 @@ ExperimentDiagram BuildExperiment(const Scenario& scenario, Variant variant,
   ExperimentDiagram e{scenario, variant, {}, options.plant};
   e.plant_params.arm.payload_kg += scenario.payload_kg;
   if (!scenario.gravity) e.plant_params.arm.gravity_m_s2 = 0;
+  // Before the warm start reads the model: a default ControllerParams (empty, no model) is
+  // refused by name here, not dereferenced.
+  options.controller.Validate();
   ControllerParams controller = options.controller;
   const ArmModel& arm = options.reference_arm ? *options.reference_arm : options.plant.arm;
 

@@ -1,21 +1,56 @@
 #include "framework/yaml_fields.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace blocksim {
 
 namespace {
+// Where `text` stops being UTF-8 (a NUL byte counts: no text file has one), or npos.
+std::size_t NotUtf8At(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t extra = 0;  // continuation bytes after a lead byte 110xxxxx, 1110xxxx, 11110xxx
+    if (c == 0) return i;
+    if (c >= 0x80) {
+      if ((c >> 5) == 0x6) extra = 1;
+      else if ((c >> 4) == 0xE) extra = 2;
+      else if ((c >> 3) == 0x1E) extra = 3;
+      else return i;
+    }
+    if (i + extra >= text.size() && extra > 0) return i;
+    for (std::size_t k = 1; k <= extra; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
+    i += 1 + extra;
+  }
+  return std::string::npos;
+}
+
 YAML::Node Parse(const std::string& text, const std::string& source) {
+  if (const std::size_t at = NotUtf8At(text); at != std::string::npos)
+    throw std::invalid_argument(source + ": not a text file (not UTF-8 at byte " +
+                                std::to_string(at) + "): a YAML file is UTF-8 text");
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) +
                                 ": YAML syntax: " + e.msg);
   }
+  if (documents.empty() || documents[0].IsNull())
+    throw std::invalid_argument(source + ": the file is empty (expected a YAML map of keys)");
+  if (documents.size() > 1) {
+    const int line = documents[1].Mark().line;
+    throw std::invalid_argument(source + (line >= 0 ? ":" + std::to_string(line + 1) : "") +
+                                ": a second YAML document ('---'): a file holds one");
+  }
+  return documents[0];
 }
 
 std::string ReadText(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw std::invalid_argument("cannot open '" + path + "': it is a folder, not a file");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot open '" + path + "'");
   std::ostringstream text;

@@ -15,8 +15,11 @@
 // Not part of the installed package (it needs yaml-cpp): programs and the study link it.
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <map>
 #include <string>
+#include <system_error>
+#include <type_traits>
 #include <vector>
 
 #include "framework/fields.h"
@@ -45,10 +48,23 @@ class YamlFile {
   template <class T>
   T Scalar(const YAML::Node& node, const std::string& key, const char* type) const {
     if (!node.IsScalar()) Fail(node, key, std::string("must be ") + type);
-    try {
-      return node.as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(node, key, "'" + node.Scalar() + "' is not " + type);
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      // Decimal always: yaml-cpp reads 012 as octal (10) and 0x12 as hexadecimal.
+      const std::string& text = node.Scalar();
+      const char* first = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
+      const char* last = text.data() + text.size();
+      T value{};
+      const auto [end, error] = std::from_chars(first, last, value);
+      if (error == std::errc::result_out_of_range)
+        Fail(node, key, "'" + text + "' is out of the range of " + type);
+      if (error != std::errc() || end != last) Fail(node, key, "'" + text + "' is not " + type);
+      return value;
+    } else {
+      try {
+        return node.as<T>();
+      } catch (const YAML::Exception&) {
+        Fail(node, key, "'" + node.Scalar() + "' is not " + type);
+      }
     }
   }
   /// A finite number.

@@ -7,76 +7,18 @@
 #include <limits>
 #include <stdexcept>
 
+#include "framework/analysis/differences.h"
 #include "framework/format.h"
 #include "framework/leaf_system.h"
 #include "framework/program.h"
 
 namespace blocksim {
 
+using internal::CentralDifferences;
+using internal::CheckFinitePoint;
+using internal::Judge;
+
 namespace {
-
-// The Jacobian of f at z by central differences, with h and h/2 combined by Richardson
-// extrapolation; `error` gets |D(h) − D(h/2)| per entry, the estimate of the error left. Each
-// coordinate tries steps relative_step · max(1, |z_i|) · {1, 1e-2, 1e-4} and keeps the one whose
-// column has the smallest relative error: a state whose scale is far below 1 (a bristle's
-// deflection, 1e-6) needs a step far below the unit one.
-Matrix CentralDifferences(const std::function<Vector(const Vector&)>& f, const Vector& z, int rows,
-                          double relative_step, Matrix* error) {
-  Matrix J(rows, z.size());
-  error->resize(rows, z.size());
-  Vector zp = z;
-  auto difference = [&](Eigen::Index i, double h) {
-    zp[i] = z[i] + h;
-    const Vector plus = f(zp);
-    zp[i] = z[i] - h;
-    const Vector minus = f(zp);
-    zp[i] = z[i];
-    return Vector((plus - minus) / (2 * h));
-  };
-  for (Eigen::Index i = 0; i < z.size(); ++i) {
-    double best = std::numeric_limits<double>::infinity();
-    for (double shrink : {1.0, 1e-2, 1e-4}) {
-      const double h = relative_step * std::max(1.0, std::abs(z[i])) * shrink;
-      const Vector coarse = difference(i, h), fine = difference(i, h / 2);
-      const Vector column = (4 * fine - coarse) / 3, err = (coarse - fine).cwiseAbs();
-      const double scale = column.size() ? column.cwiseAbs().maxCoeff() : 0;
-      const double relative = err.size() ? err.maxCoeff() / (scale > 0 ? scale : 1.0) : 0;
-      if (relative < best) {
-        best = relative;
-        J.col(i) = column;
-        error->col(i) = err;
-      }
-      if (relative <= 1e-10) break;  // as good as differences get
-    }
-  }
-  return J;
-}
-
-struct Block {
-  const Matrix* value;
-  const Matrix* error;
-  const std::vector<std::string>* rows;
-  const std::vector<std::string>* cols;
-  const char* row_what;
-  const char* col_what;
-};
-
-// The largest relative error over the blocks of a model, and where.
-void Judge(LinearModel& m, const std::vector<Block>& blocks, const LinearizeOptions& options) {
-  m.error_estimate = 0;
-  for (const Block& b : blocks) {
-    if (b.value->size() == 0) continue;
-    const double scale = b.value->cwiseAbs().maxCoeff();
-    Eigen::Index r = 0, c = 0;
-    const double worst = b.error->maxCoeff(&r, &c) / (scale > 0 ? scale : 1.0);
-    if (worst > m.error_estimate || m.worst_entry.empty()) {
-      m.error_estimate = worst;
-      m.worst_entry = std::string("d ") + b.row_what + " '" + (*b.rows)[r] + "' / d " + b.col_what +
-                      " '" + (*b.cols)[c] + "'";
-    }
-  }
-  m.trusted = m.error_estimate <= options.tolerance;
-}
 
 std::vector<int> PortIndices(const std::vector<std::string>& names, int count,
                              const std::function<int(const std::string&)>& index_of) {
@@ -297,6 +239,10 @@ LinearModel Linearize(const System& system, const Context& context,
   Vector w0(nx + m.u0.size());
   w0 << m.x0, m.u0;
   const Vector f_at_w0 = f(w0);
+  std::vector<std::string> f_names;
+  for (const std::string& x : m.state_names) f_names.push_back(std::string(continuous ? "dx/dt " : "x(k+1) ") + x);
+  for (const std::string& y : m.output_names) f_names.push_back("y " + y);
+  CheckFinitePoint("Linearize", m, f_at_w0, f_names);
   m.f0 = f_at_w0.head(nx);
   m.y0 = f_at_w0.tail(ny);
   Matrix error;
@@ -346,6 +292,9 @@ LinearModel LinearizePeriodicMap(const System& system, const Context& context, d
   Vector w0(nz + m.u0.size());
   w0 << m.x0, m.u0;
   m.f0 = map(w0);
+  std::vector<std::string> f_names;
+  for (const std::string& z : m.state_names) f_names.push_back("z(k+1) " + z);
+  CheckFinitePoint("LinearizePeriodicMap", m, m.f0, f_names);
   Matrix error;
   const Matrix J = CentralDifferences(map, w0, nz, options.differences.relative_step, &error);
   m.A = J.leftCols(nz);

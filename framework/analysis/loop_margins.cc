@@ -115,15 +115,19 @@ std::vector<int> HeldStates(const System& system, const Context& context, const 
   auto probe = context.Clone();
   const Vector y0 = system.EvalOutput(*probe, port);
   std::vector<int> held(y0.size(), -1);
+  // Each entry is moved by one ulp and put back exactly (x + 1 − 1 is not always x): an output
+  // entry that takes the moved value exactly is a copy of it; any other change is not a hold.
   for (int k = 0; k < slot.xd.size; ++k) {
-    probe->upd_discrete_state()[slot.xd.begin + k] += 1;
-    const Vector dy = system.EvalOutput(*probe, port) - y0;
-    probe->upd_discrete_state()[slot.xd.begin + k] -= 1;
-    for (Eigen::Index j = 0; j < dy.size(); ++j) {
-      if (dy[j] == 0) continue;
-      if (std::abs(dy[j] - 1) > 1e-12 || held[j] >= 0)
-        refuse("its value is not a copy of its discrete state");
-      held[j] = p.num_continuous + slot.xd.begin + k;
+    const int entry = slot.xd.begin + k;
+    const double saved = probe->discrete_state()[entry];
+    const double moved = std::nextafter(saved, saved < 0 ? 0.0 : HUGE_VAL);
+    probe->upd_discrete_state()[entry] = moved;
+    const Vector y = system.EvalOutput(*probe, port);
+    probe->upd_discrete_state()[entry] = saved;
+    for (Eigen::Index j = 0; j < y.size(); ++j) {
+      if (y[j] == y0[j] || (std::isnan(y[j]) && std::isnan(y0[j]))) continue;
+      if (y[j] != moved || held[j] >= 0) refuse("its value is not a copy of its discrete state");
+      held[j] = p.num_continuous + entry;
     }
   }
   for (int h : held)
@@ -238,6 +242,10 @@ std::vector<Eigen::MatrixXcd> FrequencyResponse(const Matrix& A, const Matrix& B
                                 std::to_string(B.cols()) + ", C " + std::to_string(C.rows()) + "x" +
                                 std::to_string(C.cols()) + ", D " + std::to_string(D.rows()) + "x" +
                                 std::to_string(D.cols()) + " do not fit");
+  // 0 is the continuous response; anything else that is not a period must not become it.
+  if (!(period_s >= 0) || !std::isfinite(period_s))
+    throw std::invalid_argument("FrequencyResponse: period_s = " + FormatNumber(period_s) +
+                                ", must be 0 (continuous) or a finite period > 0");
   const Resolvent r(A, B, C);
   std::vector<Eigen::MatrixXcd> out;
   out.reserve(omega_rad_s.size());
@@ -255,6 +263,15 @@ std::vector<Eigen::MatrixXcd> FrequencyResponse(const LinearModel& m, const Vect
 
 Bode BodeOf(const std::vector<Eigen::MatrixXcd>& response, const Vector& omega, int output,
             int input) {
+  if (response.size() != static_cast<std::size_t>(omega.size()))
+    throw std::invalid_argument("BodeOf: " + std::to_string(response.size()) + " responses for " +
+                                std::to_string(omega.size()) + " frequencies");
+  for (const Eigen::MatrixXcd& g : response) {
+    if (output < 0 || output >= g.rows() || input < 0 || input >= g.cols())
+      throw std::out_of_range("BodeOf: entry (" + std::to_string(output) + ", " +
+                              std::to_string(input) + ") of a " + std::to_string(g.rows()) + "x" +
+                              std::to_string(g.cols()) + " response");
+  }
   Bode b;
   b.omega_rad_s = omega;
   b.magnitude_db.resize(omega.size());

@@ -69,6 +69,21 @@ TEST(Linearize, ALinearSystemGivesItsOwnMatrices) {
   EXPECT_EQ(m.input_names, (std::vector<std::string>{"u[0]", "u[1]"}));
 }
 
+TEST(Linearize, RefusesAPointThatIsNotFiniteNamingTheEntry) {
+  // A NaN input returned uninitialised memory and an infinite state A = 0, trusted.
+  LinearSystem system(RandomStateSpace(2, 1, 1, 3));
+  auto context = system.CreateDefaultContext();
+  context->FixInputPort(0, Vector::Constant(1, std::nan("")));
+  EXPECT_THAT([&] { Linearize(system, *context); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("Linearize: input 'u[0]' = nan: a linearization needs a finite point")));
+  context->FixInputPort(0, Vector::Zero(1));
+  context->upd_continuous_state() << 1, HUGE_VAL;
+  EXPECT_THAT([&] { Linearize(system, *context); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("state 'linear_system.xc[1]' = inf")));
+}
+
 TEST(Linearize, ADiscreteLinearSystemGivesItsOwnMatrices) {
   const StateSpace ss = RandomStateSpace(3, 1, 2, 11);
   DiscreteLinearSystem system(ss, 0.01);

@@ -134,6 +134,26 @@ TEST(LoopMargins, RefusesToBreakWhereNoHoldKeepsTheSignal) {
                   HasSubstr("cannot break the loop at p_loop/p.y: its value is not a held one")));
 }
 
+TEST(LoopMargins, FindsTheHeldEntryWhateverValuesTheDelayHolds) {
+  // 0.1, 0.2, 0.3: none comes back from + 1 − 1 as itself, so a probe that shifts and unshifts
+  // an entry leaves it changed. The held entry is the one equal to the hold's output, and the
+  // loop's margins do not depend on the values held (the loop is linear).
+  auto d = ProportionalLoop(2, 3);
+  auto context = d->CreateDefaultContext();
+  const OutputPort& y = d->GetSubsystemByName("hold").get_output_port("y");
+  const LoopTransfer at_zero = BreakLoopAt(*d, *context, y, T);
+  Vector& xd = context->upd_discrete_state();
+  for (Eigen::Index k = 0; k < xd.size(); ++k) xd[k] = 0.1 * static_cast<double>(k + 1);
+  const std::vector<int> held = HeldStates(*d, *context, y);
+  ASSERT_EQ(held.size(), 1u);
+  const int num_continuous = static_cast<int>(context->continuous_state().size());
+  EXPECT_EQ(xd[held[0] - num_continuous], d->EvalOutput(*context, y)[0]);
+  const LoopMargins m0 = Margins(at_zero);
+  const auto m = Margins(BreakLoopAt(*d, *context, y, T));
+  EXPECT_NEAR(m.gain_margin, m0.gain_margin, 1e-9);
+  EXPECT_NEAR(m.delay_margin_s, m0.delay_margin_s, 1e-9);
+}
+
 TEST(FrequencyResponse, OfAFirstOrderLagContinuousAndDiscrete) {
   Matrix A(1, 1), B(1, 1), C(1, 1), D(1, 1);
   A << -a;
@@ -156,6 +176,30 @@ TEST(FrequencyResponse, OfAFirstOrderLagContinuousAndDiscrete) {
     EXPECT_NEAR(bode.magnitude_db[k], 20 * std::log10(b / std::hypot(dense[k], a)), 1e-9);
     EXPECT_NEAR(bode.phase_deg[k], -std::atan(dense[k] / a) * 180 / M_PI, 1e-9);
   }
+}
+
+TEST(FrequencyResponse, RefusesWhatIsNeitherContinuousNorAPeriod) {
+  // −1 and NaN used to give the continuous response silently.
+  const Matrix one = Matrix::Ones(1, 1);
+  const Vector omega = Vector::Constant(1, 1.0);
+  for (double period : {-1.0, std::nan(""), HUGE_VAL}) {
+    EXPECT_THAT([&] { FrequencyResponse(-one, one, one, one, omega, period); },
+                ::testing::ThrowsMessage<std::invalid_argument>(
+                    HasSubstr("must be 0 (continuous) or a finite period > 0")))
+        << period;
+  }
+}
+
+TEST(FrequencyResponse, BodeOfAnEntryOutsideTheResponseIsRefused) {
+  const Matrix one = Matrix::Ones(1, 1);
+  const Vector omega = LogFrequencies(0.1, 10, 3);
+  const auto response = FrequencyResponse(-one, one, one, one, omega);
+  for (auto [output, input] : {std::pair{5, 0}, std::pair{0, -1}, std::pair{100000, 0}}) {
+    EXPECT_THAT([&] { BodeOf(response, omega, output, input); },
+                ::testing::ThrowsMessage<std::out_of_range>(HasSubstr("of a 1x1 response")));
+  }
+  EXPECT_THAT([&] { BodeOf(response, LogFrequencies(0.1, 10, 4)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("3 responses for 4 frequencies")));
 }
 
 TEST(FrequencyResponse, UnwrapsThePhaseOfAPureDelayPastMinus180) {

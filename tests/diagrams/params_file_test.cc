@@ -172,6 +172,28 @@ TEST(ParamsFile, BadFilesNameTheFileLineAndKey) {
                   "bad.yaml:2: key 'preroll_s': written twice (first on line 1)");
   ExpectReadError("plant:\n  arm:\n    links:\n      - {length_m: 0.3, mass_kg: 0}\n",
                   "bad.yaml:4: key 'plant.arm.links[0].mass_kg': 0, must be > 0");
+  // Integers are decimal (yaml-cpp alone reads 012 as octal 10), a leading + allowed.
+  ExperimentOptions options;
+  YamlFile decimal = YamlFile::FromText("random_seed: 010\nsensors: {adc_bits: +012}\n", "d.yaml");
+  decimal.Read(decimal.root(), "", &options, 2);
+  EXPECT_EQ(options.random_seed, 10u);
+  EXPECT_EQ(options.sensors.adc_bits, 12);
+  ExpectReadError("sensors:\n  adc_bits: 0x12\n", "bad.yaml:2: key 'sensors.adc_bits': '0x12' is not an integer");
+  ExpectReadError("random_seed: 18446744073709551616\n",
+                  "key 'random_seed': '18446744073709551616' is out of the range of an integer >= 0");
+  // A file is one UTF-8 document, and an empty one says so.
+  for (const auto& [text, message] :
+       {std::pair<std::string, std::string>{"preroll_s: 1\n---\npreroll_s: 2\n", "t.yaml:3: a second YAML document"},
+        {"", "t.yaml: the file is empty"},
+        {"# nothing\n", "t.yaml: the file is empty"},
+        {std::string("preroll_s: 1\0\n", 14), "t.yaml: not a text file (not UTF-8 at byte 12)"},
+        {"\xff\xfep\0r\0", "t.yaml: not a text file (not UTF-8 at byte 0)"}}) {
+    EXPECT_THAT([&] { YamlFile::FromText(text, "t.yaml"); },
+                ThrowsMessage<std::invalid_argument>(HasSubstr(message)))
+        << text;
+  }
+  EXPECT_THAT([] { YamlFile("/tmp"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("cannot open '/tmp': it is a folder")));
   EXPECT_THAT([] { YamlFile::FromText("a: [1, 2\n", "syntax.yaml"); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("syntax.yaml:2: YAML syntax")));
   EXPECT_THAT([] { YamlFile("/nonexistent/p.yaml"); },

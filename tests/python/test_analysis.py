@@ -128,6 +128,9 @@ def test_margins_of_sampled_proportional_control_match_the_closed_form():
     assert disk.gain_low == pytest.approx(m.disk_gain_low) and disk.gain_high == pytest.approx(m.disk_gain_high)
     assert disk.phase_deg == pytest.approx(m.disk_phase_deg) and 0 < disk.worst_rad_s <= np.pi / T
     bode = b.BodeOf(loop, np.array([0.5, 5.0]))
+    for output, input in [(5, 0), (0, 100000), (-1, 0)]:  # read out of range, or killed Python
+        with pytest.raises(IndexError, match="of a 1x1 response"):
+            b.BodeOf(loop, np.array([0.5, 5.0]), output, input)
     z = np.exp(1j * bode.omega_rad_s * T)
     np.testing.assert_allclose(bode.magnitude_db, 20 * np.log10(np.abs(K * gamma / (z - phi))), atol=1e-9)
     np.testing.assert_allclose(bode.phase_deg, np.degrees(np.angle(K * gamma / (z - phi))), atol=1e-9)

@@ -167,6 +167,15 @@ CASES = {
         sim = bs.Simulator(builder.Build())
         sim.AdvanceTo(1e15)
         """, "ValueError", "1e+19 steps of 1e-04 s, more than the 2^53"),
+    # A default ControllerParams is empty: refused by name, not dereferenced (signal 11).
+    "run_with_an_empty_controller": ("""
+        options = bs.ExperimentOptions(backend=bs.ArmBackend.kAnalytic, controller=bs.ControllerParams())
+        bs.RunExperiment(bs.ScenarioByName("sine"), bs.Variant.kAfDsmcDf, options)
+        """, "ValueError", "ControllerParams: model (the nominal dynamics) is not set"),
+    "loop_of_an_empty_controller": ("""
+        options = bs.ExperimentOptions(backend=bs.ArmBackend.kAnalytic, controller=bs.ControllerParams(k1=[1.0]))
+        bs.AnalyzeExperimentLoop(bs.ScenarioByName("sine"), bs.Variant.kAfDsmcDf, options)
+        """, "ValueError", "ControllerParams: model (the nominal dynamics) is not set"),
 }
 
 
