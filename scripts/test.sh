@@ -184,33 +184,24 @@ finish_all_background() {
 }
 trap finish_all_background EXIT
 
+# pair BACKGROUND FOREGROUND: the first beside the second where both are asked for, else
+# whichever is asked for, alone.
+pair() {
+  if wants "$1" && wants "$2"; then
+    start_in_background "$1"
+    run_stage "$2"
+    finish_background "$1"
+  else
+    ! wants "$1" || run_stage "$1"
+    ! wants "$2" || run_stage "$2"
+  fi
+}
+
 suite_start=$SECONDS
 read -r hits_before misses_before < <(cache_counts)
-if wants fresh && wants release; then
-  start_in_background fresh
-  run_stage release
-  finish_background fresh
-else
-  ! wants fresh || run_stage fresh
-  ! wants release || run_stage release
-fi
-# The python stage (one process) runs beside the sanitize stage's build.
-if wants python && wants sanitize; then
-  start_in_background python
-  run_stage sanitize
-  finish_background python
-else
-  ! wants python || run_stage python
-  ! wants sanitize || run_stage sanitize
-fi
-if wants thread && wants fuzz; then
-  start_in_background fuzz
-  run_stage thread
-  finish_background fuzz
-else
-  ! wants thread || run_stage thread
-  ! wants fuzz || run_stage fuzz
-fi
+pair fresh release     # the fresh stage mostly unpacks packages in its chroot
+pair python sanitize   # the python stage is one process, beside the sanitize stage's build
+pair fuzz thread       # the fuzzers fuzz for a fixed time
 read -r hits_after misses_after < <(cache_counts)
 hits=$((hits_after - hits_before)) misses=$((misses_after - misses_before))
 if [ $((hits + misses)) -gt 0 ]; then
