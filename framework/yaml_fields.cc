@@ -14,10 +14,14 @@ std::size_t NotUtf8At(const std::string& text) {
     std::size_t extra = 0;  // continuation bytes after a lead byte 110xxxxx, 1110xxxx, 11110xxx
     if (c == 0) return i;
     if (c >= 0x80) {
-      if ((c >> 5) == 0x6) extra = 1;
-      else if ((c >> 4) == 0xE) extra = 2;
-      else if ((c >> 3) == 0x1E) extra = 3;
-      else return i;
+      if ((c >> 5) == 0x6)
+        extra = 1;
+      else if ((c >> 4) == 0xE)
+        extra = 2;
+      else if ((c >> 3) == 0x1E)
+        extra = 3;
+      else
+        return i;
     }
     if (i + extra >= text.size() && extra > 0) return i;
     for (std::size_t k = 1; k <= extra; ++k)

@@ -14,7 +14,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 packages=(g++ cmake ninja-build libeigen3-dev libsimbody-dev libboost-graph-dev libcli11-dev
           liburdfdom-dev libyaml-cpp-dev libsqlite3-dev libnlopt-dev)
 # The figure tools, which nothing needs before a program runs: the main job installs them while
-# it builds (a fresh machine's first run is ~20 s shorter), every other job with the rest.
+# it builds (their install then adds nothing to a fresh machine's first run), every other job
+# with the rest.
 figure_packages=(graphviz gnuplot-nox)
 # The Python package: pybind11 and Debian's python3 with numpy (matplotlib for the examples).
 # The notebooks (examples/notebooks/) run under Jupyter's kernel: the suite executes them.

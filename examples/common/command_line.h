@@ -38,7 +38,7 @@ class CommandLine {
   /// One option or positional argument, as declared; its setters chain.
   class Argument {
    public:
-    Argument& ShowDefault();        ///< --help shows the value it starts with
+    Argument& ShowDefault();  ///< --help shows the value it starts with
     Argument& Check(cli::Rule rule);
     Argument& Required();
     Argument& List(char delimiter);  ///< a list option: "1,2,3" with ','

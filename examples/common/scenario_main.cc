@@ -18,10 +18,11 @@ int ScenarioMain(int argc, char** argv, const std::string& scenario_name, const 
   app.Add("--out", out_dir, "output folder").ShowDefault();
   app.Add("--plant", plant, JoinNames(ArmBackendNames())).ShowDefault();
   app.Add("--integrator", integrator, JoinNames(IntegrationSchemeNames())).ShowDefault();
-  app.AddFlag("--table2-literal", literal, "use Table 2 read literally (CONTROL.md I1-I2: diverges)");
+  app.AddFlag("--table2-literal", literal,
+              "use Table 2 read literally (CONTROL.md I1-I2: diverges)");
   std::string reference;
   app.Add("--reference", reference,
-                 "a joint reference CSV (t, q1, q2[, dq1, dq2]) in place of the built-in trajectory");
+          "a joint reference CSV (t, q1, q2[, dq1, dq2]) in place of the built-in trajectory");
   if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;
   try {
     const Variant variant = ParseVariant(variant_name);

@@ -94,7 +94,8 @@ const LogSink& AddLog(DiagramBuilder& builder, const Plant& plant, const OutputP
 }  // namespace
 
 int main(int argc, char** argv) {
-  CommandLine app("blocksim example: PID control of a mass-spring-damper, composed from primitives");
+  CommandLine app(
+      "blocksim example: PID control of a mass-spring-damper, composed from primitives");
   std::string out_dir = "out/custom_diagram";
   double t_final = 10.0;
   app.Add("--out", out_dir, "output folder").ShowDefault();

@@ -49,19 +49,21 @@ void AddOptions(CommandLine& app, Settings& s) {
   for (const Scenario& sc : AllScenarios()) scenarios += (scenarios.empty() ? "" : ", ") + sc.name;
   app.Add("--scenario", s.scenario, scenarios).ShowDefault();
   app.Add("--sensors", s.sensors,
-                 "ideal | realistic | a comma-separated list of effects (quantizers are passed "
-                 "through: they have no derivative)").ShowDefault();
-  app.Add("--params", s.params,
-                 "a params file (YAML, as reproduce_paper --print-params writes)");
+          "ideal | realistic | a comma-separated list of effects (quantizers are passed "
+          "through: they have no derivative)")
+      .ShowDefault();
+  app.Add("--params", s.params, "a params file (YAML, as reproduce_paper --print-params writes)");
   app.Add("--plant", s.plant, JoinNames(ArmBackendNames())).ShowDefault();
-  app.Add("--at", s.at, "the time on the run where the loop is linearized (s)").Check(cli::kFinite).ShowDefault();
+  app.Add("--at", s.at, "the time on the run where the loop is linearized (s)")
+      .Check(cli::kFinite)
+      .ShowDefault();
   app.AddFlag(
       "--table2-literal", s.table2_literal,
       "the paper's Table 2 read literally (CONTROL.md I1-I2) in place of CONTROL.md's gains");
   app.Add("--modes", s.modes, "how many modes to print").ShowDefault();
   app.Add("--sweep", s.sweep,
-                 "NAME=LOW:HIGH[:log]:N over one number field of the params (controller.k1, "
-                 "controller.k1[0], sensors.velocity_cutoff_hz, ...): a stability map");
+          "NAME=LOW:HIGH[:log]:N over one number field of the params (controller.k1, "
+          "controller.k1[0], sensors.velocity_cutoff_hz, ...): a stability map");
   app.Add("--out", s.out, "output folder").ShowDefault();
 }
 

@@ -22,9 +22,14 @@ int main(int argc, char** argv) {
   std::vector<double> voltage, pulse{0, 0}, q0{0, 0};
   double duration = 1.0;
   std::string out_dir = "out/open_loop_plant", plant_name = "simbody", integrator = "rk4";
-  app.Add("--voltage", voltage,
-                 "constant terminal voltage V1,V2 [V] (default: holding voltage)").List(',').Count(2).Check(cli::kFinite);
-  app.Add("--pulse", pulse, "pulse amplitude V1,V2 [V] added at 0.5 s for 0.2 s").List(',').Count(2).Check(cli::kFinite);
+  app.Add("--voltage", voltage, "constant terminal voltage V1,V2 [V] (default: holding voltage)")
+      .List(',')
+      .Count(2)
+      .Check(cli::kFinite);
+  app.Add("--pulse", pulse, "pulse amplitude V1,V2 [V] added at 0.5 s for 0.2 s")
+      .List(',')
+      .Count(2)
+      .Check(cli::kFinite);
   app.Add("--q0", q0, "initial joint angles q1,q2 [rad]").List(',').Count(2).Check(cli::kFinite);
   app.Add("--duration", duration, "simulated time [s]").Check(cli::kPositive);
   app.Add("--plant", plant_name, "arm model: " + JoinNames(ArmBackendNames())).ShowDefault();

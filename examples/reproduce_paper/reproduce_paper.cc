@@ -81,22 +81,23 @@ void AddOptions(CommandLine& app, Settings& s) {
   std::string effects;
   for (const SensorEffect& e : SensorEffects())
     effects += std::string(", ") + e.name + " (" + e.what + ")";
-  app.Add(
-         "--sensors", s.sensors,
-         "ideal (CONTROL.md: q, qdot, i exact) | realistic (every effect) | a comma-separated "
-         "list of effects:" +
-             effects.substr(1)).ShowDefault();
-  app.Add("--seed", s.seed, "seed of the sensor noise (0 to 2^64 - 1)").Check(cli::kUnsigned).ShowDefault();
-  app.Add(
-      "--params", s.params,
-      "a params file (YAML, as --print-params writes): the experiment's values in place of "
-      "CONTROL.md's; options given here still win");
+  app.Add("--sensors", s.sensors,
+          "ideal (CONTROL.md: q, qdot, i exact) | realistic (every effect) | a comma-separated "
+          "list of effects:" +
+              effects.substr(1))
+      .ShowDefault();
+  app.Add("--seed", s.seed, "seed of the sensor noise (0 to 2^64 - 1)")
+      .Check(cli::kUnsigned)
+      .ShowDefault();
+  app.Add("--params", s.params,
+          "a params file (YAML, as --print-params writes): the experiment's values in place of "
+          "CONTROL.md's; options given here still win");
   app.Add("--tuned-gains", s.tuned_gains,
-                 "a folder of gains tuned for the chain (tune_gains' SENSORS_VARIANT.yaml, e.g. "
-                 "studies/gains): each variant runs the tables with its own, beside the chain with "
-                 "the gains in force");
+          "a folder of gains tuned for the chain (tune_gains' SENSORS_VARIANT.yaml, e.g. "
+          "studies/gains): each variant runs the tables with its own, beside the chain with "
+          "the gains in force");
   app.AddFlag("--print-params", s.print_params,
-               "write the values in force as YAML to stdout and exit");
+              "write the values in force as YAML to stdout and exit");
 }
 
 // What the runs produce, kept for the tables and figures.

@@ -269,14 +269,14 @@ int Main(int argc, char** argv, const Ranks& ranks) {
   Settings s;
   CommandLine app(
       "Tunes the controller's gains of each variant of a tuning file on its evaluation set");
-  app.Add("tuning", s.tuning_file,
-                 "the tuning file (YAML), e.g. studies/tune_realistic.yaml").Required();
+  app.Add("tuning", s.tuning_file, "the tuning file (YAML), e.g. studies/tune_realistic.yaml")
+      .Required();
   app.Add("--db", s.db, "the SQLite database (default: the file's database:)");
   app.Add("--jobs", s.jobs, "threads per process (default: every core; under mpirun: 1)");
   app.Add("--out", s.out, "output folder").ShowDefault();
   app.Add("--validate", s.validate,
-                 "run each best candidate on N fresh plants and chain seeds of the validation "
-                 "scenarios (459 bounds a failure rate of 1 % with 99 % confidence)");
+          "run each best candidate on N fresh plants and chain seeds of the validation "
+          "scenarios (459 bounds a failure rate of 1 % with 99 % confidence)");
   if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;  // on all ranks
 
   // Every rank reads the tuning file, rank 0 alone opens the database and writes; any rank's

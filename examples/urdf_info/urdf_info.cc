@@ -38,9 +38,17 @@ int main(int argc, char** argv) {
   std::vector<double> q_arg, qdot_arg, gravity_arg{0, 0, -9.81};
   std::string engine = "featherstone";
   app.Add("file", path, "URDF file").Required();
-  app.Add("--q", q_arg, "joint positions q1,q2,... [rad or m] (default zeros)").List(',').Check(cli::kFinite);
-  app.Add("--qdot", qdot_arg, "joint velocities [rad/s or m/s] (default zeros)").List(',').Check(cli::kFinite);
-  app.Add("--gravity", gravity_arg, "gravity gx,gy,gz [m/s^2] in the root frame").List(',').Check(cli::kFinite).Count(3).ShowDefault();
+  app.Add("--q", q_arg, "joint positions q1,q2,... [rad or m] (default zeros)")
+      .List(',')
+      .Check(cli::kFinite);
+  app.Add("--qdot", qdot_arg, "joint velocities [rad/s or m/s] (default zeros)")
+      .List(',')
+      .Check(cli::kFinite);
+  app.Add("--gravity", gravity_arg, "gravity gx,gy,gz [m/s^2] in the root frame")
+      .List(',')
+      .Check(cli::kFinite)
+      .Count(3)
+      .ShowDefault();
   app.Add("--engine", engine, JoinNames(EngineNames())).ShowDefault();
   if (const auto exit_code = app.Parse(argc, argv)) return *exit_code;
 

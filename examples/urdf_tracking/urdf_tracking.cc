@@ -103,23 +103,26 @@ struct Settings {
 
 void AddOptions(CommandLine& app, Settings& s) {
   app.Add("--urdf", s.urdf, "the robot (URDF file); gravity along -z").Required();
-  app.Add("--nominal-urdf", s.nominal_urdf,
-                 "the controller's model (default: the plant's file)");
+  app.Add("--nominal-urdf", s.nominal_urdf, "the controller's model (default: the plant's file)");
   app.Add("--variant", s.variant, JoinNames(VariantNames())).ShowDefault();
-  app.Add("--trajectory", s.trajectory,
-                 "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])").ShowDefault();
-  app.Add("--duration", s.duration, "simulated time after the 2 s pre-roll [s]").Check(cli::kPositive).ShowDefault();
-  app.Add("--amplitude", s.amplitude, "sine amplitude, or waypoint step, per joint [rad]").Check(cli::kFinite).ShowDefault();
+  app.Add("--trajectory", s.trajectory, "sine | waypoints | FILE.csv (t, q1 ... qn[, dq1 ... dqn])")
+      .ShowDefault();
+  app.Add("--duration", s.duration, "simulated time after the 2 s pre-roll [s]")
+      .Check(cli::kPositive)
+      .ShowDefault();
+  app.Add("--amplitude", s.amplitude, "sine amplitude, or waypoint step, per joint [rad]")
+      .Check(cli::kFinite)
+      .ShowDefault();
   app.Add("--frequency", s.omega, "sine frequency [rad/s]").Check(cli::kPositive).ShowDefault();
   app.Add("--out", s.out, "output folder").ShowDefault();
   app.Add("--engine", s.engine,
-                 "the dynamics of plant and model: " + JoinNames(EngineNames()) +
-                     " (default: the params file's plant.engine, else featherstone)");
+          "the dynamics of plant and model: " + JoinNames(EngineNames()) +
+              " (default: the params file's plant.engine, else featherstone)");
   app.Add("--params", s.params,
-                 "the robot's actuators, gains and run options (YAML; default: the .yaml beside "
-                 "the URDF file, if there is one)");
+          "the robot's actuators, gains and run options (YAML; default: the .yaml beside "
+          "the URDF file, if there is one)");
   app.AddFlag("--print-params", s.print_params,
-               "write the parameters in force as YAML to stdout and exit");
+              "write the parameters in force as YAML to stdout and exit");
 }
 
 // The paper's actuators and gains on every joint, with the robot's own file over them (the

@@ -240,7 +240,8 @@ LinearModel Linearize(const System& system, const Context& context,
   w0 << m.x0, m.u0;
   const Vector f_at_w0 = f(w0);
   std::vector<std::string> f_names;
-  for (const std::string& x : m.state_names) f_names.push_back(std::string(continuous ? "dx/dt " : "x(k+1) ") + x);
+  for (const std::string& x : m.state_names)
+    f_names.push_back(std::string(continuous ? "dx/dt " : "x(k+1) ") + x);
   for (const std::string& y : m.output_names) f_names.push_back("y " + y);
   CheckFinitePoint("Linearize", m, f_at_w0, f_names);
   m.f0 = f_at_w0.head(nx);

@@ -49,7 +49,8 @@ py::object SharedReference(const std::shared_ptr<T>& shared) {
   if (const auto* python = std::get_deleter<DropPythonOwner>(shared))
     return py::reinterpret_borrow<py::object>(python->owner);
   using Mutable = std::remove_const_t<T>;
-  py::object reference = py::cast(const_cast<Mutable*>(shared.get()), py::return_value_policy::reference);
+  py::object reference =
+      py::cast(const_cast<Mutable*>(shared.get()), py::return_value_policy::reference);
   py::capsule keeper(new std::shared_ptr<T>(shared),
                      [](void* p) { delete static_cast<std::shared_ptr<T>*>(p); });
   py::detail::keep_alive_impl(reference, keeper);

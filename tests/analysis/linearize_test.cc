@@ -75,8 +75,8 @@ TEST(Linearize, RefusesAPointThatIsNotFiniteNamingTheEntry) {
   auto context = system.CreateDefaultContext();
   context->FixInputPort(0, Vector::Constant(1, std::nan("")));
   EXPECT_THAT([&] { Linearize(system, *context); },
-              ::testing::ThrowsMessage<std::invalid_argument>(
-                  ::testing::HasSubstr("Linearize: input 'u[0]' = nan: a linearization needs a finite point")));
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(
+                  "Linearize: input 'u[0]' = nan: a linearization needs a finite point")));
   context->FixInputPort(0, Vector::Zero(1));
   context->upd_continuous_state() << 1, HUGE_VAL;
   EXPECT_THAT([&] { Linearize(system, *context); },

@@ -198,8 +198,9 @@ TEST(FrequencyResponse, BodeOfAnEntryOutsideTheResponseIsRefused) {
     EXPECT_THAT([&] { BodeOf(response, omega, output, input); },
                 ::testing::ThrowsMessage<std::out_of_range>(HasSubstr("of a 1x1 response")));
   }
-  EXPECT_THAT([&] { BodeOf(response, LogFrequencies(0.1, 10, 4)); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("3 responses for 4 frequencies")));
+  EXPECT_THAT(
+      [&] { BodeOf(response, LogFrequencies(0.1, 10, 4)); },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("3 responses for 4 frequencies")));
 }
 
 TEST(FrequencyResponse, UnwrapsThePhaseOfAPureDelayPastMinus180) {

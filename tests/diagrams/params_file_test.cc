@@ -178,12 +178,15 @@ TEST(ParamsFile, BadFilesNameTheFileLineAndKey) {
   decimal.Read(decimal.root(), "", &options, 2);
   EXPECT_EQ(options.random_seed, 10u);
   EXPECT_EQ(options.sensors.adc_bits, 12);
-  ExpectReadError("sensors:\n  adc_bits: 0x12\n", "bad.yaml:2: key 'sensors.adc_bits': '0x12' is not an integer");
-  ExpectReadError("random_seed: 18446744073709551616\n",
-                  "key 'random_seed': '18446744073709551616' is out of the range of an integer >= 0");
+  ExpectReadError("sensors:\n  adc_bits: 0x12\n",
+                  "bad.yaml:2: key 'sensors.adc_bits': '0x12' is not an integer");
+  ExpectReadError(
+      "random_seed: 18446744073709551616\n",
+      "key 'random_seed': '18446744073709551616' is out of the range of an integer >= 0");
   // A file is one UTF-8 document, and an empty one says so.
   for (const auto& [text, message] :
-       {std::pair<std::string, std::string>{"preroll_s: 1\n---\npreroll_s: 2\n", "t.yaml:3: a second YAML document"},
+       {std::pair<std::string, std::string>{"preroll_s: 1\n---\npreroll_s: 2\n",
+                                            "t.yaml:3: a second YAML document"},
         {"", "t.yaml: the file is empty"},
         {"# nothing\n", "t.yaml: the file is empty"},
         {std::string("preroll_s: 1\0\n", 14), "t.yaml: not a text file (not UTF-8 at byte 12)"},
@@ -192,8 +195,8 @@ TEST(ParamsFile, BadFilesNameTheFileLineAndKey) {
                 ThrowsMessage<std::invalid_argument>(HasSubstr(message)))
         << text;
   }
-  EXPECT_THAT([] { YamlFile("/tmp"); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("cannot open '/tmp': it is a folder")));
+  EXPECT_THAT([] { YamlFile("/tmp"); }, ThrowsMessage<std::invalid_argument>(
+                                            HasSubstr("cannot open '/tmp': it is a folder")));
   EXPECT_THAT([] { YamlFile::FromText("a: [1, 2\n", "syntax.yaml"); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("syntax.yaml:2: YAML syntax")));
   EXPECT_THAT([] { YamlFile("/nonexistent/p.yaml"); },

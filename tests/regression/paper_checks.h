@@ -56,7 +56,8 @@ inline void ExpectEstimatesInsideTheirBounds(const RunResult& r, const std::stri
   for (int c = 0; c < r.w2.width(); ++c) {
     const double w0 = r.w2.value(0, c);
     for (std::size_t k = 0; k < r.w2.num_samples(); ++k) {
-      ASSERT_LE(std::abs(r.w2.value(k, c) - w0), 10.0 + 1e-9) << what << " " << r.w2.column_names[c];
+      ASSERT_LE(std::abs(r.w2.value(k, c) - w0), 10.0 + 1e-9)
+          << what << " " << r.w2.column_names[c];
     }
   }
 }

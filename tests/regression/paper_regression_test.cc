@@ -87,7 +87,8 @@ TEST_F(PaperRegression, EveryRunIsBoundedAndFinite) {
 }
 
 TEST_F(PaperRegression, EveryEstimateStaysInsideItsProjectionBoundsAtEverySample) {
-  for (const auto& [key, r] : *analytic_) ExpectEstimatesInsideTheirBounds(r, key.first + " " + key.second);
+  for (const auto& [key, r] : *analytic_)
+    ExpectEstimatesInsideTheirBounds(r, key.first + " " + key.second);
 }
 
 TEST_F(PaperRegression, SimbodyAndClosedFormPlantsAgree) {
