@@ -1,5 +1,7 @@
 #include "framework/yaml_fields.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -31,25 +33,54 @@ std::size_t NotUtf8At(const std::string& text) {
   return std::string::npos;
 }
 
+// Listens to the parser only for where a document starts.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  YAML::Mark start;
+  void OnDocumentStart(const YAML::Mark& mark) override { start = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// Refuses a file with more than one document. Not YAML::LoadAll: yaml-cpp 0.7 (Debian 12)
+// loops there for ever, growing, on text its parser stops at without consuming, such as a
+// line that starts with a comma (yaml-cpp PR #1319); the fuzzer found it. The parser is asked
+// for two documents at most.
+void CheckOneDocument(const std::string& text, const std::string& source) {
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentStarts starts;
+  parser.HandleNextDocument(starts);
+  if (!parser.HandleNextDocument(starts)) return;
+  throw std::invalid_argument(source + ":" + std::to_string(starts.start.line + 1) +
+                              ": the YAML document ends here, and a second document ('---') "
+                              "or text that is not part of it follows: a file holds one");
+}
+
 YAML::Node Parse(const std::string& text, const std::string& source) {
   if (const std::size_t at = NotUtf8At(text); at != std::string::npos)
     throw std::invalid_argument(source + ": not a text file (not UTF-8 at byte " +
                                 std::to_string(at) + "): a YAML file is UTF-8 text");
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    CheckOneDocument(text, source);
+    document = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw std::invalid_argument(source + ":" + std::to_string(e.mark.line + 1) +
                                 ": YAML syntax: " + e.msg);
   }
-  if (documents.empty() || documents[0].IsNull())
+  if (document.IsNull())
     throw std::invalid_argument(source + ": the file is empty (expected a YAML map of keys)");
-  if (documents.size() > 1) {
-    const int line = documents[1].Mark().line;
-    throw std::invalid_argument(source + (line >= 0 ? ":" + std::to_string(line + 1) : "") +
-                                ": a second YAML document ('---'): a file holds one");
-  }
-  return documents[0];
+  return document;
 }
 
 std::string ReadText(const std::string& path) {

@@ -118,10 +118,10 @@ run_fuzz() {
     cp "${seeds[@]}" "$corpus"/
     corpora[$target]=$corpus
     # New inputs go to the scratch copy; seeds stay as committed. Crash artifacts land in build-fuzz/.
-    # -rss_limit_mb=4096: the study fuzzer's resident size creeps to ~650 MB in 60 s, and once (on
-    # 2026-12-22, a pristine Debian chroot) one input took it past libFuzzer's default 2048 MB;
-    # that input is not found yet (docs/reliability.md). A crash, leak or hang still fails.
-    (cd build-fuzz && exec "./${target}_fuzzer" -max_total_time=60 -rss_limit_mb=4096 -print_final_stats=1 \
+    # -timeout=10: one input that runs longer fails the stage with the input saved (libFuzzer's
+    # default is 1200 s: a hang in yaml-cpp's LoadAll once held CI for an hour); the outer
+    # timeout is the stage's guard should the fuzzer itself not stop.
+    (cd build-fuzz && exec timeout 300 "./${target}_fuzzer" -max_total_time=60 -timeout=10 -print_final_stats=1 \
        "$corpus" >"${target}_fuzzer.log" 2>&1) &
     pids[$target]=$!
   done

@@ -186,7 +186,9 @@ TEST(ParamsFile, BadFilesNameTheFileLineAndKey) {
   // A file is one UTF-8 document, and an empty one says so.
   for (const auto& [text, message] :
        {std::pair<std::string, std::string>{"preroll_s: 1\n---\npreroll_s: 2\n",
-                                            "t.yaml:3: a second YAML document"},
+                                            "t.yaml:2: the YAML document ends here"},
+        // yaml-cpp 0.7's LoadAll loops for ever on this (found by the study fuzzer).
+        {"# a comment\n, stray\n", "t.yaml:2: the YAML document ends here"},
         {"", "t.yaml: the file is empty"},
         {"# nothing\n", "t.yaml: the file is empty"},
         {std::string("preroll_s: 1\0\n", 14), "t.yaml: not a text file (not UTF-8 at byte 12)"},
