@@ -9,14 +9,19 @@
 
 namespace blocksim::internal {
 
-/// The Jacobian of f at z by central differences; `error` gets each entry's error estimate.
-Matrix CentralDifferences(const std::function<Vector(const Vector&)>& f, const Vector& z, int rows,
-                          double relative_step, Matrix* error);
+/// The Jacobian of f at z by central differences, with each entry's error estimate and the
+/// part of it that is rounding.
+struct Differences {
+  Matrix value, error, rounding;
+};
+Differences CentralDifferences(const std::function<Vector(const Vector&)>& f, const Vector& z,
+                               int rows, const LinearizeOptions& options);
 
-/// One block of a model's matrices with its error estimates and its rows' and columns' names.
+/// One block of a model's matrices, at (row0, col0) of the differences, with its rows' and
+/// columns' names.
 struct Block {
   const Matrix* value;
-  const Matrix* error;
+  Eigen::Index row0, col0;
   const std::vector<std::string>* rows;
   const std::vector<std::string>* cols;
   const char* row_what;
@@ -24,7 +29,8 @@ struct Block {
 };
 
 /// Sets m.error_estimate, m.worst_entry and m.trusted from the blocks.
-void Judge(LinearModel& m, const std::vector<Block>& blocks, const LinearizeOptions& options);
+void Judge(LinearModel& m, const Differences& d, const std::vector<Block>& blocks,
+           const LinearizeOptions& options);
 
 /// Refuses a point (m.x0, m.u0) or a value f0 there (entries named by f_names) that is not finite.
 void CheckFinitePoint(const char* what, const LinearModel& m, const Vector& f0,

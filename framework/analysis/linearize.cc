@@ -246,21 +246,18 @@ LinearModel Linearize(const System& system, const Context& context,
   CheckFinitePoint("Linearize", m, f_at_w0, f_names);
   m.f0 = f_at_w0.head(nx);
   m.y0 = f_at_w0.tail(ny);
-  Matrix error;
-  const Matrix J = CentralDifferences(f, w0, nx + ny, options.relative_step, &error);
+  const internal::Differences d = CentralDifferences(f, w0, nx + ny, options);
   const Eigen::Index nu = m.u0.size();
-  m.A = J.topLeftCorner(nx, nx);
-  m.B = J.topRightCorner(nx, nu);
-  m.C = J.bottomLeftCorner(ny, nx);
-  m.D = J.bottomRightCorner(ny, nu);
-  const Matrix eA = error.topLeftCorner(nx, nx), eB = error.topRightCorner(nx, nu),
-               eC = error.bottomLeftCorner(ny, nx), eD = error.bottomRightCorner(ny, nu);
+  m.A = d.value.topLeftCorner(nx, nx);
+  m.B = d.value.topRightCorner(nx, nu);
+  m.C = d.value.bottomLeftCorner(ny, nx);
+  m.D = d.value.bottomRightCorner(ny, nu);
   const char* dx = continuous ? "dx/dt" : "x(k+1)";
-  Judge(m,
-        {{&m.A, &eA, &m.state_names, &m.state_names, dx, "x"},
-         {&m.B, &eB, &m.state_names, &m.input_names, dx, "u"},
-         {&m.C, &eC, &m.output_names, &m.state_names, "y", "x"},
-         {&m.D, &eD, &m.output_names, &m.input_names, "y", "u"}},
+  Judge(m, d,
+        {{&m.A, 0, 0, &m.state_names, &m.state_names, dx, "x"},
+         {&m.B, 0, nx, &m.state_names, &m.input_names, dx, "u"},
+         {&m.C, nx, 0, &m.output_names, &m.state_names, "y", "x"},
+         {&m.D, nx, nx, &m.output_names, &m.input_names, "y", "u"}},
         options);
   return m;
 }
@@ -296,17 +293,15 @@ LinearModel LinearizePeriodicMap(const System& system, const Context& context, d
   std::vector<std::string> f_names;
   for (const std::string& z : m.state_names) f_names.push_back("z(k+1) " + z);
   CheckFinitePoint("LinearizePeriodicMap", m, m.f0, f_names);
-  Matrix error;
-  const Matrix J = CentralDifferences(map, w0, nz, options.differences.relative_step, &error);
-  m.A = J.leftCols(nz);
-  m.B = J.rightCols(m.u0.size());
+  const internal::Differences d = CentralDifferences(map, w0, nz, options.differences);
+  m.A = d.value.leftCols(nz);
+  m.B = d.value.rightCols(m.u0.size());
   m.C.resize(0, nz);
   m.D.resize(0, m.u0.size());
   m.y0.resize(0);
-  const Matrix eA = error.leftCols(nz), eB = error.rightCols(m.u0.size());
-  Judge(m,
-        {{&m.A, &eA, &m.state_names, &m.state_names, "z(k+1)", "z(k)"},
-         {&m.B, &eB, &m.state_names, &m.input_names, "z(k+1)", "u"}},
+  Judge(m, d,
+        {{&m.A, 0, 0, &m.state_names, &m.state_names, "z(k+1)", "z(k)"},
+         {&m.B, 0, nz, &m.state_names, &m.input_names, "z(k+1)", "u"}},
         options.differences);
   return m;
 }

@@ -18,9 +18,13 @@
 #include "blocks/primitives/zero_order_hold.h"
 #include "framework/context.h"
 #include "framework/diagram_builder.h"
+#include "tests/analysis/multipliers.h"
 
 namespace blocksim {
 namespace {
+
+using testing_multipliers::Roots;
+using testing_multipliers::Sorted;
 
 using ::testing::HasSubstr;
 
@@ -208,24 +212,6 @@ TEST(PeriodicMap, OfAPlantUnderAZohIsTheExactDiscretisation) {
   EXPECT_EQ(m.state_names[2], "zoh.held[0]");
   // The start is just after the events at t_k: the hold holds u.
   EXPECT_DOUBLE_EQ(m.x0[2], 0.7);
-}
-
-// Nonzero eigenvalues of a matrix and roots of a monic polynomial (companion matrix), sorted.
-std::vector<std::complex<double>> Sorted(const Eigen::VectorXcd& v) {
-  std::vector<std::complex<double>> out;
-  for (const auto& z : v)
-    if (std::abs(z) > 1e-7) out.push_back(z);
-  std::sort(out.begin(), out.end(), [](auto a, auto b) {
-    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
-  });
-  return out;
-}
-std::vector<std::complex<double>> Roots(const std::vector<double>& monic_tail) {
-  const int n = static_cast<int>(monic_tail.size());
-  Matrix companion = Matrix::Zero(n, n);
-  for (int i = 0; i < n; ++i) companion(0, i) = -monic_tail[i];
-  for (int i = 1; i < n; ++i) companion(i, i - 1) = 1;
-  return Sorted(companion.eigenvalues());
 }
 
 // ẍ = u under u = −Kp x − Kd ẋ sampled every T, held by a delay of `delay` samples (0: a ZOH).
