@@ -7,12 +7,21 @@
 
 namespace blocksim {
 
-LoopAnalysis AnalyzeExperimentLoop(const Scenario& scenario, Variant variant,
-                                   ExperimentOptions options, const LoopAnalysisOptions& analysis) {
+void CheckAnalysisTime(const Scenario& scenario, const ExperimentOptions& options,
+                       const LoopAnalysisOptions& analysis) {
   if (!std::isfinite(analysis.at_s) || analysis.at_s < -options.preroll_s)
     throw std::invalid_argument(
         "LoopAnalysisOptions.at_s = " + FormatNumber(analysis.at_s) +
         ", must be finite and >= the start, -preroll_s = " + FormatNumber(-options.preroll_s));
+  if (analysis.at_s > scenario.duration_s)
+    throw std::invalid_argument("LoopAnalysisOptions.at_s = " + FormatNumber(analysis.at_s) +
+                                " s is past the end of the " + scenario.name + " run (" +
+                                FormatNumber(scenario.duration_s) + " s)");
+}
+
+LoopAnalysis AnalyzeExperimentLoop(const Scenario& scenario, Variant variant,
+                                   ExperimentOptions options, const LoopAnalysisOptions& analysis) {
+  CheckAnalysisTime(scenario, options, analysis);
   LoopAnalysis a;
   a.at_s = analysis.at_s;
   options.record_logs = false;

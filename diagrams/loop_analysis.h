@@ -34,6 +34,11 @@ struct LoopAnalysis {
   std::vector<std::string> notes;  // what was changed to linearize (the quantizers)
 };
 
+/// Throws std::invalid_argument unless analysis.at_s is a time of the run: finite, from its start
+/// (−preroll_s) to the scenario's end.
+void CheckAnalysisTime(const Scenario& scenario, const ExperimentOptions& options,
+                       const LoopAnalysisOptions& analysis);
+
 /// Builds the experiment with these options (no loggers; quantizers passed through, said in
 /// `notes`), runs it from ExperimentStart to at_s and analyses the loop there. A run that stops
 /// before at_s throws std::runtime_error with the reason.

@@ -66,6 +66,9 @@ class LeafSystem : public System {
     UpdateMethod update;    // set for a discrete update
     PublishMethod publish;  // set for a publish (records only, no state change)
   };
+  /// The period of an event that fires once in any run (a step, a ramp's kink): analyses do not
+  /// take it for a sample of the loop.
+  static constexpr double kOncePeriod_s = 1e12;
 
   bool is_diagram() const final { return false; }
   int num_continuous_states() const { return static_cast<int>(default_xc_.size()); }

@@ -84,6 +84,7 @@ void Simulator::Initialize() {
   context_->CheckInputsFixed();
   const double t0 = context_->time_;
   if (!std::isfinite(t0)) throw std::invalid_argument("Simulator: the context's time is not finite");
+  CheckEventSchedules(t0, t0);
   x_ = context_->xc_;
   if (!x_.allFinite()) ThrowNonFinite(t0, x_);
   next_k_.resize(groups_.size());
@@ -165,6 +166,7 @@ void Simulator::AdvanceTo(double t_final) {
     throw std::invalid_argument("AdvanceTo(" + Num(t_final) + ") is in the past: the context is at t = " +
                                 Num(context_->time_));
   }
+  CheckEventSchedules(context_->time_, t_final);
   if (!initialized_) Initialize();
   x_ = context_->xc_;  // the user may have edited the state or inputs between calls
   program_.RefreshSampledOutputs(*context_);
@@ -212,6 +214,26 @@ void Simulator::AdvanceTo(double t_final) {
   }
   context_->time_ = t;
   context_->xc_ = x_;
+}
+
+// Every schedule's events up to t_final must be countable, as the RK4 steps are (an index
+// below 2^53, exact in a double), and each must move the time: events every 5e-324 s at t = 3
+// would hold the run at one instant for ever. Refused before anything runs, naming a block.
+void Simulator::CheckEventSchedules(double t, double t_final) const {
+  constexpr double kMaxIndex = 9007199254740992.0;  // 2^53
+  for (const EventGroup& g : groups_) {
+    const double last_index = (std::abs(t_final) + std::abs(g.offset_s)) / g.period_s;
+    const bool moves = t_final + g.period_s > t_final && t + g.period_s > t;
+    if (last_index <= kMaxIndex && moves) continue;
+    const std::string who = program_.slots[program_.events[g.events.front()].slot].leaf->path();
+    const std::string what = "AdvanceTo(" + Num(t_final) + ") from t = " + Num(t) +
+                             ": the events of '" + who + "' every " + Num(g.period_s) + " s ";
+    if (t + g.period_s > t && last_index > kMaxIndex)
+      throw std::invalid_argument(what + "number " + Num(last_index) +
+                                  " by then, more than the 2^53 = 9.0e15 a run can count");
+    throw std::invalid_argument(what + "do not move the time there (a period below its " +
+                                "resolution): give the block a period a run can step through");
+  }
 }
 
 void Simulator::SkipEventsAtStart() {

@@ -97,6 +97,7 @@ class Simulator {
   double EventTime(std::size_t group, std::int64_t k) const;
   double NextEventTime() const;
   void HandleEventsAt(double t);
+  void CheckEventSchedules(double t, double t_final) const;
   void CommitDiscrete(const std::vector<int>& slots);
   [[noreturn]] void ThrowNonFinite(double t, const Vector& x);
   [[noreturn]] void ThrowStepTooSmall(const StepTooSmallError& e);

@@ -21,7 +21,7 @@ class Ramp final : public LeafSystem {
     DeclareOutputPort("y", static_cast<int>(slope.size()), &Ramp::CalcY, DirectFeedthrough::None());
     // An event at the kink (a period longer than any simulation); its flag is not read.
     DeclareDiscreteState(Vector::Zero(1));
-    DeclarePeriodicDiscreteUpdate(1e12, start_s, &Ramp::AtStart);
+    DeclarePeriodicDiscreteUpdate(kOncePeriod_s, start_s, &Ramp::AtStart);
   }
 
  private:

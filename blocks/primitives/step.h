@@ -29,12 +29,11 @@ class Step final : public LeafSystem {
                       DirectFeedthrough::None(), ReadsTimeOrState::kNo);
     DeclareDiscreteState(initial);
     // One event at step_time: a period longer than any simulation.
-    DeclarePeriodicDiscreteUpdate(kOnce, step_time_s, &Step::Level);
+    DeclarePeriodicDiscreteUpdate(kOncePeriod_s, step_time_s, &Step::Level);
     DeclareInitializationUpdate(&Step::Level);
   }
 
  private:
-  static constexpr double kOnce = 1e12;  // [s]
   void CalcY(const LeafContext& c, VectorRef y) const { y = c.discrete_state(); }
   // The level from t on: at the start, and at the step's event.
   void Level(const LeafContext& c, VectorRef next) const {

@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--modes " + std::to_string(s.modes) + ": must be >= 0");
     if (!s.sweep.empty()) sweep = ParseSweep(s.sweep, options);
     analysis.at_s = s.at;
+    CheckAnalysisTime(*scenario, options, analysis);
     fs::create_directories(s.out);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "framework/analysis/differences.h"
+#include "framework/analysis/periodic_start.h"
 #include "framework/format.h"
 #include "framework/leaf_system.h"
 #include "framework/program.h"
@@ -17,6 +18,7 @@ namespace blocksim {
 using internal::CentralDifferences;
 using internal::CheckFinitePoint;
 using internal::Judge;
+using internal::PeriodicStart;
 
 namespace {
 
@@ -68,60 +70,6 @@ struct HeldInputs {
       at += p->size();
     }
   }
-};
-
-// The event time nearest t when one is within a billionth of a period of it, else t: a time
-// written as 0.3 means the event at 3 × 0.1, which is 0.30000000000000004.
-double SnapToEvent(const Program& p, double t, double period_s) {
-  for (const ScheduledEvent& ev : p.events) {
-    const double k = std::round((t - ev.offset_s) / ev.period_s);
-    const double event_time = k * ev.period_s + ev.offset_s;
-    if (std::abs(event_time - t) <= 1e-9 * period_s) return event_time;
-  }
-  return t;
-}
-
-// The start of a periodic map: z(t_k⁺), the events at t_k handled as the run would (unless the
-// context is already past them), and the map itself applied through the simulator.
-struct PeriodicStart {
-  PeriodicStart(const System& system, const Context& context, double period_s,
-                const SimulatorConfig& config)
-      : system(system), period_s(period_s), config(config), context(context.Clone()) {
-    const Program& p = system.program();
-    t0 = std::max(context.time(), SnapToEvent(p, context.time(), period_s));
-    Simulator sim(system, context.Clone(), config);
-    sim.AdvanceToAfterEvents(t0);
-    this->context->set_time(t0);
-    this->context->upd_continuous_state() = sim.get_context().continuous_state();
-    this->context->upd_discrete_state() = sim.get_context().discrete_state();
-  }
-  Vector z0() const {
-    Vector z(context->continuous_state().size() + context->discrete_state().size());
-    z << context->continuous_state(), context->discrete_state();
-    return z;
-  }
-  // z after `periods` periods from z(t_k⁺) = z; `prepare` may fix inputs of the context first.
-  Vector Advance(const Vector& z, int periods,
-                 const std::function<void(Context&)>& prepare = {}) const {
-    const Program& p = system.program();
-    const int nc = p.num_continuous;
-    auto c = context->Clone();
-    c->upd_continuous_state() = z.head(nc);
-    c->upd_discrete_state() = z.tail(z.size() - nc);
-    if (prepare) prepare(*c);
-    Simulator sim(system, std::move(c), config);
-    sim.SkipEventsAtStart();
-    sim.AdvanceToAfterEvents(SnapToEvent(p, t0 + periods * period_s, period_s));
-    Vector out(z.size());
-    out << sim.get_context().continuous_state(), sim.get_context().discrete_state();
-    return out;
-  }
-
-  const System& system;
-  double period_s;
-  SimulatorConfig config;
-  std::unique_ptr<Context> context;
-  double t0 = 0;
 };
 
 }  // namespace
@@ -206,6 +154,7 @@ LinearModel Linearize(const System& system, const Context& context,
 
   LinearModel m;
   m.period_s = period;
+  m.time_s = context.time();
   const std::vector<std::string> all_names = StateNames(system);
   m.state_names.assign(all_names.begin() + (continuous ? 0 : p.num_continuous),
                        continuous ? all_names.begin() + p.num_continuous : all_names.end());
@@ -280,6 +229,7 @@ LinearModel LinearizePeriodicMap(const System& system, const Context& context, d
   const PeriodicStart start(system, context, period_s, options.simulator);
   LinearModel m;
   m.period_s = period_s;
+  m.time_s = start.t0;
   m.state_names = StateNames(system);
   m.input_names = EntryNames(u_ports.ports);
   m.x0 = start.z0();

@@ -44,6 +44,9 @@ struct LinearizeOptions {
 struct LinearModel {
   Matrix A, B, C, D;
   double period_s = 0;
+  /// When it is taken: the context's time, or for a periodic map t_k, the loop's first sample at
+  /// or after the context's time (a context in the middle of a sample is taken to the next one).
+  double time_s = 0;
   Vector x0, u0, y0, f0;
   /// "plant/arm.q[0]", "controller/xi2_filter.xi[1]": the leaf's path in the system and the
   /// state's name (LeafSystem::continuous_state_name), entries indexed from 0.

@@ -45,6 +45,7 @@ void BindLinearize(py::module_& m) {
       .def_readonly("state_names", &LinearModel::state_names)
       .def_readonly("input_names", &LinearModel::input_names)
       .def_readonly("output_names", &LinearModel::output_names)
+      .def_readonly("time_s", &LinearModel::time_s)
       .def_readonly("error_estimate", &LinearModel::error_estimate)
       .def_readonly("worst_entry", &LinearModel::worst_entry)
       .def_readonly("trusted", &LinearModel::trusted)

@@ -126,6 +126,40 @@ TEST(LoopMargins, ChannelsOfADecoupledLoopAreTheSingleLoopAndTheMimoDiskIsTheirs
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("Channel(j)")));
 }
 
+// Broken from a context in the middle of a sample, the loop is taken at the next sample: the
+// margins are the closed form's (a delay margin of 282 ms for 112 ms before).
+TEST(LoopMargins, BrokenInTheMiddleOfASampleIsTheLoopAtTheNextSample) {
+  const double K = 2;
+  auto d = ProportionalLoop(K, 0);
+  auto context = d->CreateDefaultContext();
+  context->set_time(3 + T / 2);
+  context->upd_continuous_state() << 0.1;
+  const LoopTransfer loop =
+      BreakLoopAt(*d, *context, d->GetSubsystemByName("hold").get_output_port("y"), T);
+  EXPECT_NEAR(LinearizePeriodicMap(*d, *context, T).time_s, 3 + T, 1e-12);
+  const LoopMargins m = Margins(loop);
+  const ClosedForm cf;
+  EXPECT_NEAR(m.gain_margin, cf.gain_margin(K), 1e-6);
+  EXPECT_NEAR(m.delay_margin_s, cf.phase_margin(K) / (cf.crossover_angle(K) / T), 1e-6);
+}
+
+TEST(LoopMargins, APeriodThatIsNotTheLoopsIsRefusedNamingTheSample) {
+  auto d = ProportionalLoop(2, 0);
+  auto context = d->CreateDefaultContext();
+  const OutputPort& held = d->GetSubsystemByName("hold").get_output_port("y");
+  EXPECT_THAT([&] { BreakLoopAt(*d, *context, held, T / 2); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("period_s = 0.025 is shorter than the loop's sample (p_loop/hold, "
+                            "every 0.05 s)")));
+  EXPECT_THAT([&] { LinearizePeriodicMap(*d, *context, 1.5 * T); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("is not a whole number of the periods of p_loop/hold (every 0.05 s)")));
+  // Two samples are a period of the loop: its map is the one-sample map squared.
+  const LinearModel one = LinearizePeriodicMap(*d, *context, T);
+  const LinearModel two = LinearizePeriodicMap(*d, *context, 2 * T);
+  EXPECT_LT((two.A - one.A * one.A).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST(LoopMargins, RefusesToBreakWhereNoHoldKeepsTheSignal) {
   auto d = ProportionalLoop(2, 0);
   auto context = d->CreateDefaultContext();

@@ -21,6 +21,9 @@ expect_2 "must be > 0" --sweep controller.k1=-1:2:3
 expect_2 "whole number" --sweep sensors.adc_bits=10:11:3
 expect_2 "AF_XYZ" --variant AF_XYZ
 expect_2 "circle_x" --scenario circle_x
+expect_2 "past the end of the sine run (20 s)" --at 100  # it analysed past the run's end
+expect_2 "at_s = 1e+09 s is past the end" --at 1e9    # and this ran for hours
+expect_2 ">= the start" --at -100                     # exit 1 after creating its folder
 [ ! -e "$out/bad" ] || fail "a refused command wrote $out/bad"
 
 report=$("$bin" --variant AF_DSC --plant analytic --at 0.5 --out "$out/one" 2>&1) || fail "a report exited $?: $report"

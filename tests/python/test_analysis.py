@@ -49,6 +49,24 @@ def test_the_periodic_map_of_a_plant_under_a_zoh_is_its_exact_discretisation():
     assert m.state_names[2] == "zoh.held[0]"
 
 
+def test_a_map_from_the_middle_of_a_sample_starts_at_the_next_and_a_period_that_cuts_one_is_refused():
+    A, B, T = np.array([[0.0, 1.0], [-4.0, -0.8]]), np.array([[0.0], [1.0]]), 0.01
+    builder = b.DiagramBuilder("zoh_plant")
+    zoh = builder.AddSystem(b.ZeroOrderHold(T, 1))
+    plant = builder.AddSystem(b.LinearSystem(b.StateSpace(A, B, np.eye(2), np.zeros((2, 1))), "plant"))
+    builder.ExportInput(zoh.get_input_port("u"), "u")
+    builder.Connect(zoh.get_output_port("y"), plant.get_input_port("u"))
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    context.FixInputPort(0, np.array([0.3]))
+    context.set_time(0.3 + T / 2)
+    m = b.LinearizePeriodicMap(diagram, context, T)
+    assert m.time_s == pytest.approx(0.3 + T, abs=1e-12)
+    assert m.x0[2] == 0.3  # the hold has latched u at that sample
+    with pytest.raises(ValueError, match=r"shorter than the loop's sample \(zoh_plant/zoh"):
+        b.LinearizePeriodicMap(diagram, context, T / 2)
+
+
 def test_frequency_response_is_complex_numpy_of_shape_frequencies_outputs_inputs():
     w = b.LogFrequencies(0.1, 100.0, 5)
     G = b.FrequencyResponse(np.array([[-2.0]]), np.array([[3.0]]), np.array([[1.0]]), np.zeros((1, 1)), w)
