@@ -87,7 +87,7 @@ foreach(dir framework blocks multibody diagrams)  # framework/analysis/ included
           PATTERN "simbody_model.h" EXCLUDE  # Simbody's headers stay out of blocksim's
           PATTERN "study.h" EXCLUDE PATTERN "study_database.h" EXCLUDE  # not installed
           PATTERN "yaml_fields.h" EXCLUDE PATTERN "params_files.h" EXCLUDE
-          PATTERN "differences.h" EXCLUDE)  # the analysis's internals
+          PATTERN "differences.h" EXCLUDE PATTERN "periodic_start.h" EXCLUDE)  # the analysis's internals
 endforeach()
 
 include(CMakePackageConfigHelpers)

@@ -590,9 +590,4 @@ std::string GainsYaml(const TuningFile& tuning, const std::vector<double>& value
   return text + out.c_str() + "\n";
 }
 
-double FailureBound(std::int64_t runs, double beta) {
-  if (runs <= 0) return 1;
-  return 1 - std::pow(beta, 1.0 / static_cast<double>(runs));
-}
-
 }  // namespace blocksim

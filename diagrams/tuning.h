@@ -183,8 +183,4 @@ TuneEvaluation Score(const TuningFile& tuning, const std::vector<TuningRun>& run
 std::string GainsYaml(const TuningFile& tuning, const std::vector<double>& values,
                       const std::string& header);
 
-/// The failure probability a validation of `runs` runs without a failure bounds with
-/// confidence 1 − beta: the ε with (1 − ε)^runs = beta.
-double FailureBound(std::int64_t runs, double beta);
-
 }  // namespace blocksim

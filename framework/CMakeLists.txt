@@ -3,6 +3,7 @@ blocksim_add_library(blocksim_framework
   SOURCES context.cc diagram.cc diagram_builder.cc graphviz.cc integrator.cc leaf_system.cc log.cc
           program.cc simulator.cc system.cc analysis/job_pool.cc analysis/monte_carlo.cc
           analysis/linearize.cc analysis/differences.cc analysis/periodic_start.cc analysis/loop_margins.cc
+          analysis/failure_bound.cc
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS Boost::boost Threads::Threads)
 

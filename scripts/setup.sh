@@ -17,9 +17,10 @@ packages=(g++ cmake ninja-build libeigen3-dev libsimbody-dev libboost-graph-dev 
 # it builds (their install then adds nothing to a fresh machine's first run), every other job
 # with the rest.
 figure_packages=(graphviz gnuplot-nox)
-# The Python package: pybind11 and Debian's python3 with numpy (matplotlib for the examples).
+# The Python package: pybind11 and Debian's python3 with numpy (matplotlib for the examples, scipy
+# for the tests' independent checks).
 # The notebooks (examples/notebooks/) run under Jupyter's kernel: the suite executes them.
-python_packages=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest
+python_packages=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest python3-scipy
                  python3-nbclient jupyter-nbconvert python3-ipykernel)
 if [ -n "${BLOCKSIM_PYTHON_JOB:-}" ]; then
   packages+=("${figure_packages[@]}" "${python_packages[@]}")

@@ -15,7 +15,7 @@ endfunction()
 
 blocksim_add_test(framework_tests
   SOURCES framework/builder_test.cc framework/integrator_test.cc framework/simulator_test.cc framework/simulator_bounds_test.cc
-          framework/allocation_test.cc framework/cache_entry_test.cc analysis/monte_carlo_test.cc analysis/linearize_test.cc analysis/differences_test.cc analysis/periodic_start_test.cc analysis/loop_margins_test.cc
+          framework/allocation_test.cc framework/cache_entry_test.cc analysis/monte_carlo_test.cc analysis/linearize_test.cc analysis/differences_test.cc analysis/periodic_start_test.cc analysis/failure_bound_test.cc analysis/loop_margins_test.cc
   LIBS blocksim LABELS unit)
 blocksim_add_test(tune_tests SOURCES analysis/tune_test.cc LIBS blocksim blocksim_tune LABELS unit)
 target_link_libraries(tune_tests PRIVATE GTest::gmock)

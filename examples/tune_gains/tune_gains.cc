@@ -20,6 +20,7 @@
 #include "examples/common/ranks.h"
 #include "examples/common/text_output.h"
 #include "examples/tune_gains/tuning_ranks.h"
+#include "framework/analysis/failure_bound.h"
 
 namespace fs = std::filesystem;
 using namespace blocksim;
@@ -167,15 +168,15 @@ std::string ParameterList(const TuningFile& tuning, const std::vector<double>& v
   return text;
 }
 
-// --validate: failures per scenario, and the bound a scenario without one earns.
+// --validate: failures per scenario, and the bound on the failure probability they earn.
 std::string ValidationReport(const TuningFile& tuning, const std::vector<TuningRun>& runs,
                              std::int64_t samples) {
+  constexpr double kConfidence = 0.99;
   std::ostringstream md;
   md << "| scenario | runs | diverged | failure probability | worst RMS (rad) "
         "|\n|---|---|---|---|---|\n";
-  const std::string bound = OneDecimal(100 * FailureBound(samples, 0.01));
   for (const std::string& scenario : tuning.validate_scenarios) {
-    int failures = 0;
+    std::int64_t failures = 0;
     double worst = 0;
     for (const TuningRun& r : runs) {
       if (r.scenario != scenario) continue;
@@ -185,13 +186,15 @@ std::string ValidationReport(const TuningFile& tuning, const std::vector<TuningR
         worst = std::max(worst, r.rms_rad.maxCoeff());
       }
     }
+    const double bound = FailureBound(samples, failures, kConfidence);
     md << "| " << scenario << " | " << samples << " | " << failures << " | "
-       << (failures ? OneDecimal(100.0 * failures / samples) + " % observed"
-                    : "< " + bound + " % with 99 % confidence")
-       << " | " << Sci(worst) << " |\n";
+       << OneDecimal(100.0 * static_cast<double>(failures) / static_cast<double>(samples))
+       << " % observed, < " << OneDecimal(100 * bound) << " % with "
+       << FormatNumber(100 * kConfidence) << " % confidence | " << Sci(worst) << " |\n";
   }
-  md << "\nWith none of N runs diverged, (1 - e)^N <= 0.01 bounds the failure probability e of a "
-        "plant and chain drawn as these.\n";
+  md << "\nThe bound is the one-sided Clopper-Pearson bound: were the failure probability of a "
+        "plant and chain drawn as these above it, k or fewer failures of N would happen less "
+        "than 1 % of the time (with none, (1 - e)^N = 0.01).\n";
   return md.str();
 }
 

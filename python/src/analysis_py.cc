@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include "diagrams/loop_analysis.h"
+#include "framework/analysis/failure_bound.h"
 #include "framework/analysis/linearize.h"
 #include "framework/analysis/loop_margins.h"
 #include "python/src/bindings.h"
@@ -59,6 +60,9 @@ void BindLinearize(py::module_& m) {
           },
           "(miss, state): the largest |dx/dt| (or |x(k+1) - x(k)|) and the state's name")
       .def("CheckEquilibrium", &LinearModel::CheckEquilibrium, "tolerance"_a);
+  m.def("FailureBound", &FailureBound, "runs"_a, "failures"_a = 0, "confidence"_a = 0.99,
+        "The one-sided Clopper-Pearson upper bound on a failure probability after `failures` of "
+        "`runs` runs failed, at `confidence`.");
   m.def("Linearize", &Linearize, "system"_a, "context"_a, "inputs"_a = std::vector<std::string>{},
         "outputs"_a = std::vector<std::string>{}, "options"_a = LinearizeOptions{});
   py::class_<PeriodicMapOptions>(m, "PeriodicMapOptions")

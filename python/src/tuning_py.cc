@@ -216,7 +216,6 @@ void BindTuningFile(py::module_& m) {
   m.def("AnalyzeCandidateLoops", &AnalyzeCandidateLoops, "tuning"_a, "variant"_a, "values"_a,
         py::call_guard<py::gil_scoped_release>());
   m.def("GainsYaml", &GainsYaml, "tuning"_a, "values"_a, "header"_a = "");
-  m.def("FailureBound", &FailureBound, "runs"_a, "beta"_a);
   m.def(
       "TuneVariant",
       [](const TuningFile& tuning, Variant variant, int threads, const std::string& database) {

@@ -354,13 +354,6 @@ TEST(Tuning, TheGainsFileReadsBackAsTheVeryValuesEvaluated) {
   EXPECT_EQ(read.controller.c1, ControllerParams::Paper().c1);        // untuned fields stay
 }
 
-// (1 − ε)^N ≤ β: for ε = β = 1 %, N = 459 is the first that earns it.
-TEST(Tuning, TheValidationBoundIsTheClosedForm) {
-  EXPECT_LE(FailureBound(459, 0.01), 0.01);
-  EXPECT_GT(FailureBound(458, 0.01), 0.01);
-  EXPECT_NEAR(std::pow(1 - FailureBound(100, 0.05), 100), 0.05, 1e-12);
-}
-
 class TuningDatabaseTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -73,6 +73,9 @@ grep -q "^  tau2: \[" "$gains" && grep -q "^  k1: \[" "$gains" || fail "the gain
 [ -s "$scratch/two/AF_DSC_evaluations.csv" ] && [ -s "$scratch/two/AF_DSC_best_runs.csv" ] || fail "no evaluations or best runs CSV"
 [ "$(wc -l <"$scratch/two/AF_DSC_validation.csv")" -eq 4 ] || fail "expected 3 validation runs"
 grep -q "Validation on 3 fresh plants" "$scratch/two/summary.md" || fail "no validation in the summary"
+# k of N with the Clopper-Pearson bound at 99 %: with 0 of 3, 1 - 0.01^(1/3) = 78.5 %.
+grep -Eq "^\| circle \| 3 \| [0-3] \| [0-9.]+ % observed, < [0-9.]+ % with 99 % confidence \|" "$scratch/two/summary.md" ||
+  fail "the validation row lacks k of N and its bound: $(grep '| circle |' "$scratch/two/summary.md")"
 if command -v gnuplot >/dev/null; then
   [ -s "$scratch/two/AF_DSC_convergence.png" ] || fail "no convergence figure"
 fi

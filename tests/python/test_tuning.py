@@ -142,7 +142,18 @@ def test_the_tuning_file_front_end_runs_in_cpp_and_replays_its_database(tmp_path
     assert yaml.startswith("# a header\ncontroller:")
     validation = b.ValidateCandidate(t, b.Variant.kAfDsc, first.Best().values, 1, threads=1)
     assert len(validation) == len(t.validate_scenarios)
-    assert b.FailureBound(459, 0.01) <= 0.01 < b.FailureBound(458, 0.01)
+    assert b.FailureBound(459) <= 0.01 < b.FailureBound(458)
+
+
+def test_the_failure_bound_is_scipys_clopper_pearson_bound():
+    from scipy import stats  # installed by scripts/setup.sh: the independent computation
+    for runs, failures, confidence in [(459, 0, 0.99), (459, 89, 0.99), (30, 3, 0.99), (24, 1, 0.95),
+                                       (1000, 999, 0.9), (5, 5, 0.99), (100000, 17, 0.999)]:
+        want = 1.0 if failures == runs else stats.beta.ppf(confidence, failures + 1, runs - failures)
+        assert b.FailureBound(runs, failures, confidence) == pytest.approx(want, rel=1e-9, abs=1e-14)
+    for bad in [(0, 0, 0.99), (10, 11, 0.99), (10, -1, 0.99), (10, 1, 1.0), (10, 1, 0.0)]:
+        with pytest.raises(ValueError, match="FailureBound"):
+            b.FailureBound(*bad)
 
 
 def test_loop_bounds_make_a_candidate_infeasible_by_its_margins():
