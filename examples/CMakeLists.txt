@@ -1,10 +1,10 @@
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 # The programs' toolkit (common/): the command line, number and file output, gnuplot and dot,
-# progress, and the single-scenario main; every program links it.
+# progress, the interrupt notice, and the single-scenario main; every program links it.
 # CLI11 is seen by command_line.cc alone: its templates are compiled once here, not per program.
 add_library(blocksim_example_common STATIC common/command_line.cc common/scenario_main.cc
-            common/text_output.cc common/external_tools.cc common/progress.cc)
+            common/text_output.cc common/external_tools.cc common/progress.cc common/interrupt.cc)
 target_link_libraries(blocksim_example_common PUBLIC blocksim PRIVATE CLI11::CLI11 blocksim_warnings)
 target_include_directories(blocksim_example_common PUBLIC ${PROJECT_SOURCE_DIR})
 add_executable(custom_diagram custom_diagram/custom_diagram.cc)

@@ -21,6 +21,7 @@
 #include "diagrams/study_database.h"
 #include "examples/common/command_line.h"
 #include "examples/common/external_tools.h"
+#include "examples/common/interrupt.h"
 #include "examples/common/progress.h"
 #include "examples/common/ranks.h"
 #include "examples/common/text_output.h"
@@ -278,6 +279,7 @@ int Main(int argc, char** argv, const Ranks& ranks) {
 
   std::int64_t already = 0;
   if (owner) {
+    ExitOnInterrupt("robustness_study", "samples", study.database);
     items = SamplesToRun(study, cells, *database, &already);
     std::fprintf(stderr, "%s: %zu cells × %lld samples, %lld already in %s, %zu to run on %d %s\n",
                  study_path.c_str(), cells.size(), static_cast<long long>(study.samples_per_cell),
@@ -293,6 +295,7 @@ int Main(int argc, char** argv, const Ranks& ranks) {
     database->Insert(cells[cell].Name(), r);
     sink_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sample_s += r.wall_s;
+    CountStored();
     progress.Count();
   };
   try {

@@ -17,6 +17,7 @@
 #include "diagrams/tuning_database.h"
 #include "examples/common/command_line.h"
 #include "examples/common/external_tools.h"
+#include "examples/common/interrupt.h"
 #include "examples/common/ranks.h"
 #include "examples/common/text_output.h"
 #include "examples/tune_gains/tuning_ranks.h"
@@ -46,6 +47,7 @@ class TuningLog {
       ++replayed_;
       return;
     }
+    CountStored();
     ++run_;
     const auto now = std::chrono::steady_clock::now();
     const bool new_best = p.result.best == rec.index;
@@ -316,6 +318,7 @@ int Main(int argc, char** argv, const Ranks& ranks) {
     ServeTuning(tuning);
     return 0;
   }
+  ExitOnInterrupt("tune_gains", "evaluations", s.db);
   const CandidateRunner runner =
       ranks.mpi ? RanksRunner(tuning, threads) : ThreadsRunner(tuning, threads);
   if (ranks.mpi)

@@ -121,6 +121,23 @@ grep -q "$before already in" "$scratch/resume.err" || fail "resume did not skip 
 [ "$after_kill" -eq 32 ] || fail "resumed study has $after_kill samples, expected 32"
 [ "$(differing "$scratch/killed.sqlite" "$scratch/whole.sqlite")" -eq 0 ] || fail "killed and resumed study differs from the uninterrupted one"
 
+# Ctrl-C (SIGTERM alike) mid-study: exit 130, one line saying how many samples this run stored
+# where, and that the same command resumes; it does, to the uninterrupted study.
+"$bin" "$study" --samples 16 --db "$scratch/int.sqlite" --out "$scratch/int" >/dev/null 2>"$scratch/int.err" &
+pid=$!
+for _ in $(seq 300); do
+  n=$(sqlite3 "$scratch/int.sqlite" 'SELECT count(*) FROM samples' 2>/dev/null || echo 0)
+  [ "${n:-0}" -ge 4 ] && break
+  sleep 0.1
+done
+kill -INT "$pid"; wait "$pid"; rc=$?
+[ "$rc" -eq 130 ] || fail "Ctrl-C exited $rc, expected 130"
+stored=$(sqlite3 "$scratch/int.sqlite" 'SELECT count(*) FROM samples')
+said=$(sed -n 's/^robustness_study: interrupted after storing \([0-9]*\) samples in .*int.sqlite in this run; the same command resumes from there$/\1/p' "$scratch/int.err")
+[ -n "$said" ] && [ "$said" -le "$stored" ] || fail "Ctrl-C said '$(tail -1 "$scratch/int.err")' (stored: $stored)"
+"$bin" "$study" --samples 16 --db "$scratch/int.sqlite" --out "$scratch/int" >/dev/null 2>&1 || fail "resume after Ctrl-C failed"
+[ "$(differing "$scratch/int.sqlite" "$scratch/whole.sqlite")" -eq 0 ] || fail "the study resumed after Ctrl-C differs"
+
 # Two MPI ranks: the same database as threads; a rank that cannot start stops them all.
 . "$(dirname "$0")/mpi.sh"
 if have_mpi "$bin"; then

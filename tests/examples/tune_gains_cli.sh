@@ -133,6 +133,24 @@ grep -q "$stored read back" "$scratch/resumed.txt" || fail "the resumed tuning d
 [ "$(dump "$scratch/killed.sqlite")" = "$(dump "$scratch/one.sqlite")" ] || fail "the resumed tuning differs from the uninterrupted one"
 [ "$(sqlite3 "$scratch/killed.sqlite" "SELECT count(*) FROM (SELECT DISTINCT variant, evaluation FROM evaluations)")" -eq "$total" ] \
   || fail "an evaluation was stored twice or lost"
+
+# Ctrl-C (SIGINT) after an evaluation: exit 130 and one line saying what was stored, where, and
+# that the same command resumes; it does.
+"$bin" "$tuning" --jobs 2 --db "$scratch/int.sqlite" --out "$scratch/int" >/dev/null 2>"$scratch/int.txt" &
+pid=$!
+for _ in $(seq 600); do
+  n=$(sqlite3 "$scratch/int.sqlite" "SELECT count(*) FROM evaluations" 2>/dev/null || echo 0)
+  [ "${n:-0}" -ge 1 ] && break
+  sleep 0.1
+done
+kill -INT "$pid" 2>/dev/null; wait "$pid"; rc=$?
+[ "$rc" -eq 130 ] || fail "Ctrl-C exited $rc, expected 130"
+line=$(grep "interrupted" "$scratch/int.txt") || fail "Ctrl-C said nothing: $(tail -2 "$scratch/int.txt")"
+said=$(printf '%s\n' "$line" | sed -n 's/^tune_gains: interrupted after storing \([0-9]*\) evaluations in .*int.sqlite in this run; the same command resumes from there$/\1/p')
+stored=$(evaluations "$scratch/int.sqlite")
+[ -n "$said" ] && [ "$said" -le "$stored" ] || fail "'$line' (stored: $stored)"
+"$bin" "$tuning" --jobs 2 --db "$scratch/int.sqlite" --out "$scratch/int" >/dev/null 2>&1 || fail "the resumed tuning exited $?"
+[ "$(dump "$scratch/int.sqlite")" = "$(dump "$scratch/one.sqlite")" ] || fail "the tuning resumed after Ctrl-C differs"
 cmp -s "$gains" "$scratch/killed/realistic_AF_DSC.yaml" || fail "the resumed tuning wrote other gains"
 
 # Loop bounds (2 evaluations: each loop analysis costs about an evaluation's runs): the best
