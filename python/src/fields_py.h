@@ -92,6 +92,18 @@ py::enum_<E> BindEnum(py::module_& m, const char* name, const NameTable<E>& tabl
     }
     e.value(id.c_str(), value);
   }
+  // Before pybind11's own constructor, which takes any integer: ArmBackend(7) ran as something.
+  e.def(py::init([name, &table](int value) {
+          std::string valid;
+          for (const auto& [entry, text] : table) {
+            if (static_cast<int>(entry) == value) return entry;
+            valid += (valid.empty() ? "" : ", ") + std::to_string(static_cast<int>(entry)) + " (" +
+                     text + ")";
+          }
+          throw py::value_error(std::string(name) + "(" + std::to_string(value) +
+                                "): not a value of " + name + "; valid: " + valid);
+        }),
+        py::arg("value"), py::prepend());
   return e;
 }
 

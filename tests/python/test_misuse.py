@@ -176,6 +176,22 @@ CASES = {
         options = bs.ExperimentOptions(backend=bs.ArmBackend.kAnalytic, controller=bs.ControllerParams(k1=[1.0]))
         bs.AnalyzeExperimentLoop(bs.ScenarioByName("sine"), bs.Variant.kAfDsmcDf, options)
         """, "ValueError", "ControllerParams: model (the nominal dynamics) is not set"),
+    # An enum from an integer outside its table ran as something.
+    "arm_backend_out_of_range": ("""
+        bs.ArmBackend(7)
+        """, "ValueError", "ArmBackend(7): not a value of ArmBackend; valid: 0 (simbody), 1 (analytic)"),
+    "integration_scheme_out_of_range": ("""
+        bs.IntegrationScheme(9)
+        """, "ValueError", "IntegrationScheme(9): not a value of IntegrationScheme"),
+    "engine_out_of_range": ("""
+        bs.Engine(5)
+        """, "ValueError", "Engine(5): not a value of Engine"),
+    "loop_analysis_past_the_run": ("""
+        at = bs.LoopAnalysisOptions()
+        at.at_s = 1e9
+        bs.AnalyzeExperimentLoop(bs.ScenarioByName("sine"), bs.Variant.kAfDsc,
+                                 bs.ExperimentOptions(backend=bs.ArmBackend.kAnalytic), at)
+        """, "ValueError", "at_s = 1e+09 s is past the end of the sine run (20 s)"),
 }
 
 
