@@ -140,6 +140,9 @@ void Apply(const TuningParameter& p, double value, ExperimentOptions& options) {
   }
 }
 
+// A stage's largest budget: 10⁵ evaluations of even one 1 s run is more than a day.
+constexpr int kMaxEvaluations = 100000;
+
 class TuningReader {
  public:
   explicit TuningReader(const YamlFile& file) : file_(file) {}
@@ -170,6 +173,14 @@ class TuningReader {
       }
       if (!seen.insert(p.name).second)
         file_.Fail(item["name"], key + ".name", "'" + p.name + "' is listed twice");
+      // A whole field and one of its entries would both set that entry, the second silently.
+      const std::string whole = p.name.substr(0, p.name.find('['));
+      for (const std::string& other : seen) {
+        const bool entry_of = other.rfind(whole + "[", 0) == 0 || other == whole;
+        if (other != p.name && entry_of && (other == whole || whole == p.name))
+          file_.Fail(item["name"], key + ".name",
+                     "'" + p.name + "' overlaps '" + other + "': each entry is tuned once");
+      }
       p.lower = file_.Number(item["lower"], key + ".lower");
       p.upper = file_.Number(item["upper"], key + ".upper");
       if (item["log"]) p.log_scale = file_.Scalar<bool>(item["log"], key + ".log", "true or false");
@@ -191,6 +202,15 @@ class TuningReader {
           file_.Fail(item[unknown ? "name" : bound], key + "." + (unknown ? "name" : bound),
                      e.what());
         }
+      }
+      // A continuous search sets values between the bounds: an integer field cannot take them.
+      try {
+        ExperimentOptions probe = nominal;
+        Apply(p, std::nextafter(p.lower, p.upper), probe);
+      } catch (const std::invalid_argument& e) {
+        file_.Fail(item["name"], key + ".name",
+                   "'" + p.name + "' is an integer field (" + e.what() +
+                       "): a continuous search cannot tune it; sweep it with a study instead");
       }
       parameters.push_back(p);
     }
@@ -220,8 +240,10 @@ class TuningReader {
     if (node["evaluations"]) {
       stage.evaluations =
           file_.Scalar<int>(node["evaluations"], key + ".evaluations", "an integer");
-      if (stage.evaluations < 0)
-        file_.Fail(node["evaluations"], key + ".evaluations", "must be >= 0");
+      if (stage.evaluations < 0 || stage.evaluations > kMaxEvaluations)
+        file_.Fail(node["evaluations"], key + ".evaluations",
+                   "must be from 0 to " + std::to_string(kMaxEvaluations) +
+                       " (each runs the whole evaluation set; more would take months)");
     }
     if (!local) return;
     for (auto [name, value] :

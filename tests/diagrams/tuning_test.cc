@@ -115,6 +115,20 @@ TEST(Tuning, ARelativeParameterScalesTheFieldsOwnValues) {
                     "bad.yaml:10: key 'parameters[1].lower': controller.c1[0] = -120, must be > 0");
 }
 
+// Each was accepted: the second of two overlapping parameters silently won, an integer field made
+// every non-whole candidate "diverge", and 2147483647 evaluations overflowed the budget.
+TEST(Tuning, OverlappingIntegerAndAbsurdParametersAreRefused) {
+  const std::string t = kTuning;
+  ExpectTuningError(Replace(t, "controller.tau2", "controller.k1"),
+                    "bad.yaml:10: key 'parameters[1].name': 'controller.k1[1]' overlaps "
+                    "'controller.k1': each entry is tuned once");
+  ExpectTuningError(
+      Replace(t, "\"controller.k1[1]\", lower: 10, upper: 300", "sensors.adc_bits, lower: 8, upper: 16"),
+      "bad.yaml:10: key 'parameters[1].name': 'sensors.adc_bits' is an integer field");
+  ExpectTuningError(Replace(t, "evaluations: 4", "evaluations: 2147483647"),
+                    "bad.yaml:11: key 'global.evaluations': must be from 0 to 100000");
+}
+
 TEST(Tuning, BadFilesStopNamingTheFileTheLineAndTheKey) {
   const std::string t = kTuning;
   ExpectTuningError(Replace(t, "controller.tau2", "controller.tua2"),
@@ -141,7 +155,7 @@ TEST(Tuning, BadFilesStopNamingTheFileTheLineAndTheKey) {
   ExpectTuningError(Replace(t, "algorithm: cobyla", "algorithm: crs2"),
                     "bad.yaml:12: key 'local.algorithm': 'crs2' is a global algorithm");
   ExpectTuningError(Replace(t, "evaluations: 4", "evaluations: -1"),
-                    "bad.yaml:11: key 'global.evaluations': must be >= 0");
+                    "bad.yaml:11: key 'global.evaluations': must be from 0 to 100000");
   ExpectTuningError(t + "objective: {statistic: p100}\n",
                     "bad.yaml:13: key 'objective.statistic': unknown statistic 'p100'");
   ExpectTuningError(t + "objective: {metric: rmse}\n",
