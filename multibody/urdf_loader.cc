@@ -304,7 +304,12 @@ void AcceptCommonConventions(TiXmlElement& robot, const std::string& source,
         missing.push_back(attribute);
       }
     }
-    if (!limit->Attribute("lower") && !limit->Attribute("upper")) {
+    const bool lower = limit->Attribute("lower"), upper = limit->Attribute("upper");
+    if (lower != upper)  // urdfdom would take the other as 0: [-1, 0] from lower="-1" alone
+      throw std::invalid_argument(who + "<limit> gives " + (lower ? "lower" : "upper") +
+                                  " but not " + (lower ? "upper" : "lower") +
+                                  ": give both, or neither for a joint without position limits");
+    if (!lower) {
       without_position_limits.insert(name);
       missing.insert(missing.begin(), "lower and upper");
     }

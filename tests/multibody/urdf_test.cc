@@ -317,6 +317,13 @@ TEST(Urdf, ConventionsLeaveEveryOtherCheckStrict) {
                    "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/>");
   EXPECT_THAT([&] { ParseUrdf(reversed, "acrobot.urdf"); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("ShoulderJoint")));
+  // Half a range: urdfdom took the other bound as 0 ([-1, 0] from lower="-1" alone).
+  std::string half = kDrakeStyleAcrobot;
+  half.replace(half.find("<limit effort=\"0\"/>"), 19, "<limit lower=\"-1\" effort=\"1\"/>");
+  EXPECT_THAT([&] { ParseUrdf(half, "acrobot.urdf"); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("acrobot.urdf:11: joint 'ShoulderJoint': <limit> gives lower but not "
+                            "upper: give both, or neither")));
   // A declared world and full limits: nothing to warn about.
   EXPECT_TRUE(LoadUrdf(kModels + "/three_link_arm.urdf").warnings.empty());
 }
