@@ -218,7 +218,8 @@ void Simulator::AdvanceTo(double t_final) {
 
 // Every schedule's events up to t_final must be countable, as the RK4 steps are (an index
 // below 2^53, exact in a double), and each must move the time: events every 5e-324 s at t = 3
-// would hold the run at one instant for ever. Refused before anything runs, naming a block.
+// would hold the run at one instant for ever. Refused before anything runs (or is reserved),
+// naming a block.
 void Simulator::CheckEventSchedules(double t, double t_final) const {
   constexpr double kMaxIndex = 9007199254740992.0;  // 2^53
   for (const EventGroup& g : groups_) {
@@ -234,6 +235,13 @@ void Simulator::CheckEventSchedules(double t, double t_final) const {
     throw std::invalid_argument(what + "do not move the time there (a period below its " +
                                 "resolution): give the block a period a run can step through");
   }
+  // RK4 counts its steps per interval between events; the whole call is bounded as one.
+  if (config_.scheme == IntegrationScheme::kRk4 && program_.num_continuous > 0 &&
+      (t_final - t) / config_.rk4_step_s > kMaxIndex)
+    throw std::invalid_argument("AdvanceTo(" + Num(t_final) + ") from t = " + Num(t) + ": " +
+                                Num((t_final - t) / config_.rk4_step_s) + " RK4 steps of " +
+                                Num(config_.rk4_step_s) +
+                                " s, more than the 2^53 = 9.0e15 a run can count");
 }
 
 void Simulator::SkipEventsAtStart() {

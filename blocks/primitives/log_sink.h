@@ -1,11 +1,13 @@
 #pragma once
 #include <cassert>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "framework/context.h"
 #include "framework/leaf_system.h"
 #include "framework/log.h"
+#include "framework/memory.h"
 
 namespace blocksim {
 
@@ -46,6 +48,16 @@ class LogSink final : public LeafSystem {
     return log;
   }
   void DoReserveRecords(LeafRecords& records, std::size_t samples) const override {
+    const double bytes = static_cast<double>(samples) * 8.0 * (1.0 + column_names_.size());
+    if (bytes > MemoryBudgetBytes()) {
+      std::ostringstream why;
+      why.precision(3);
+      why << "this run would log " << static_cast<double>(samples) << " samples of "
+          << column_names_.size() << " values (" << bytes / (1 << 30)
+          << " GiB), more than a quarter of this machine's memory: a shorter run, a longer log "
+             "period, or no log";
+      ThrowInvalid(why.str());
+    }
     auto& log = AsLog(records);
     log.times.reserve(log.times.size() + samples);
     log.values.reserve(log.values.size() + samples * column_names_.size());

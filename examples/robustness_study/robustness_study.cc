@@ -5,7 +5,6 @@
 // box plots of the RMS. A study of a robot from a URDF file (`robot:`) runs the same way:
 //   build/examples/robustness_study studies/robustness.yaml --samples 20 --db /tmp/s.sqlite
 //   build/examples/robustness_study studies/three_link_robustness.yaml
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +22,7 @@
 #include "examples/common/external_tools.h"
 #include "examples/common/interrupt.h"
 #include "examples/common/progress.h"
+#include "framework/memory.h"
 #include "examples/common/ranks.h"
 #include "examples/common/text_output.h"
 #include "examples/robustness_study/study_runner.h"
@@ -168,17 +168,16 @@ bool DrawBoxPlots(const fs::path& out, const Study& study, const std::vector<Cel
 // finished ones in a set): a study may list at most what a quarter of this machine's memory
 // holds, which also keeps every count far inside an int64.
 void CheckSampleCount(const Study& study, std::size_t cells) {
-  const double memory =
-      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  const double budget = MemoryBudgetBytes();
   constexpr double kBytesPerSample = sizeof(StudyItem) + 64;  // the item, and its entry in the set
-  const auto limit = static_cast<std::int64_t>(memory / 4 / kBytesPerSample);
+  const auto limit = static_cast<std::int64_t>(budget / kBytesPerSample);
   const auto n = static_cast<std::int64_t>(cells);
   if (study.samples_per_cell > limit / n) {
     std::ostringstream why;
     why << study.samples_per_cell << " samples per cell × " << n
         << " cells is more than this machine can "
         << "list: at most " << limit << " samples in all (a quarter of its "
-        << static_cast<long long>(memory / (1 << 30)) << " GiB)";
+        << static_cast<long long>(4 * budget / (1 << 30)) << " GiB)";
     throw std::invalid_argument(why.str());
   }
 }

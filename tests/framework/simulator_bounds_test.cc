@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "blocks/primitives/constant_source.h"
+#include "blocks/primitives/integrator.h"
+#include "blocks/primitives/log_sink.h"
 #include "blocks/primitives/zero_order_hold.h"
 #include "framework/diagram_builder.h"
 #include "framework/simulator.h"
@@ -42,6 +44,34 @@ TEST(SimulatorBounds, EventsThatDoNotMoveTheTimeAreRefused) {
               ThrowsMessage<std::invalid_argument>(
                   HasSubstr("the events of 'held/zoh' every 4.94065645841e-324 s do not move the "
                             "time there")));
+}
+
+// The events of a 1 µs log are countable to 1e9 s, but the log would not fit in memory: refused
+// by name before anything is reserved (it ended in std::bad_alloc).
+TEST(SimulatorBounds, ALogThatCannotFitInMemoryIsRefusedNamingIt) {
+  DiagramBuilder b("logged");
+  auto& source = b.AddSystem<ConstantSource>(Vector::Constant(2, 1.0), "one");
+  auto& log = b.AddSystem<LogSink>(std::vector<std::string>{"a", "b"}, 1e-6, "log");
+  b.Connect(source.get_output_port("y"), log.get_input_port("u"));
+  auto d = b.Build();
+  Simulator sim(*d);
+  EXPECT_THAT([&] { sim.AdvanceTo(1e9); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("logged/log: this run would log 1e+15 samples of 2 values")));
+}
+
+// RK4 counts its steps per interval between events: the whole call is bounded too.
+TEST(SimulatorBounds, RkFourStepsTooManyToCountAreRefusedForTheWholeCall) {
+  DiagramBuilder b("decay");
+  auto& x = b.AddSystem<Integrator>(Vector::Ones(1), "x");
+  auto& hold = b.AddSystem<ZeroOrderHold>(1e-3, 1, "zoh");  // intervals of 10 steps
+  b.Connect(x.get_output_port("y"), hold.get_input_port("u"));
+  b.Connect(hold.get_output_port("y"), x.get_input_port("u"));
+  auto d = b.Build();
+  Simulator sim(*d);
+  EXPECT_THAT([&] { sim.AdvanceTo(1e12); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("AdvanceTo(1e+12) from t = 0: 1e+16 RK4 steps of 0.0001 s")));
 }
 
 }  // namespace

@@ -166,7 +166,7 @@ CASES = {
         builder.Connect(k.get_output_port("y"), x.get_input_port("u"))
         sim = bs.Simulator(builder.Build())
         sim.AdvanceTo(1e15)
-        """, "ValueError", "1e+19 steps of 1e-04 s, more than the 2^53"),
+        """, "ValueError", "AdvanceTo(1e+15) from t = 0: 1e+19 RK4 steps of 0.0001 s, more than the 2^53"),
     # A default ControllerParams is empty: refused by name, not dereferenced (signal 11).
     "run_with_an_empty_controller": ("""
         options = bs.ExperimentOptions(backend=bs.ArmBackend.kAnalytic, controller=bs.ControllerParams())
