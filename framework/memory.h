@@ -7,8 +7,8 @@ namespace blocksim {
 
 /// A quarter of this machine's physical memory, in bytes.
 inline double MemoryBudgetBytes() {
-  return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE)) /
-         4;
+  return static_cast<double>(sysconf(_SC_PHYS_PAGES)) *
+         static_cast<double>(sysconf(_SC_PAGE_SIZE)) / 4;
 }
 
 }  // namespace blocksim

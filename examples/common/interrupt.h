@@ -9,8 +9,7 @@ namespace blocksim {
 
 /// Installs the handlers for SIGINT and SIGTERM: "PROGRAM: interrupted after storing N UNIT
 /// in WHERE; the same command resumes from there". Call once, after WHERE is open.
-void ExitOnInterrupt(const std::string& program, const std::string& unit,
-                     const std::string& where);
+void ExitOnInterrupt(const std::string& program, const std::string& unit, const std::string& where);
 /// One more result stored (from any thread; async-signal-safe to read).
 void CountStored();
 

@@ -22,10 +22,10 @@
 #include "examples/common/external_tools.h"
 #include "examples/common/interrupt.h"
 #include "examples/common/progress.h"
-#include "framework/memory.h"
 #include "examples/common/ranks.h"
 #include "examples/common/text_output.h"
 #include "examples/robustness_study/study_runner.h"
+#include "framework/memory.h"
 
 namespace fs = std::filesystem;
 using namespace blocksim;

@@ -40,9 +40,10 @@ Trial TryStep(const std::function<Vector(const Vector&)>& f, const Vector& z, Ei
   t.h = h;
   t.column = (4 * fine - coarse) / 3;
   t.truncation = (coarse - fine).cwiseAbs();
-  const Vector magnitude =
-      plus.cwiseAbs().cwiseMax(minus.cwiseAbs()).cwiseMax(half_plus.cwiseAbs()).cwiseMax(
-          half_minus.cwiseAbs());
+  const Vector magnitude = plus.cwiseAbs()
+                               .cwiseMax(minus.cwiseAbs())
+                               .cwiseMax(half_plus.cwiseAbs())
+                               .cwiseMax(half_minus.cwiseAbs());
   // A row that does not move at all is taken for a structural zero, unless no row moves: then
   // the whole column is below the values' rounding, and says so.
   const Eigen::Array<bool, Eigen::Dynamic, 1> moved =

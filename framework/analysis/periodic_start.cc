@@ -27,7 +27,9 @@ double SnapToEvent(const Program& p, double t, double period_s) {
   return t;
 }
 
-const LeafSystem& LeafOf(const Program& p, const ScheduledEvent& ev) { return *p.slots[ev.slot].leaf; }
+const LeafSystem& LeafOf(const Program& p, const ScheduledEvent& ev) {
+  return *p.slots[ev.slot].leaf;
+}
 
 // The discrete updates that recur in a run: not publishes, not events that fire once.
 bool Recurs(const Program& p, const ScheduledEvent& ev) {
@@ -46,10 +48,10 @@ const ScheduledEvent* CheckedSample(const Program& p, double period_s) {
     if (ev.period_s > period_s * (1 + kSnap)) continue;
     const double n = std::round(period_s / ev.period_s);
     if (std::abs(n * ev.period_s - period_s) > kSnap * period_s)
-      throw std::invalid_argument(
-          "LinearizePeriodicMap: period_s = " + FormatNumber(period_s) +
-          " is not a whole number of the periods of " + LeafOf(p, ev).path() + " (every " +
-          FormatNumber(ev.period_s) + " s): the map would differ from one period to the next");
+      throw std::invalid_argument("LinearizePeriodicMap: period_s = " + FormatNumber(period_s) +
+                                  " is not a whole number of the periods of " +
+                                  LeafOf(p, ev).path() + " (every " + FormatNumber(ev.period_s) +
+                                  " s): the map would differ from one period to the next");
   }
   if (fastest && fastest->period_s > period_s * (1 + kSnap))
     throw std::invalid_argument(

@@ -3,7 +3,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -100,7 +99,8 @@ TEST(Differences, ALinearLoopsMarginsDoNotDependOnItsSetPoint) {
     auto context = d->CreateDefaultContext();
     context->upd_continuous_state() << set_point, 0;
     context->set_time(3.0);
-    return Margins(BreakLoopAt(*d, *context, d->GetSubsystemByName("hold").get_output_port("y"), kT));
+    return Margins(
+        BreakLoopAt(*d, *context, d->GetSubsystemByName("hold").get_output_port("y"), kT));
   };
   const LoopMargins at_zero = margins_at(0), at_thirty = margins_at(30);
   ASSERT_TRUE(at_zero.closed_loop_stable);

@@ -30,8 +30,8 @@ std::unique_ptr<Diagram> SampledPidLoop() {
   auto& r = b.AddSystem<ConstantSource>(Vector::Constant(1, kSetPoint), "r");
   auto& error = b.AddSystem<Adder>(std::vector<double>{1, -1}, 1, "error");
   const double inf = std::numeric_limits<double>::infinity();
-  PidGains gains{Vector::Constant(1, kP), Vector::Constant(1, kI), Vector::Constant(1, kD),
-                 Vector::Constant(1, kTauD),   Vector::Constant(1, -inf), Vector::Constant(1, inf)};
+  PidGains gains{Vector::Constant(1, kP),    Vector::Constant(1, kI),   Vector::Constant(1, kD),
+                 Vector::Constant(1, kTauD), Vector::Constant(1, -inf), Vector::Constant(1, inf)};
   auto& pid = b.AddSystem<DiscretePidController>(gains, kSample, "pid");
   b.Connect(r.get_output_port("y"), error.get_input_port("u0"));
   b.Connect(plant.get_output_port("y"), error.get_input_port("u1"));
@@ -47,8 +47,8 @@ Eigen::VectorXcd PidLoopMultipliers() {
   const double gamma = kPlantB * (1 - phi) / kPlantA;
   const double c = 1 / (kTauD + kSample);
   Eigen::RowVector4d e, d, u;
-  e << -1, 0, 0, 0;                                // e_k = r − x_k, r dropped
-  d << -kD * c, 0, kTauD * c, -kD * c;             // D_k = (τ D_k−1 + kd (e_k − e_k−1)) / (τ + T)
+  e << -1, 0, 0, 0;                     // e_k = r − x_k, r dropped
+  d << -kD * c, 0, kTauD * c, -kD * c;  // D_k = (τ D_k−1 + kd (e_k − e_k−1)) / (τ + T)
   u = kP * e + Eigen::RowVector4d(0, 1, 0, 0) + d;  // u_k = kp e_k + I_k + D_k
   Eigen::Matrix4d M;
   M.row(0) = phi * Eigen::RowVector4d(1, 0, 0, 0) + gamma * u;

@@ -123,7 +123,8 @@ TEST(Tuning, OverlappingIntegerAndAbsurdParametersAreRefused) {
                     "bad.yaml:10: key 'parameters[1].name': 'controller.k1[1]' overlaps "
                     "'controller.k1': each entry is tuned once");
   ExpectTuningError(
-      Replace(t, "\"controller.k1[1]\", lower: 10, upper: 300", "sensors.adc_bits, lower: 8, upper: 16"),
+      Replace(t, "\"controller.k1[1]\", lower: 10, upper: 300",
+              "sensors.adc_bits, lower: 8, upper: 16"),
       "bad.yaml:10: key 'parameters[1].name': 'sensors.adc_bits' is an integer field");
   ExpectTuningError(Replace(t, "evaluations: 4", "evaluations: 2147483647"),
                     "bad.yaml:11: key 'global.evaluations': must be from 0 to 100000");

@@ -7,6 +7,7 @@ set -u
 bin=$1
 scratch=$(mktemp -d)
 trap 'kill -9 "${pid:-}" 2>/dev/null; rm -rf "$scratch"' EXIT
+. "$(dirname "$0")/wait_for_rows.sh"
 fail() { echo "FAIL: $*"; exit 1; }
 command -v sqlite3 >/dev/null || fail "sqlite3 is not installed (scripts/setup.sh installs it)"
 
@@ -100,11 +101,7 @@ expect_error "seed: database '5', study '6'" "$scratch/other.yaml" --db "$scratc
   || fail "uninterrupted 16-sample study failed"
 "$bin" "$study" --samples 16 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  n=$(sqlite3 "$scratch/killed.sqlite" 'SELECT count(*) FROM samples' 2>/dev/null || echo 0)
-  [ "${n:-0}" -ge 4 ] && break
-  sleep 0.05
-done
+wait_for_rows "$scratch/killed.sqlite" samples 4
 # A second process on the database the first is writing is refused, naming the first; it
 # runs nothing and stores nothing.
 expect_error "killed.sqlite' is in use by process $pid (.*robustness_study" "$study" --samples 16 \
@@ -125,11 +122,7 @@ grep -q "$before already in" "$scratch/resume.err" || fail "resume did not skip 
 # where, and that the same command resumes; it does, to the uninterrupted study.
 "$bin" "$study" --samples 16 --db "$scratch/int.sqlite" --out "$scratch/int" >/dev/null 2>"$scratch/int.err" &
 pid=$!
-for _ in $(seq 300); do
-  n=$(sqlite3 "$scratch/int.sqlite" 'SELECT count(*) FROM samples' 2>/dev/null || echo 0)
-  [ "${n:-0}" -ge 4 ] && break
-  sleep 0.1
-done
+wait_for_rows "$scratch/int.sqlite" samples 4
 kill -INT "$pid"; wait "$pid"; rc=$?
 [ "$rc" -eq 130 ] || fail "Ctrl-C exited $rc, expected 130"
 stored=$(sqlite3 "$scratch/int.sqlite" 'SELECT count(*) FROM samples')

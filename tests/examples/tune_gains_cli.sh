@@ -8,6 +8,7 @@ set -u
 bin=$1
 scratch=$(mktemp -d)
 trap 'kill -9 "${pid:-}" 2>/dev/null; rm -rf "$scratch"' EXIT
+. "$(dirname "$0")/wait_for_rows.sh"
 fail() { echo "FAIL: $*"; exit 1; }
 command -v sqlite3 >/dev/null || fail "sqlite3 is not installed (scripts/setup.sh installs it)"
 
@@ -118,11 +119,7 @@ fi
 # Killed with SIGKILL after 3 evaluations, then resumed.
 "$bin" "$tuning" --jobs 2 --db "$scratch/killed.sqlite" --out "$scratch/killed" >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 600); do
-  n=$(sqlite3 "$scratch/killed.sqlite" "SELECT count(*) FROM evaluations" 2>/dev/null || echo 0)
-  [ "${n:-0}" -ge 3 ] && break
-  sleep 0.1
-done
+wait_for_rows "$scratch/killed.sqlite" evaluations 3
 kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
 stored=$(evaluations "$scratch/killed.sqlite")
 [ "$stored" -ge 3 ] && [ "$stored" -lt "$total" ] || fail "the kill came at $stored evaluations (expected 3 to $((total - 1)))"
@@ -138,11 +135,7 @@ grep -q "$stored read back" "$scratch/resumed.txt" || fail "the resumed tuning d
 # that the same command resumes; it does.
 "$bin" "$tuning" --jobs 2 --db "$scratch/int.sqlite" --out "$scratch/int" >/dev/null 2>"$scratch/int.txt" &
 pid=$!
-for _ in $(seq 600); do
-  n=$(sqlite3 "$scratch/int.sqlite" "SELECT count(*) FROM evaluations" 2>/dev/null || echo 0)
-  [ "${n:-0}" -ge 1 ] && break
-  sleep 0.1
-done
+wait_for_rows "$scratch/int.sqlite" evaluations 1
 kill -INT "$pid" 2>/dev/null; wait "$pid"; rc=$?
 [ "$rc" -eq 130 ] || fail "Ctrl-C exited $rc, expected 130"
 line=$(grep "interrupted" "$scratch/int.txt") || fail "Ctrl-C said nothing: $(tail -2 "$scratch/int.txt")"

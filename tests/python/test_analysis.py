@@ -27,7 +27,8 @@ def test_a_linear_system_linearizes_to_its_own_matrices():
     assert model.state_names == ["linear_system.xc[0]", "linear_system.xc[1]", "linear_system.xc[2]"]
 
 
-def test_the_periodic_map_of_a_plant_under_a_zoh_is_its_exact_discretisation():
+def _plant_behind_a_zoh():
+    """x' = A x + B u with u held every T from the diagram's input u, fixed at 0.3."""
     A, B, T = np.array([[0.0, 1.0], [-4.0, -0.8]]), np.array([[0.0], [1.0]]), 0.01
     builder = b.DiagramBuilder("zoh_plant")
     zoh = builder.AddSystem(b.ZeroOrderHold(T, 1))
@@ -37,6 +38,11 @@ def test_the_periodic_map_of_a_plant_under_a_zoh_is_its_exact_discretisation():
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
     context.FixInputPort(0, np.array([0.3]))
+    return A, B, T, diagram, context
+
+
+def test_the_periodic_map_of_a_plant_under_a_zoh_is_its_exact_discretisation():
+    A, B, T, diagram, context = _plant_behind_a_zoh()
     options = b.PeriodicMapOptions()
     options.inputs = ["u"]
     m = b.LinearizePeriodicMap(diagram, context, T, options)
@@ -50,15 +56,7 @@ def test_the_periodic_map_of_a_plant_under_a_zoh_is_its_exact_discretisation():
 
 
 def test_a_map_from_the_middle_of_a_sample_starts_at_the_next_and_a_period_that_cuts_one_is_refused():
-    A, B, T = np.array([[0.0, 1.0], [-4.0, -0.8]]), np.array([[0.0], [1.0]]), 0.01
-    builder = b.DiagramBuilder("zoh_plant")
-    zoh = builder.AddSystem(b.ZeroOrderHold(T, 1))
-    plant = builder.AddSystem(b.LinearSystem(b.StateSpace(A, B, np.eye(2), np.zeros((2, 1))), "plant"))
-    builder.ExportInput(zoh.get_input_port("u"), "u")
-    builder.Connect(zoh.get_output_port("y"), plant.get_input_port("u"))
-    diagram = builder.Build()
-    context = diagram.CreateDefaultContext()
-    context.FixInputPort(0, np.array([0.3]))
+    _, _, T, diagram, context = _plant_behind_a_zoh()
     context.set_time(0.3 + T / 2)
     m = b.LinearizePeriodicMap(diagram, context, T)
     assert m.time_s == pytest.approx(0.3 + T, abs=1e-12)
