@@ -22,6 +22,7 @@
 #include "examples/common/text_output.h"
 #include "examples/tune_gains/tuning_ranks.h"
 #include "framework/analysis/failure_bound.h"
+#include "framework/memory.h"
 
 namespace fs = std::filesystem;
 using namespace blocksim;
@@ -170,6 +171,19 @@ std::string ParameterList(const TuningFile& tuning, const std::vector<double>& v
   return text;
 }
 
+// A validation's runs are held in memory until its report: at most a quarter of the machine's
+// (--validate 1000000000000 was accepted and grew past 11 GB).
+void CheckValidationSize(const TuningFile& tuning, std::int64_t samples) {
+  const double runs = static_cast<double>(samples) * tuning.validate_scenarios.size();
+  constexpr double kBytesPerRun = sizeof(TuningRun) + 128;  // its RMS vector, strings, the copy
+  if (runs * kBytesPerRun <= MemoryBudgetBytes()) return;
+  throw std::invalid_argument(
+      "--validate " + std::to_string(samples) + ": " + FormatNumber(runs) +
+      " runs are more than this machine can hold (at most " +
+      std::to_string(static_cast<std::int64_t>(MemoryBudgetBytes() / kBytesPerRun)) +
+      " in a quarter of its memory)");
+}
+
 // --validate: failures per scenario, and the bound on the failure probability they earn.
 std::string ValidationReport(const TuningFile& tuning, const std::vector<TuningRun>& runs,
                              std::int64_t samples) {
@@ -295,6 +309,7 @@ int Main(int argc, char** argv, const Ranks& ranks) {
     if (s.validate < 0)
       throw std::invalid_argument("--validate " + std::to_string(s.validate) + ": must be >= 0");
     tuning = LoadTuningFile(s.tuning_file);
+    CheckValidationSize(tuning, s.validate);
     if (s.db.empty()) s.db = tuning.study.database;
     if (ranks.owner()) {
       std::error_code ec;

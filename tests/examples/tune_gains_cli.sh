@@ -42,6 +42,8 @@ expect_error() {  # expect_error PATTERN ARGS...
 }
 expect_error "--jobs -1: must be >= 0" "$tuning" --jobs -1 --db "$scratch/a.sqlite" --out "$scratch/a"
 expect_error "--validate -1: must be >= 0" "$tuning" --validate -1 --db "$scratch/b.sqlite" --out "$scratch/b"
+expect_error "--validate 1000000000000: 1e+12 runs are more than this machine can hold" "$tuning" \
+  --validate 1000000000000 --db "$scratch/b.sqlite" --out "$scratch/b"
 expect_error "cannot open tuning file" "$scratch/missing.yaml" --db "$scratch/c.sqlite" --out "$scratch/c"
 sed 's/upper: 0.01, log/upper: 0.0001, log/' "$tuning" >"$scratch/reversed.yaml"
 expect_error "reversed.yaml:12: key 'parameters\[0\]': tuning parameter 'controller.tau2': lower 0.001 must be below upper 1e-04" \
